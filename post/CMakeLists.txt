@@ -1,0 +1,1 @@
+# crush-post sources land here (see issue on post-processing).

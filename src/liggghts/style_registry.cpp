@@ -1,0 +1,86 @@
+// The only file that reaches into LIGGGHTS's private style maps.
+//
+// Modify::fix_map and Modify::compute_map are private and Input::command_map is protected. The
+// explicit-instantiation access idiom below is the one legal way to name them from outside: access
+// checks do not apply to the template arguments of an explicit instantiation.
+//
+// `clear` destroys Modify and Force and builds new ones with only the built-in styles. Input::clear()
+// then calls LAMMPS::post_create() through the PLT of libliggghts.so, so the definition of
+// post_create() in this executable (which exports its symbols) interposes on the library's: it runs
+// the library's own post_create() and registers our styles again. The LAMMPS constructor calls it
+// too; main() registers explicitly as well, so nothing depends on how the library binds that call.
+
+#include "liggghts/style_registry.h"
+
+#include <dlfcn.h>
+
+#include <map>
+
+#include "compute.h"
+#include "fix.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+
+#include "liggghts/fix_crush_banner.h"
+
+namespace crush::glue {
+namespace {
+
+template <typename Tag, typename Tag::type Member>
+struct MemberThief {
+  friend typename Tag::type stolen(Tag) { return Member; }
+};
+
+struct FixMapTag {
+  using type = std::map<std::string, FixCreator> *LAMMPS_NS::Modify::*;
+  friend type stolen(FixMapTag);
+};
+struct ComputeMapTag {
+  using type = std::map<std::string, ComputeCreator> *LAMMPS_NS::Modify::*;
+  friend type stolen(ComputeMapTag);
+};
+struct CommandMapTag {
+  using type = std::map<std::string, CommandCreator> *LAMMPS_NS::Input::*;
+  friend type stolen(CommandMapTag);
+};
+
+template struct MemberThief<FixMapTag, &LAMMPS_NS::Modify::fix_map>;
+template struct MemberThief<ComputeMapTag, &LAMMPS_NS::Modify::compute_map>;
+template struct MemberThief<CommandMapTag, &LAMMPS_NS::Input::command_map>;
+
+struct FixStyle {
+  const char *name;
+  FixCreator create;
+  const char *summary;
+};
+
+const FixStyle kFixes[] = {
+    {"crush/banner", &create_fix<LAMMPS_NS::FixCrushBanner>,
+     "prints a banner at init (example style of the build foundation)"},
+};
+
+}  // namespace
+
+void register_styles(LAMMPS_NS::LAMMPS *lmp) {
+  if (!lmp || !lmp->modify) return;
+  auto &fixes = *(lmp->modify->*stolen(FixMapTag{}));
+  for (const FixStyle &f : kFixes) fixes[f.name] = f.create;
+}
+
+std::vector<StyleInfo> registered_styles() {
+  std::vector<StyleInfo> out;
+  for (const FixStyle &f : kFixes) out.push_back({"fix", f.name, f.summary});
+  return out;
+}
+
+}  // namespace crush::glue
+
+// Interposes on the library's LAMMPS::post_create(); see the top of this file.
+void LAMMPS_NS::LAMMPS::post_create() {
+  using PostCreate = void (*)(LAMMPS_NS::LAMMPS *);
+  static const auto library_post_create =
+      reinterpret_cast<PostCreate>(dlsym(RTLD_NEXT, "_ZN9LAMMPS_NS6LAMMPS11post_createEv"));
+  if (library_post_create) library_post_create(this);
+  crush::glue::register_styles(this);
+}

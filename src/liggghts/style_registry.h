@@ -1,0 +1,46 @@
+// Registration of the project's LIGGGHTS styles at run time, against the unmodified library.
+#ifndef CRUSH_LIGGGHTS_STYLE_REGISTRY_H
+#define CRUSH_LIGGGHTS_STYLE_REGISTRY_H
+
+#include <string>
+#include <vector>
+
+namespace LAMMPS_NS {
+class LAMMPS;
+class Fix;
+class Compute;
+}  // namespace LAMMPS_NS
+
+namespace crush::glue {
+
+using FixCreator = LAMMPS_NS::Fix *(*)(LAMMPS_NS::LAMMPS *, int, char **);
+using ComputeCreator = LAMMPS_NS::Compute *(*)(LAMMPS_NS::LAMMPS *, int, int, char **);
+using CommandCreator = void (*)(LAMMPS_NS::LAMMPS *, int, char **);
+
+template <class T>
+LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  return new T(lmp, narg, arg);
+}
+template <class T>
+LAMMPS_NS::Compute *create_compute(LAMMPS_NS::LAMMPS *lmp, int, int narg, char **arg) {
+  return new T(lmp, narg, arg);
+}
+
+// One line of `liggghts-crush -h`: which kind of style, its name, what it does.
+struct StyleInfo {
+  std::string kind;  // "fix", "compute", "command", "pair/wall model"
+  std::string name;
+  std::string summary;
+};
+
+// Adds every fix, compute and command of the project to this LAMMPS instance's style maps, and the
+// contact models to LIGGGHTS's process-wide granular factories. Idempotent; runs again by itself
+// after `clear` (see style_registry.cpp).
+void register_styles(LAMMPS_NS::LAMMPS *lmp);
+
+// The styles register_styles adds, for the help text.
+std::vector<StyleInfo> registered_styles();
+
+}  // namespace crush::glue
+
+#endif

@@ -1,0 +1,42 @@
+# Unit tests (GoogleTest, one executable per tests/model/test_*.cpp) and scene tests (decks run
+# through liggghts-crush, serially and with MPI via scripts/mpirun).
+include(GoogleTest)
+
+file(GLOB CRUSH_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/model/test_*.cpp)
+foreach(src ${CRUSH_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE crush_model GTest::gtest_main crush_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
+set(CRUSH_EXE $<TARGET_FILE:liggghts-crush>)
+set(SCENES ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+set(TUTORIALS /usr/share/doc/liggghts/examples/LIGGGHTS/Tutorials_public)
+if(NOT EXISTS ${TUTORIALS})
+  message(FATAL_ERROR "liggghts-crush: LIGGGHTS tutorials not found. Install the Debian package: apt-get install liggghts-doc")
+endif()
+
+# Drop-in check: same thermo output as /usr/bin/liggghts on shortened Debian tutorials.
+foreach(nprocs 1 2)
+  add_test(NAME dropin.movingMeshGran.np${nprocs}
+           COMMAND ${SCENES}/dropin.sh ${TUTORIALS}/movingMeshGran in.movingMeshGran 10 ${nprocs}
+                   ${CMAKE_CURRENT_BINARY_DIR}/dropin/movingMeshGran.np${nprocs} ${CRUSH_EXE}
+                   ${LIGGGHTS_EXECUTABLE})
+  add_test(NAME dropin.multisphere.np${nprocs}
+           COMMAND ${SCENES}/dropin.sh ${TUTORIALS}/multisphere_stone_restitution in.multisphere 2
+                   ${nprocs} ${CMAKE_CURRENT_BINARY_DIR}/dropin/multisphere.np${nprocs} ${CRUSH_EXE}
+                   ${LIGGGHTS_EXECUTABLE})
+  set_tests_properties(dropin.movingMeshGran.np${nprocs} dropin.multisphere.np${nprocs}
+                       PROPERTIES PROCESSORS ${nprocs})
+endforeach()
+
+# Registration of our styles survives `clear`; bad arguments give an error naming the style.
+add_test(NAME registry.banner_survives_clear
+         COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.banner_clear
+                 "fix crush/banner active" 2 0)
+add_test(NAME registry.banner_bad_args
+         COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.banner_bad_args
+                 "Illegal fix crush/banner command" 1 1)
+add_test(NAME registry.help_lists_styles COMMAND ${CRUSH_EXE} -h)
+set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION "crush/banner")
