@@ -1,0 +1,392 @@
+#include "model/ledger.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+#include <system_error>
+
+namespace crush {
+namespace {
+
+// Where a value came from, for error messages: "path:line".
+struct Place {
+  const std::string &path;
+  int line;
+  std::string str() const { return path + ":" + std::to_string(line); }
+};
+
+[[noreturn]] void fail(const Place &at, const std::string &what) {
+  throw std::runtime_error(at.str() + ": " + what);
+}
+
+std::vector<std::string> split_csv(const std::string &line) {
+  std::vector<std::string> fields;
+  std::string::size_type start = 0;
+  while (true) {
+    const auto comma = line.find(',', start);
+    fields.push_back(line.substr(start, comma - start));
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  for (std::string &f : fields) {
+    const auto first = f.find_first_not_of(" \t\r");
+    const auto last = f.find_last_not_of(" \t\r");
+    f = first == std::string::npos ? std::string() : f.substr(first, last - first + 1);
+  }
+  return fields;
+}
+
+std::string strip_cr(std::string line) {
+  if (!line.empty() && line.back() == '\r') line.pop_back();
+  return line;
+}
+
+double parse_double(const std::string &text, const Place &at, const std::string &name) {
+  double value = 0.0;
+  const char *end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
+    fail(at, name + " = '" + text + "' is not a finite number");
+  return value;
+}
+
+long long parse_integer(const std::string &text, const Place &at, const std::string &name) {
+  long long value = 0;
+  const char *end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc() || ptr != end)
+    fail(at, name + " = '" + text + "' is not an integer");
+  return value;
+}
+
+std::string format_double(double value) {
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  if (ec != std::errc()) throw std::runtime_error("cannot format number");
+  return std::string(buffer, ptr);
+}
+
+std::string join(const std::vector<std::string> &fields) {
+  std::string line;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) line += ',';
+    line += fields[i];
+  }
+  return line;
+}
+
+// Reads the version line "# crush-<format> v<N> ..." and returns the words after the version.
+std::vector<std::string> read_version_line(std::istream &in, const std::string &path,
+                                           const std::string &format, int version) {
+  std::string line;
+  const Place at{path, 1};
+  if (!std::getline(in, line)) fail(at, "empty file, expected '# crush-" + format + " v" +
+                                            std::to_string(version) + " ...'");
+  std::istringstream words(strip_cr(line));
+  std::string hash, name, tag;
+  words >> hash >> name >> tag;
+  if (hash != "#" || name != "crush-" + format)
+    fail(at, "first line must start with '# crush-" + format + " v" + std::to_string(version) +
+                 "', found '" + strip_cr(line) + "'");
+  if (tag != "v" + std::to_string(version))
+    fail(at, "unknown " + format + " format version '" + tag + "' (this build reads v" +
+                 std::to_string(version) + ")");
+  std::vector<std::string> rest;
+  for (std::string w; words >> w;) rest.push_back(w);
+  return rest;
+}
+
+void expect_columns(std::istream &in, const Place &at, const std::vector<std::string> &columns) {
+  std::string line;
+  if (!std::getline(in, line)) fail(at, "missing the column row '" + join(columns) + "'");
+  if (split_csv(strip_cr(line)) != columns)
+    fail(at, "column row must be '" + join(columns) + "', found '" + strip_cr(line) + "'");
+}
+
+std::ifstream open_for_reading(const std::string &path, const std::string &what) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + what + " " + path);
+  return in;
+}
+
+void check_header_token(const std::string &text, const std::string &what) {
+  if (text.empty() || text.find_first_of(" \t\r\n=,") != std::string::npos)
+    throw std::runtime_error("ledger header " + what + " '" + text +
+                             "' must be non-empty without spaces, '=' or ','");
+}
+
+}  // namespace
+
+std::optional<std::string> LedgerHeader::find(const std::string &key) const {
+  for (const auto &[k, v] : extra)
+    if (k == key) return v;
+  return std::nullopt;
+}
+
+std::optional<double> LedgerHeader::number(const std::string &key) const {
+  const auto text = find(key);
+  if (!text) return std::nullopt;
+  double value = 0.0;
+  const char *end = text->data() + text->size();
+  const auto [ptr, ec] = std::from_chars(text->data(), end, value);
+  if (ec != std::errc() || ptr != end || !std::isfinite(value))
+    throw std::runtime_error("ledger header key " + key + " = '" + *text + "' is not a number");
+  return value;
+}
+
+void LedgerHeader::set(const std::string &key, const std::string &value) {
+  for (auto &[k, v] : extra)
+    if (k == key) {
+      v = value;
+      return;
+    }
+  extra.emplace_back(key, value);
+}
+
+std::string to_string(LedgerKind kind) { return kind == LedgerKind::body ? "body" : "fines"; }
+std::string to_string(EventKind kind) { return kind == EventKind::damage ? "damage" : "breakage"; }
+
+void write_text_atomically(const std::string &path, const std::string &text) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary);
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+    out << text;
+    if (!out.flush()) {
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write " + tmp);
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot rename " + tmp + " to " + path);
+  }
+}
+
+const std::vector<std::string> &ledger_columns() {
+  static const std::vector<std::string> columns = {
+      "kind", "id", "parent", "generation", "mass", "volume", "d_eq", "d_sieve", "a", "b", "c",
+      "x",    "y",  "z",      "vx",         "vy",   "vz",     "qw",   "qx",      "qy", "qz"};
+  return columns;
+}
+
+void write_ledger(const std::string &path, const Ledger &ledger) {
+  const LedgerHeader &h = ledger.header;
+  static const std::set<std::string> reserved = {"feed_mass", "feed_size", "seed", "time"};
+  std::string text = "# crush-ledger v" + std::to_string(kLedgerVersion) +
+                     " feed_mass=" + format_double(h.feed_mass) +
+                     " feed_size=" + format_double(h.feed_size) + " seed=" + std::to_string(h.seed) +
+                     " time=" + format_double(h.time);
+  for (const auto &[key, value] : h.extra) {
+    check_header_token(key, "key");
+    check_header_token(value, "value of " + key);
+    if (reserved.count(key)) throw std::runtime_error("ledger header key " + key + " given twice");
+    text += " " + key + "=" + value;
+  }
+  text += "\n" + join(ledger_columns()) + "\n";
+  double total = 0.0;
+  for (const LedgerRow &r : ledger.rows) {
+    total += r.mass;
+    const Eigen::Quaterniond &q = r.orientation;
+    text += join({to_string(r.kind), std::to_string(r.id), std::to_string(r.parent),
+                  std::to_string(r.generation), format_double(r.mass), format_double(r.volume),
+                  format_double(r.d_eq), format_double(r.d_sieve), format_double(r.a),
+                  format_double(r.b), format_double(r.c), format_double(r.position.x()),
+                  format_double(r.position.y()), format_double(r.position.z()),
+                  format_double(r.velocity.x()), format_double(r.velocity.y()),
+                  format_double(r.velocity.z()), format_double(q.w()), format_double(q.x()),
+                  format_double(q.y()), format_double(q.z())}) +
+            "\n";
+  }
+  if (!(std::abs(total - h.feed_mass) <= kLedgerMassTolerance * h.feed_mass))
+    throw std::runtime_error("ledger " + path + ": rows' masses add up to " + format_double(total) +
+                             " kg but feed_mass = " + format_double(h.feed_mass) +
+                             " kg (allowed relative difference 1e-9); nothing written");
+  write_text_atomically(path, text);
+}
+
+Ledger read_ledger(const std::string &path) {
+  std::ifstream in = open_for_reading(path, "ledger");
+  Ledger ledger;
+  LedgerHeader &h = ledger.header;
+  const Place first{path, 1};
+  std::set<std::string> seen;
+  for (const std::string &pair : read_version_line(in, path, "ledger", kLedgerVersion)) {
+    const auto eq = pair.find('=');
+    if (eq == std::string::npos || eq == 0)
+      fail(first, "header entry '" + pair + "' is not key=value");
+    const std::string key = pair.substr(0, eq), value = pair.substr(eq + 1);
+    if (!seen.insert(key).second) fail(first, "header key " + key + " given twice");
+    if (key == "feed_mass") h.feed_mass = parse_double(value, first, "feed_mass");
+    else if (key == "feed_size") h.feed_size = parse_double(value, first, "feed_size");
+    else if (key == "seed") h.seed = parse_integer(value, first, "seed");
+    else if (key == "time") h.time = parse_double(value, first, "time");
+    else h.extra.emplace_back(key, value);
+  }
+  for (const char *key : {"feed_mass", "feed_size", "seed", "time"})
+    if (!seen.count(key)) fail(first, std::string("header lacks the required key ") + key);
+  if (!(h.feed_mass > 0.0)) fail(first, "feed_mass must be > 0 kg");
+  if (!(h.feed_size > 0.0)) fail(first, "feed_size must be > 0 m");
+  if (const auto e = h.find("e_dissipated")) parse_double(*e, first, "e_dissipated");
+
+  expect_columns(in, Place{path, 2}, ledger_columns());
+  const std::vector<std::string> &columns = ledger_columns();
+  std::string line;
+  int line_number = 2;
+  double total = 0.0;
+  while (std::getline(in, line)) {
+    ++line_number;
+    line = strip_cr(line);
+    if (line.empty()) continue;
+    const Place at{path, line_number};
+    const std::vector<std::string> f = split_csv(line);
+    if (f.size() != columns.size())
+      fail(at, "row has " + std::to_string(f.size()) + " fields, expected " +
+                   std::to_string(columns.size()) + " (" + join(columns) + ")");
+    LedgerRow r;
+    if (f[0] == "body") r.kind = LedgerKind::body;
+    else if (f[0] == "fines") r.kind = LedgerKind::fines;
+    else fail(at, "kind = '" + f[0] + "', allowed: body, fines");
+    r.id = parse_integer(f[1], at, "id");
+    r.parent = parse_integer(f[2], at, "parent");
+    const long long generation = parse_integer(f[3], at, "generation");
+    if (generation < 0 || generation > 1000000) fail(at, "generation = " + f[3] + " must be >= 0");
+    r.generation = static_cast<int>(generation);
+    double v[17];
+    for (int i = 0; i < 17; ++i) v[i] = parse_double(f[4 + i], at, columns[4 + i]);
+    r.mass = v[0];
+    r.volume = v[1];
+    r.d_eq = v[2];
+    r.d_sieve = v[3];
+    r.a = v[4];
+    r.b = v[5];
+    r.c = v[6];
+    r.position = {v[7], v[8], v[9]};
+    r.velocity = {v[10], v[11], v[12]};
+    if (!(r.mass > 0.0)) fail(at, "mass = " + f[4] + " must be > 0");
+    if (r.volume < 0.0) fail(at, "volume = " + f[5] + " must be >= 0");
+    if (!(r.d_eq > 0.0)) fail(at, "d_eq = " + f[6] + " must be > 0");
+    if (!(r.d_sieve > 0.0)) fail(at, "d_sieve = " + f[7] + " must be > 0");
+    if (r.kind == LedgerKind::fines && r.d_eq != r.d_sieve)
+      fail(at, "fines row needs d_eq = d_sieve (the upper size of its bin), found " + f[6] +
+                   " and " + f[7]);
+    if (r.c < 0.0 || r.b < r.c || r.a < r.b)
+      fail(at, "principal dimensions need a >= b >= c >= 0, found " + f[8] + ", " + f[9] + ", " +
+                   f[10]);
+    const Eigen::Quaterniond q(v[13], v[14], v[15], v[16]);
+    if (std::abs(q.norm() - 1.0) > 1e-6)
+      fail(at, "orientation quaternion (" + f[17] + "," + f[18] + "," + f[19] + "," + f[20] +
+                   ") is not a unit quaternion");
+    r.orientation = q.normalized();
+    total += r.mass;
+    ledger.rows.push_back(r);
+  }
+  if (!(std::abs(total - h.feed_mass) <= kLedgerMassTolerance * h.feed_mass))
+    fail(first, "feed_mass = " + format_double(h.feed_mass) + " kg but the rows' masses add up to " +
+                    format_double(total) + " kg (relative difference " +
+                    format_double(std::abs(total - h.feed_mass) / h.feed_mass) +
+                    ", allowed 1e-9)");
+  return ledger;
+}
+
+void write_shapes(const std::string &path, const BodyShapes &shapes) {
+  std::string text = "# crush-shapes v" + std::to_string(kShapesVersion) + "\nid,x,y,z\n";
+  for (const auto &[id, vertices] : shapes)
+    for (const Eigen::Vector3d &p : vertices)
+      text += std::to_string(id) + "," + format_double(p.x()) + "," + format_double(p.y()) + "," +
+              format_double(p.z()) + "\n";
+  write_text_atomically(path, text);
+}
+
+BodyShapes read_shapes(const std::string &path) {
+  std::ifstream in = open_for_reading(path, "shapes file");
+  read_version_line(in, path, "shapes", kShapesVersion);
+  const std::vector<std::string> columns = {"id", "x", "y", "z"};
+  expect_columns(in, Place{path, 2}, columns);
+  BodyShapes shapes;
+  std::string line;
+  int line_number = 2;
+  while (std::getline(in, line)) {
+    ++line_number;
+    line = strip_cr(line);
+    if (line.empty()) continue;
+    const Place at{path, line_number};
+    const std::vector<std::string> f = split_csv(line);
+    if (f.size() != 4) fail(at, "row has " + std::to_string(f.size()) + " fields, expected 4 (id,x,y,z)");
+    const long long id = parse_integer(f[0], at, "id");
+    shapes[id].emplace_back(parse_double(f[1], at, "x"), parse_double(f[2], at, "y"),
+                            parse_double(f[3], at, "z"));
+  }
+  return shapes;
+}
+
+const std::vector<std::string> &event_columns() {
+  static const std::vector<std::string> columns = {
+      "time", "step",          "kind",         "id",     "generation", "size",      "e_c",
+      "energy_before", "energy_after", "damage", "t10",        "fragments", "fines_mass"};
+  return columns;
+}
+
+void write_events(const std::string &path, const std::vector<BreakageEvent> &events) {
+  std::string text = "# crush-events v" + std::to_string(kEventsVersion) + "\n" +
+                     join(event_columns()) + "\n";
+  for (const BreakageEvent &e : events)
+    text += join({format_double(e.time), std::to_string(e.step), to_string(e.kind),
+                  std::to_string(e.id), std::to_string(e.generation), format_double(e.size),
+                  format_double(e.e_c), format_double(e.energy_before),
+                  format_double(e.energy_after), format_double(e.damage), format_double(e.t10),
+                  std::to_string(e.fragments), format_double(e.fines_mass)}) +
+            "\n";
+  write_text_atomically(path, text);
+}
+
+std::vector<BreakageEvent> read_events(const std::string &path) {
+  std::ifstream in = open_for_reading(path, "event log");
+  read_version_line(in, path, "events", kEventsVersion);
+  const std::vector<std::string> &columns = event_columns();
+  expect_columns(in, Place{path, 2}, columns);
+  std::vector<BreakageEvent> events;
+  std::string line;
+  int line_number = 2;
+  while (std::getline(in, line)) {
+    ++line_number;
+    line = strip_cr(line);
+    if (line.empty()) continue;
+    const Place at{path, line_number};
+    const std::vector<std::string> f = split_csv(line);
+    if (f.size() != columns.size())
+      fail(at, "row has " + std::to_string(f.size()) + " fields, expected " +
+                   std::to_string(columns.size()) + " (" + join(columns) + ")");
+    BreakageEvent e;
+    e.time = parse_double(f[0], at, "time");
+    e.step = parse_integer(f[1], at, "step");
+    if (f[2] == "damage") e.kind = EventKind::damage;
+    else if (f[2] == "breakage") e.kind = EventKind::breakage;
+    else fail(at, "kind = '" + f[2] + "', allowed: damage, breakage");
+    e.id = parse_integer(f[3], at, "id");
+    const long long generation = parse_integer(f[4], at, "generation");
+    if (generation < 0 || generation > 1000000) fail(at, "generation = " + f[4] + " must be >= 0");
+    e.generation = static_cast<int>(generation);
+    e.size = parse_double(f[5], at, "size");
+    e.e_c = parse_double(f[6], at, "e_c");
+    e.energy_before = parse_double(f[7], at, "energy_before");
+    e.energy_after = parse_double(f[8], at, "energy_after");
+    e.damage = parse_double(f[9], at, "damage");
+    e.t10 = parse_double(f[10], at, "t10");
+    const long long fragments = parse_integer(f[11], at, "fragments");
+    if (fragments < 0 || fragments > 1000000000) fail(at, "fragments = " + f[11] + " must be >= 0");
+    e.fragments = static_cast<int>(fragments);
+    e.fines_mass = parse_double(f[12], at, "fines_mass");
+    if (e.size <= 0.0) fail(at, "size = " + f[5] + " must be > 0");
+    if (e.fines_mass < 0.0) fail(at, "fines_mass = " + f[12] + " must be >= 0");
+    if (e.damage < 0.0 || e.damage >= 1.0) fail(at, "damage = " + f[9] + " must be in [0, 1)");
+    events.push_back(e);
+  }
+  return events;
+}
+
+}  // namespace crush

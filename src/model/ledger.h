@@ -1,0 +1,113 @@
+// The files a run writes (DESIGN.md "Files the run writes"): the fragment ledger (ledger.csv v1),
+// the body polyhedra (shapes.csv v1) and the damage/breakage event log (events.csv v1). This is the
+// one reader and writer of these formats, shared by the breakage fix and crush-post. Writers replace
+// the file atomically (temporary file, then rename); readers validate the version, the columns, every
+// number and the mass balance, and throw std::runtime_error naming file:line.
+#ifndef CRUSH_MODEL_LEDGER_H
+#define CRUSH_MODEL_LEDGER_H
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crush {
+
+constexpr int kLedgerVersion = 1;
+constexpr int kShapesVersion = 1;
+constexpr int kEventsVersion = 1;
+constexpr double kLedgerMassTolerance = 1e-9;  // allowed relative mismatch of sum(mass) and feed_mass
+
+// Header line: "# crush-ledger v1 feed_mass=<kg> feed_size=<m> seed=<n> time=<s> [key=value ...]".
+struct LedgerHeader {
+  double feed_mass = 0.0;  // kg
+  double feed_size = 0.0;  // m
+  long long seed = 0;
+  double time = 0.0;  // s
+  // Further key=value pairs in file order (rpm, shape, V, C, e_dissipated in J/kg, ...).
+  std::vector<std::pair<std::string, std::string>> extra;
+
+  std::optional<std::string> find(const std::string &key) const;
+  // The value of an extra key as a number; nullopt when the key is absent, std::runtime_error when
+  // the value is not a number.
+  std::optional<double> number(const std::string &key) const;
+  void set(const std::string &key, const std::string &value);  // adds or replaces an extra key
+};
+
+enum class LedgerKind { body, fines };
+
+// One ledger row, SI units. For fines rows id is the parent's id, d_eq = d_sieve is the upper size of
+// the fines bin, position and velocity are the parent's at breakage and the orientation is identity.
+struct LedgerRow {
+  LedgerKind kind = LedgerKind::body;
+  long long id = 0;
+  long long parent = 0;
+  int generation = 0;
+  double mass = 0.0;    // kg
+  double volume = 0.0;  // m^3
+  double d_eq = 0.0;    // volume-equivalent diameter, m
+  double d_sieve = 0.0; // sieve size (smallest square aperture it passes), m
+  double a = 0.0, b = 0.0, c = 0.0;  // principal dimensions, a >= b >= c, m
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond orientation = Eigen::Quaterniond::Identity();
+};
+
+struct Ledger {
+  LedgerHeader header;
+  std::vector<LedgerRow> rows;
+};
+
+// The column names of the CSV header row of ledger.csv v1, in order.
+const std::vector<std::string> &ledger_columns();
+
+// Writes ledger.csv atomically. Numbers are written in shortest round-trip form, so reading the
+// file back gives the same doubles. Throws when the rows' masses do not add up to feed_mass.
+void write_ledger(const std::string &path, const Ledger &ledger);
+
+// Reads and validates ledger.csv: version, column row, 21 fields per row, kind, integers, finite
+// numbers, mass > 0, sizes > 0, a >= b >= c, d_eq = d_sieve for fines, and the mass balance
+// |sum(mass) - feed_mass| <= 1e-9 feed_mass. Errors name path:line.
+Ledger read_ledger(const std::string &path);
+
+// shapes.csv v1: "# crush-shapes v1", then "id,x,y,z", one row per vertex of a body's convex
+// polyhedron in the body frame (m, relative to the body's centre of mass).
+using BodyShapes = std::map<long long, std::vector<Eigen::Vector3d>>;
+void write_shapes(const std::string &path, const BodyShapes &shapes);
+BodyShapes read_shapes(const std::string &path);
+
+// events.csv v1: "# crush-events v1", then the column row, one row per damage or breakage event.
+enum class EventKind { damage, breakage };
+
+struct BreakageEvent {
+  double time = 0.0;  // s
+  long long step = 0;
+  EventKind kind = EventKind::damage;
+  long long id = 0;
+  int generation = 0;
+  double size = 0.0;            // body size L, m
+  double e_c = 0.0;             // peak specific contact energy of the cycle, J/kg
+  double energy_before = 0.0;   // fracture energy E_{n-1}, J/kg
+  double energy_after = 0.0;    // E_n (damage) or 0 (breakage), J/kg
+  double damage = 0.0;          // D* of a damage event, 0 for breakage
+  double t10 = 0.0;             // % of a breakage event, 0 for damage
+  int fragments = 0;            // resolved fragments of a breakage event
+  double fines_mass = 0.0;      // kg of unresolved fines of a breakage event
+};
+
+const std::vector<std::string> &event_columns();
+void write_events(const std::string &path, const std::vector<BreakageEvent> &events);
+std::vector<BreakageEvent> read_events(const std::string &path);
+
+// Writes text to path through a temporary file in the same folder and a rename; throws naming path.
+void write_text_atomically(const std::string &path, const std::string &text);
+
+std::string to_string(LedgerKind kind);
+std::string to_string(EventKind kind);
+
+}  // namespace crush
+
+#endif
