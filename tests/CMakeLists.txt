@@ -40,3 +40,24 @@ add_test(NAME registry.banner_bad_args
                  "Illegal fix crush/banner command" 1 1)
 add_test(NAME registry.help_lists_styles COMMAND ${CRUSH_EXE} -h)
 set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION "crush/banner")
+
+# Contact model hysteretic/linear + linear/coulomb (SPEC §2): head-on collisions against the
+# analytic restitution, contact time, peak force and residual overlap, for limestone and steel
+# particles against a sphere, a primitive wall and a mesh wall.
+foreach(partner sphere primitive mesh)
+  foreach(material limestone steel)
+    if(material STREQUAL limestone)
+      set(E 1.54e10)
+    else()
+      set(E 2.4e11)
+    endif()
+    if(partner STREQUAL sphere)
+      set(Ew ${E})
+    else()
+      set(Ew 2.4e11)
+    endif()
+    add_test(NAME contact.collision.${partner}.${material}
+             COMMAND ${SCENES}/contact/collision.sh ${CRUSH_EXE} ${partner} ${E} ${Ew} 0.1 0.2 0.5 0.9 1.0
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endforeach()
+endforeach()

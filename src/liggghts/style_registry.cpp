@@ -22,7 +22,9 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include "liggghts/contact_styles.h"
 #include "liggghts/fix_crush_banner.h"
+#include "liggghts/fix_crush_contact.h"
 
 namespace crush::glue {
 namespace {
@@ -58,11 +60,23 @@ struct FixStyle {
 const FixStyle kFixes[] = {
     {"crush/banner", &create_fix<LAMMPS_NS::FixCrushBanner>,
      "prints a banner at init (example style of the build foundation)"},
+    {"crush/contact", &create_fix<LAMMPS_NS::FixCrushContact>,
+     "per-sphere contact energy and largest normal force; contact timestep check"},
+};
+
+const StyleInfo kContactModels[] = {
+    {"pair/wall model", "hysteretic/linear",
+     "normal: hysteretic linear spring (loading K_nl, unloading K_nl/e^2), no viscous term"},
+    {"pair/wall model", "linear/coulomb",
+     "tangential: linear spring, static/dynamic Coulomb limit (with hysteretic/linear)"},
+    {"combination", "model hysteretic/linear tangential linear/coulomb",
+     "rolling_friction off or epsd2; cohesion off; surface default"},
 };
 
 }  // namespace
 
 void register_styles(LAMMPS_NS::LAMMPS *lmp) {
+  register_contact_styles();
   if (!lmp || !lmp->modify) return;
   auto &fixes = *(lmp->modify->*stolen(FixMapTag{}));
   for (const FixStyle &f : kFixes) fixes[f.name] = f.create;
@@ -71,6 +85,7 @@ void register_styles(LAMMPS_NS::LAMMPS *lmp) {
 std::vector<StyleInfo> registered_styles() {
   std::vector<StyleInfo> out;
   for (const FixStyle &f : kFixes) out.push_back({"fix", f.name, f.summary});
+  for (const StyleInfo &m : kContactModels) out.push_back(m);
   return out;
 }
 

@@ -1,0 +1,174 @@
+#include "liggghts/fix_crush_contact.h"
+
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <string>
+
+#include "atom.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_global.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+#include "model/contact_law.h"
+
+namespace LAMMPS_NS {
+
+namespace {
+[[noreturn]] void bad_argument(Error *error, const std::string &message) {
+  error->all(FLERR, ("fix crush/contact: " + message).c_str());
+  std::abort();
+}
+}  // namespace
+
+FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    if (iarg + 1 >= narg) bad_argument(error, "keyword " + key + " needs a value");
+    const std::string value = arg[iarg + 1];
+    if (key == "dt_fraction") {
+      dt_fraction_ = std::atof(value.c_str());
+      if (!(dt_fraction_ > 0.0 && dt_fraction_ <= 1.0))
+        bad_argument(error, "dt_fraction " + value + " is not allowed; use a number in (0, 1]");
+    } else if (key == "dt_action") {
+      if (value == "warn") dt_action_ = DtAction::warn;
+      else if (value == "error") dt_action_ = DtAction::error;
+      else if (value == "none") dt_action_ = DtAction::none;
+      else bad_argument(error, "dt_action " + value + " is not allowed; use warn, error or none");
+    } else {
+      bad_argument(error, "unknown keyword " + key + "; allowed are dt_fraction and dt_action");
+    }
+  }
+  peratom_flag = 1;
+  size_peratom_cols = 2;
+  peratom_freq = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extvector = 0;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  for (int i = 0; i < atom->nmax; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+}
+
+FixCrushContact::~FixCrushContact() {
+  atom->delete_callback(id, 0);
+  memory->destroy(contact_);
+}
+
+int FixCrushContact::setmask() { return FixConst::PRE_FORCE; }
+
+void FixCrushContact::init() {
+  if (!atom->rmass_flag || !atom->density_flag)
+    error->all(FLERR, "fix crush/contact needs per-atom mass and density (atom_style sphere or granular)");
+  lightest_mass_ = -1.0;
+}
+
+void FixCrushContact::setup_pre_force(int) {
+  for (int i = 0; i < atom->nlocal; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+  check_timestep(true);
+}
+
+void FixCrushContact::pre_force(int) {
+  for (int i = 0; i < atom->nlocal; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+  // Bodies appear and disappear only when neighbour lists are rebuilt.
+  if (neighbor->ago == 0) check_timestep(false);
+}
+
+double FixCrushContact::lightest_body(double &density, int &type) const {
+  double lightest[2] = {INFINITY, 0.0};
+  int lightest_type = 0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (atom->rmass[i] < lightest[0]) {
+      lightest[0] = atom->rmass[i];
+      lightest[1] = atom->density[i];
+      lightest_type = atom->type[i];
+    }
+  struct {
+    double mass;
+    int rank;
+  } mine{lightest[0], comm->me}, global{};
+  MPI_Allreduce(&mine, &global, 1, MPI_DOUBLE_INT, MPI_MINLOC, world);
+  double payload[2] = {lightest[1], static_cast<double>(lightest_type)};
+  MPI_Bcast(payload, 2, MPI_DOUBLE, global.rank, world);
+  density = payload[0];
+  type = static_cast<int>(payload[1]);
+  return global.mass;
+}
+
+// t_c = 2·√(m/K_nu) for the lightest body (mass m, size L from m and its density) against a rigid
+// partner: K_nl = E·L·softening, K_nu = K_nl/e², e the smallest restitution of its type.
+void FixCrushContact::check_timestep(bool force_report) {
+  double density = 0.0;
+  int type = 0;
+  const double mass = lightest_body(density, type);
+  if (!std::isfinite(mass) || mass <= 0.0) return;
+  if (!force_report && mass == lightest_mass_) return;
+  lightest_mass_ = mass;
+
+  const int ntypes = atom->ntypes;
+  auto *youngs = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+      "youngsModulus", "property/global", "peratomtype", ntypes, 0, style, false));
+  auto *restitution = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+      "coefficientRestitution", "property/global", "peratomtypepair", ntypes, ntypes, style, false));
+  if (!youngs || !restitution) return;  // not a hysteretic/linear deck: nothing to check
+  auto *softening_fix = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
+      "stiffnessSoftening", "property/global", "scalar", 0, 0, style, false));
+  const double softening = softening_fix ? softening_fix->compute_scalar() : 1.0;
+  double e_min = 1.0;
+  for (int j = 0; j < ntypes; ++j) e_min = std::min(e_min, restitution->compute_array(type - 1, j));
+
+  const double size = crush::contact::body_size(mass, density);
+  const double loading =
+      crush::contact::body_stiffness(youngs->compute_vector(type - 1), size, softening);
+  critical_time_ = crush::contact::critical_time(mass, loading / (e_min * e_min));
+  const double ratio = update->dt / critical_time_;
+
+  if (comm->me == 0) {
+    char line[512];
+    std::snprintf(line, sizeof line,
+                  "crush/contact: lightest body m = %g kg, L = %g m: critical time 2*sqrt(m/K_nu) = "
+                  "%g s, dt/t_c = %g (allowed %g)\n",
+                  mass, size, critical_time_, ratio, dt_fraction_);
+    if (screen) fputs(line, screen);
+    if (logfile) fputs(line, logfile);
+  }
+  if (ratio > dt_fraction_ && dt_action_ != DtAction::none) {
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  "fix crush/contact: timestep %g s is %g of the critical time %g s, above dt_fraction %g",
+                  update->dt, ratio, critical_time_, dt_fraction_);
+    if (dt_action_ == DtAction::error) error->all(FLERR, message);
+    error->warning(FLERR, message);
+  }
+}
+
+double FixCrushContact::compute_vector(int n) {
+  if (n == 2) return critical_time_;
+  if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;
+  double local = 0.0;
+  for (int i = 0; i < atom->nlocal; ++i)
+    local = n == 0 ? std::max(local, contact_[i][1]) : local + contact_[i][0];
+  double global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, n == 0 ? MPI_MAX : MPI_SUM, world);
+  return global;
+}
+
+void FixCrushContact::grow_arrays(int nmax) {
+  memory->grow(contact_, nmax, 2, "crush/contact:contact");
+  array_atom = contact_;
+}
+
+void FixCrushContact::copy_arrays(int i, int j, int) {
+  contact_[j][0] = contact_[i][0];
+  contact_[j][1] = contact_[i][1];
+}
+
+double FixCrushContact::memory_usage() { return 2.0 * atom->nmax * sizeof(double); }
+
+}  // namespace LAMMPS_NS

@@ -1,0 +1,57 @@
+// fix crush/contact: what the hysteretic/linear contacts deliver to each sphere in this step, and
+// the timestep check of the contact model.
+//
+//   fix ID group crush/contact [dt_fraction F] [dt_action warn|error|none]
+//
+// Per atom (f_ID[1], f_ID[2]): the elastic contact energy ½(F_n² + |F_t|²)/K_i' summed over the
+// sphere's contacts (J, SPEC §2.3) and its largest normal contact force (N). Zeroed before the
+// forces of every step; pairs add to their owned atoms only, so a pair with a ghost partner counts
+// once. Global vector (f_ID[1..4]): largest normal contact force, total contact energy, critical
+// time t_c = 2·√(m/K_nu) of the lightest body against a rigid partner, and dt/t_c. t_c is computed
+// at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns (or stops).
+#ifndef CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
+#define CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
+
+#include <algorithm>
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixCrushContact : public Fix {
+ public:
+  FixCrushContact(LAMMPS *lmp, int narg, char **arg);
+  ~FixCrushContact() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_force(int vflag) override;
+  void pre_force(int vflag) override;
+  double compute_vector(int n) override;
+  void grow_arrays(int nmax) override;
+  void copy_arrays(int i, int j, int delflag) override;
+  double memory_usage() override;
+
+  // Called by the contact models for an owned atom i in contact.
+  void tally(int i, double energy, double normal_force) {
+    contact_[i][0] += energy;
+    contact_[i][1] = std::max(contact_[i][1], normal_force);
+  }
+  double energy(int i) const { return contact_[i][0]; }
+  double largest_normal_force(int i) const { return contact_[i][1]; }
+
+  enum class DtAction { warn, error, none };
+
+ private:
+  void check_timestep(bool force_report);
+  double lightest_body(double &density, int &type) const;
+
+  double **contact_ = nullptr;
+  double dt_fraction_ = 0.1;
+  DtAction dt_action_ = DtAction::warn;
+  double lightest_mass_ = -1.0;
+  double critical_time_ = 0.0;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif

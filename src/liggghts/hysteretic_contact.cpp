@@ -1,0 +1,51 @@
+#include "liggghts/hysteretic_contact.h"
+
+#include <cstdlib>
+#include <map>
+
+#include "error.h"
+#include "fix_property_global.h"
+#include "lammps.h"
+#include "modify.h"
+
+namespace crush::glue {
+
+ContactSplit &contact_split(const LIGGGHTS::ContactModels::ContactModelBase *owner) {
+  static std::map<const LIGGGHTS::ContactModels::ContactModelBase *, ContactSplit> splits;
+  return splits[owner];
+}
+
+namespace {
+LAMMPS_NS::FixPropertyGlobal *find_global(LAMMPS_NS::LAMMPS *lmp, const char *name,
+                                          const char *kind, int n, const char *caller) {
+  return static_cast<LAMMPS_NS::FixPropertyGlobal *>(
+      lmp->modify->find_fix_property(name, "property/global", kind, n, n, caller, false));
+}
+}  // namespace
+
+double optional_scalar_property(LAMMPS_NS::LAMMPS *lmp, const char *name, double fallback,
+                                double lo, double hi, const char *caller) {
+  LAMMPS_NS::FixPropertyGlobal *fix = find_global(lmp, name, "scalar", 0, caller);
+  if (!fix) return fallback;
+  const double value = fix->compute_scalar();
+  if (!(value >= lo && value <= hi))
+    contact_error(lmp, std::string(caller) + ": " + name + " = " + std::to_string(value) +
+                           " is out of range; allowed is " + std::to_string(lo) + " to " +
+                           std::to_string(hi));
+  return value;
+}
+
+bool optional_pair_property(LAMMPS_NS::LAMMPS *lmp, const char *name, int ntypes, int itype,
+                            int jtype, double &value, const char *caller) {
+  LAMMPS_NS::FixPropertyGlobal *fix = find_global(lmp, name, "peratomtypepair", ntypes, caller);
+  if (!fix) return false;
+  value = fix->compute_array(itype - 1, jtype - 1);
+  return true;
+}
+
+void contact_error(LAMMPS_NS::LAMMPS *lmp, const std::string &message) {
+  lmp->error->all(FLERR, message.c_str());
+  std::abort();  // not reached: error->all ends the run
+}
+
+}  // namespace crush::glue

@@ -1,0 +1,143 @@
+// Normal contact model `hysteretic/linear` (SPEC §2.1): hysteretic linear spring of Walton–Braun
+// type, no viscous term. Stiffness from Young's modulus and the body size L (the volume-equivalent
+// diameter of the body from its mass and density, so a multisphere body has the stiffness of its
+// whole body, whatever its number of spheres): K_i = E_i·L_i·softening, pairs 1/K_nl = 1/K_i + 1/K_j,
+// walls 1/K_nl = 1/(E_p·L_p) + 1/(E_w·L_p) (both times softening); K_nu = K_nl/e².
+//
+// Properties (fix property/global): youngsModulus peratomtype, coefficientRestitution
+// peratomtypepair (0 < e ≤ 1), optional residualForceFactor scalar λ (0 ≤ λ < 1, default 0) and
+// stiffnessSoftening scalar (0 < f ≤ 1, default 1).
+// History per contact: overlap and force of the previous step and the step they belong to (a
+// contact whose history is not from the previous step starts afresh: first touch).
+#ifndef CRUSH_LIGGGHTS_NORMAL_MODEL_HYSTERETIC_LINEAR_H
+#define CRUSH_LIGGGHTS_NORMAL_MODEL_HYSTERETIC_LINEAR_H
+
+#include <string>
+
+#include "atom.h"
+#include "contact_models.h"
+#include "global_properties.h"
+#include "normal_model_base.h"
+#include "update.h"
+
+#include "liggghts/hysteretic_contact.h"
+#include "model/contact_law.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template <>
+class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
+ public:
+  NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *owner)
+      : NormalModelBase(lmp, hsetup, owner), split_(crush::glue::contact_split(owner)) {
+    history_offset_ = hsetup->add_history_value("hystOverlapPrev", "0");
+    hsetup->add_history_value("hystForcePrev", "0");
+    hsetup->add_history_value("hystStep", "0");
+  }
+
+  void registerSettings(Settings &) override {}
+  void postSettings(IContactHistorySetup *, ContactModelBase *) override {}
+
+  void connectToProperties(PropertyRegistry &registry) override {
+    static const char *caller = "model hysteretic/linear";
+    registry.registerProperty("youngsModulus", &MODEL_PARAMS::createYoungsModulus);
+    registry.connect("youngsModulus", youngs_modulus_, caller);
+    // LIGGGHTS's own check wants e > 0.05; SPEC allows any 0 < e ≤ 1, checked below.
+    registry.registerProperty("coeffRest", &MODEL_PARAMS::createCoeffRest, false);
+    registry.connect("coeffRest", restitution_, caller);
+
+    const int ntypes = registry.max_type();
+    for (int i = 1; i <= ntypes; ++i) {
+      if (!(youngs_modulus_[i] > 0.0))
+        crush::glue::contact_error(lmp, std::string(caller) + ": youngsModulus " +
+                                            std::to_string(youngs_modulus_[i]) + " of type " +
+                                            std::to_string(i) + " must be > 0");
+      for (int j = 1; j <= ntypes; ++j)
+        if (!(restitution_[i][j] > 0.0 && restitution_[i][j] <= 1.0))
+          crush::glue::contact_error(
+              lmp, std::string(caller) + ": coefficientRestitution " +
+                       std::to_string(restitution_[i][j]) + " for types " + std::to_string(i) +
+                       " " + std::to_string(j) + " is not allowed; use 0 < e <= 1");
+    }
+    residual_factor_ =
+        crush::glue::optional_scalar_property(lmp, "residualForceFactor", 0.0, 0.0, 0.999999, caller);
+    softening_ =
+        crush::glue::optional_scalar_property(lmp, "stiffnessSoftening", 1.0, 1e-12, 1.0, caller);
+  }
+
+  double stressStrainExponent() override { return 1.0; }
+
+  void surfacesIntersect(SurfacesIntersectData &sidata, ForceData &i_forces,
+                         ForceData &j_forces) override {
+    using namespace crush::contact;
+    const double *density = atom->density;
+    const double size_i = body_size(sidata.mi, density[sidata.i]);
+    const double spring_i = body_stiffness(youngs_modulus_[sidata.itype], size_i, softening_);
+    double loading;
+    if (sidata.is_wall) {
+      loading = series_stiffness(spring_i,
+                                 body_stiffness(youngs_modulus_[sidata.jtype], size_i, softening_));
+      split_.spring_j = 0.0;
+    } else {
+      const double size_j = body_size(sidata.mj, density[sidata.j]);
+      split_.spring_j = body_stiffness(youngs_modulus_[sidata.jtype], size_j, softening_);
+      loading = series_stiffness(spring_i, split_.spring_j);
+    }
+    split_.spring_i = spring_i;
+
+    double *const history = &sidata.contact_history[history_offset_];
+    const double step = static_cast<double>(update->ntimestep);
+    split_.fresh = !(history[2] == step - 1.0 || history[2] == step);
+    const double previous_overlap = split_.fresh ? 0.0 : history[0];
+    const double previous_force = split_.fresh ? 0.0 : history[1];
+
+    const NormalLaw law = NormalLaw::from_restitution(
+        loading, restitution_[sidata.itype][sidata.jtype], residual_factor_);
+    const double overlap = sidata.deltan;
+    const double force =
+        hysteretic_normal_force(law, overlap, overlap - previous_overlap, previous_force);
+    if (sidata.computeflag && sidata.shearupdate) {
+      history[0] = overlap;
+      history[1] = force;
+      history[2] = step;
+    }
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
+
+    sidata.Fn = force;
+    sidata.kn = loading;
+    sidata.kt = loading;  // the tangential model scales it by its stiffness ratio
+    sidata.gamman = 0.0;
+    sidata.gammat = 0.0;
+
+    const double applied = sidata.is_wall ? force * sidata.area_ratio : force;
+    for (int k = 0; k < 3; ++k) {
+      i_forces.delta_F[k] += applied * sidata.en[k];
+      if (!sidata.is_wall) j_forces.delta_F[k] -= applied * sidata.en[k];
+    }
+  }
+
+  // Contact ended (pairs within the contact distance): forget it.
+  void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) override {
+    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
+    if (!scdata.contact_history) return;
+    double *const history = &scdata.contact_history[history_offset_];
+    history[0] = history[1] = history[2] = 0.0;
+  }
+
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
+
+ private:
+  crush::glue::ContactSplit &split_;
+  int history_offset_ = 0;
+  double *youngs_modulus_ = nullptr;
+  double **restitution_ = nullptr;
+  double residual_factor_ = 0.0;
+  double softening_ = 1.0;
+};
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
+
+#endif

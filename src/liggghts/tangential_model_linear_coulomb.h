@@ -1,0 +1,134 @@
+// Tangential contact model `linear/coulomb` (SPEC §2.2), used with the normal model
+// hysteretic/linear: a linear spring K_t = r_K·K_nl on the tangential displacement, rotated into
+// the current tangent plane every step, capped at μ·F_n with μ = μ_s while the contact sticks and
+// μ = μ_d once it slides. It also hands each body its share of the contact's elastic energy
+// (SPEC §2.3) to fix crush/contact when the deck has one.
+//
+// Properties (fix property/global): coefficientFriction peratomtypepair (μ_s), optional
+// coefficientFrictionDynamic peratomtypepair (0 ≤ μ_d ≤ μ_s; default μ_s) and
+// tangentialStiffnessRatio scalar (r_K > 0, default 1).
+#ifndef CRUSH_LIGGGHTS_TANGENTIAL_MODEL_LINEAR_COULOMB_H
+#define CRUSH_LIGGGHTS_TANGENTIAL_MODEL_LINEAR_COULOMB_H
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "atom.h"
+#include "contact_models.h"
+#include "global_properties.h"
+#include "modify.h"
+#include "tangential_model_base.h"
+#include "update.h"
+
+#include "liggghts/fix_crush_contact.h"
+#include "liggghts/hysteretic_contact.h"
+#include "model/contact_law.h"
+
+namespace LIGGGHTS {
+namespace ContactModels {
+
+template <>
+class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
+ public:
+  TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *owner)
+      : TangentialModelBase(lmp, hsetup, owner), split_(crush::glue::contact_split(owner)) {
+    history_offset_ = hsetup->add_history_value("coulombFx", "1");
+    hsetup->add_history_value("coulombFy", "1");
+    hsetup->add_history_value("coulombFz", "1");
+    hsetup->add_history_value("coulombSliding", "0");
+  }
+
+  void registerSettings(Settings &) override {}
+  void postSettings(IContactHistorySetup *, ContactModelBase *) override {}
+
+  void connectToProperties(PropertyRegistry &registry) override {
+    static const char *caller = "tangential linear/coulomb";
+    registry.registerProperty("coeffFrict", &MODEL_PARAMS::createCoeffFrict);
+    registry.connect("coeffFrict", static_friction_, caller);
+    const int ntypes = registry.max_type();
+    dynamic_friction_.assign((ntypes + 1) * (ntypes + 1), 0.0);
+    for (int i = 1; i <= ntypes; ++i)
+      for (int j = 1; j <= ntypes; ++j) {
+        double mu_d = static_friction_[i][j];
+        if (crush::glue::optional_pair_property(lmp, "coefficientFrictionDynamic", ntypes, i, j,
+                                                mu_d, caller) &&
+            !(mu_d >= 0.0 && mu_d <= static_friction_[i][j]))
+          crush::glue::contact_error(
+              lmp, std::string(caller) + ": coefficientFrictionDynamic " + std::to_string(mu_d) +
+                       " for types " + std::to_string(i) + " " + std::to_string(j) +
+                       " is not allowed; use 0 <= mu_d <= coefficientFriction (" +
+                       std::to_string(static_friction_[i][j]) + ")");
+        dynamic_friction_[i * (ntypes + 1) + j] = mu_d;
+      }
+    ntypes_ = ntypes;
+    stiffness_ratio_ =
+        crush::glue::optional_scalar_property(lmp, "tangentialStiffnessRatio", 1.0, 1e-12, 1e12, caller);
+    energy_fix_ = static_cast<FixCrushContact *>(modify->find_fix_style_strict("crush/contact", 0));
+  }
+
+  void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
+                         ForceData &j_forces) override {
+    using namespace crush::contact;
+    if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
+    double *const history = &sidata.contact_history[history_offset_];
+    TangentialState state{{0.0, 0.0, 0.0}, false};
+    if (!split_.fresh) state = {{history[0], history[1], history[2]}, history[3] != 0.0};
+
+    const Friction friction{static_friction_[sidata.itype][sidata.jtype],
+                            dynamic_friction_[sidata.itype * (ntypes_ + 1) + sidata.jtype]};
+    const double velocity[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
+    tangential_step(state, sidata.en, velocity, stiffness_ratio_ * sidata.kn, update->dt,
+                    sidata.Fn, friction);
+    if (sidata.computeflag && sidata.shearupdate) {
+      for (int k = 0; k < 3; ++k) history[k] = state.force[k];
+      history[3] = state.sliding ? 1.0 : 0.0;
+    }
+
+    const double *f = state.force;
+    const double *en = sidata.en;
+    const double torque[3] = {en[1] * f[2] - en[2] * f[1], en[2] * f[0] - en[0] * f[2],
+                              en[0] * f[1] - en[1] * f[0]};
+    const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
+    for (int k = 0; k < 3; ++k) {
+      i_forces.delta_F[k] += scale * f[k];
+      i_forces.delta_torque[k] -= scale * sidata.cri * torque[k];
+      if (!sidata.is_wall) {
+        j_forces.delta_F[k] -= f[k];
+        j_forces.delta_torque[k] -= sidata.crj * torque[k];
+      }
+    }
+    const double tangential = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+
+    if (energy_fix_ && sidata.computeflag) {
+      const double fn = scale * sidata.Fn, ft = scale * tangential;
+      energy_fix_->tally(sidata.i, contact_energy_share(fn, ft, split_.spring_i), fn);
+      if (!sidata.is_wall && sidata.j < atom->nlocal)
+        energy_fix_->tally(sidata.j, contact_energy_share(fn, ft, split_.spring_j), fn);
+    }
+  }
+
+  void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) override {
+    if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
+    if (!scdata.contact_history) return;
+    double *const history = &scdata.contact_history[history_offset_];
+    history[0] = history[1] = history[2] = history[3] = 0.0;
+  }
+
+  void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
+  void endPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
+
+ private:
+  crush::glue::ContactSplit &split_;
+  int history_offset_ = 0;
+  int ntypes_ = 0;
+  double **static_friction_ = nullptr;
+  std::vector<double> dynamic_friction_;
+  double stiffness_ratio_ = 1.0;
+  FixCrushContact *energy_fix_ = nullptr;
+};
+
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
+
+#endif
