@@ -149,7 +149,7 @@ double solve_weights(const PowerDiagram &power, const std::vector<double> &targe
     Eigen::VectorXd rhs(static_cast<long>(n - 1));
     for (size_t i = 0; i + 1 < n; ++i) rhs[static_cast<long>(i)] = target[i] - diagram.volume[i];
     const Eigen::VectorXd step = solver.solve(rhs);
-    if (solver.info() != Eigen::Success || !step.allFinite()) { if (std::getenv("CRUSH_DEBUG_SPLIT")) fprintf(stderr, "solver failed\n"); break; }
+    if (solver.info() != Eigen::Success || !step.allFinite()) break;
     const double misfit = std::sqrt(squared_misfit(diagram.volume, target));
     const double floor = 0.5 * std::min(smallest_target,
                                         *std::min_element(diagram.volume.begin(), diagram.volume.end()));
