@@ -60,18 +60,25 @@ double percent_passing(const std::vector<Piece> &pieces, double sieve_mm, double
   return 100.0 * mass / total_kg;
 }
 
-double interpolated_passing(const std::vector<Piece> &pieces, double x_mm, double total_kg) {
+std::vector<SievePassing> cumulative_points(const std::vector<Piece> &pieces, double total_kg) {
   std::vector<Piece> sorted = pieces;
   std::sort(sorted.begin(), sorted.end(),
             [](const Piece &a, const Piece &b) { return a.size_mm < b.size_mm; });
-  // Points (x_i, P_i) over distinct sizes; P_i includes every piece of size <= x_i.
-  std::vector<double> xs, ps;
+  std::vector<SievePassing> points;
   double mass = 0.0;
   for (std::size_t i = 0; i < sorted.size(); ++i) {
     mass += sorted[i].mass_kg;
     if (i + 1 < sorted.size() && sorted[i + 1].size_mm == sorted[i].size_mm) continue;
-    xs.push_back(sorted[i].size_mm);
-    ps.push_back(100.0 * mass / total_kg);
+    points.push_back({sorted[i].size_mm, 100.0 * mass / total_kg});
+  }
+  return points;
+}
+
+double interpolated_passing(const std::vector<Piece> &pieces, double x_mm, double total_kg) {
+  std::vector<double> xs, ps;
+  for (const SievePassing &p : cumulative_points(pieces, total_kg)) {
+    xs.push_back(p.sieve_mm);
+    ps.push_back(p.percent);
   }
   if (xs.empty() || !passes(xs.front(), x_mm)) return 0.0;
   if (passes(xs.back(), x_mm)) return ps.back();
@@ -159,6 +166,7 @@ Product compute_product(const Ledger &ledger, const ProductOptions &options) {
   sieves.erase(std::unique(sieves.begin(), sieves.end()), sieves.end());
   for (double s : sieves) out.passing.push_back({s, percent_passing(pieces, s, total)});
 
+  out.curve = cumulative_points(pieces, total);
   out.t10_size_mm = out.feed_size_mm / 10.0;
   out.t10_percent = interpolated_passing(pieces, out.t10_size_mm, total);
 

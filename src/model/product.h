@@ -78,6 +78,7 @@ struct Product {
   double fines_mass_kg = 0.0;
   std::vector<SizeBin> bins;  // from 0 up to the bin of the largest piece
   std::vector<SievePassing> passing;
+  std::vector<SievePassing> curve;  // points (x_i, passing at x_i) of the cumulative curve
   double t10_size_mm = 0.0, t10_percent = 0.0;
   double eta = 0.0;
   ContinuousRun eta_run;
@@ -88,6 +89,9 @@ std::vector<Piece> ledger_pieces(const Ledger &ledger, SizeDefinition size);
 
 // Mass % of total_kg passing sieve_mm (see the rules above).
 double percent_passing(const std::vector<Piece> &pieces, double sieve_mm, double total_kg);
+
+// The points (x_i, % passing x_i) over the distinct piece sizes, ascending.
+std::vector<SievePassing> cumulative_points(const std::vector<Piece> &pieces, double total_kg);
 
 // The log-interpolated cumulative passing curve P(x) (see the rules above), in %.
 double interpolated_passing(const std::vector<Piece> &pieces, double x_mm, double total_kg);

@@ -1,0 +1,264 @@
+// crush-post batch DIR...: runs grouped by parameter set, mean and 95 % confidence interval of each
+// measure, tables against rotor speed (rpm), aspect ratio (V) and face count (C).
+#include "post/post.h"
+
+#include <boost/math/distributions/students_t.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <stdexcept>
+
+namespace crush::post {
+namespace {
+
+namespace fs = std::filesystem;
+
+// Every ledger.csv in the given folders: DIR/ledger.csv itself, or all below DIR.
+std::vector<std::string> find_ledgers(const std::vector<std::string> &dirs) {
+  std::vector<std::string> ledgers;
+  for (const std::string &dir : dirs) {
+    if (!fs::is_directory(dir)) throw std::runtime_error("batch: DIR " + dir + " is not a folder");
+    if (fs::is_regular_file(fs::path(dir) / "ledger.csv")) {
+      ledgers.push_back((fs::path(dir) / "ledger.csv").string());
+      continue;
+    }
+    std::vector<std::string> found;
+    for (const auto &entry : fs::recursive_directory_iterator(dir))
+      if (entry.is_regular_file() && entry.path().filename() == "ledger.csv") found.push_back(entry.path().string());
+    if (found.empty()) throw std::runtime_error("batch: no ledger.csv in or below " + dir);
+    std::sort(found.begin(), found.end());
+    ledgers.insert(ledgers.end(), found.begin(), found.end());
+  }
+  return ledgers;
+}
+
+std::optional<double> as_number(const std::string &text) {
+  try {
+    size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size()) return v;
+  } catch (const std::exception &) {
+  }
+  return std::nullopt;
+}
+
+std::string passing_name(double sieve_mm) { return format("passing_%g", sieve_mm); }
+
+std::string parameters_text(const BatchGroup &g, const std::string &skip = "") {
+  std::string text;
+  for (const auto &[k, v] : g.parameters)
+    if (k != skip) text += (text.empty() ? "" : " ") + k + "=" + v;
+  return text.empty() ? "-" : text;
+}
+
+std::string ci_text(const Statistic &s) {
+  return s.ci95 ? format("%.4g ± %.3g", s.mean, *s.ci95) : format("%.4g", s.mean);
+}
+
+nlohmann::json statistic_json(const Statistic &s) {
+  return {{"n", s.n}, {"mean", s.mean}, {"sd", s.sd},
+          {"ci95", s.ci95 ? nlohmann::json(*s.ci95) : nlohmann::json()}};
+}
+
+}  // namespace
+
+Statistic statistic(const std::vector<double> &values) {
+  Statistic s;
+  s.n = static_cast<int>(values.size());
+  if (s.n == 0) return s;
+  for (double v : values) s.mean += v;
+  s.mean /= s.n;
+  if (s.n < 2) return s;
+  double ss = 0.0;
+  for (double v : values) ss += (v - s.mean) * (v - s.mean);
+  s.sd = std::sqrt(ss / (s.n - 1));
+  const boost::math::students_t t(s.n - 1);
+  s.ci95 = boost::math::quantile(t, 0.975) * s.sd / std::sqrt(static_cast<double>(s.n));
+  return s;
+}
+
+std::optional<std::string> BatchGroup::parameter(const std::string &key) const {
+  for (const auto &[k, v] : parameters)
+    if (k == key) return v;
+  return std::nullopt;
+}
+
+std::vector<std::string> batch_measure_names(const std::vector<double> &sieves_mm) {
+  std::vector<std::string> names = {"eta", "t10_percent", "largest_mm", "mean_mm", "count",
+                                    "fines_mass_kg", "e_dissipated_J_per_kg"};
+  std::vector<double> sieves = sieves_mm;
+  std::sort(sieves.begin(), sieves.end());
+  for (double s : sieves) names.push_back(passing_name(s));
+  return names;
+}
+
+std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, const ProductOptions &options,
+                                      const std::vector<std::string> &ignored_keys) {
+  std::set<std::string> ignored(ignored_keys.begin(), ignored_keys.end());
+  ignored.insert("e_dissipated");
+  std::map<std::vector<std::pair<std::string, std::string>>, BatchGroup> groups;
+  for (const std::string &path : find_ledgers(dirs)) {
+    const Ledger ledger = read_ledger(path);
+    std::vector<std::pair<std::string, std::string>> key;
+    for (const auto &kv : ledger.header.extra)
+      if (!ignored.count(kv.first)) key.push_back(kv);
+    std::sort(key.begin(), key.end());
+    BatchGroup &g = groups[key];
+    g.parameters = key;
+    g.ledgers.push_back(path);
+    g.seeds.push_back(ledger.header.seed);
+    g.products.push_back(compute_product(ledger, options));
+  }
+  std::vector<BatchGroup> out;
+  for (auto &[key, g] : groups) {
+    std::map<std::string, std::vector<double>> values;
+    bool all_energy = true;
+    for (const Product &p : g.products) {
+      values["eta"].push_back(p.eta);
+      values["t10_percent"].push_back(p.t10_percent);
+      values["largest_mm"].push_back(p.largest_mm);
+      values["mean_mm"].push_back(p.mean_mm);
+      values["count"].push_back(p.count);
+      values["fines_mass_kg"].push_back(p.fines_mass_kg);
+      if (p.e_dissipated) values["e_dissipated_J_per_kg"].push_back(*p.e_dissipated);
+      else all_energy = false;
+      for (const SievePassing &s : p.passing) values[passing_name(s.sieve_mm)].push_back(s.percent);
+    }
+    if (!all_energy) values.erase("e_dissipated_J_per_kg");
+    for (const auto &[name, v] : values) g.measures[name] = statistic(v);
+    std::vector<long long> seeds = g.seeds;
+    std::sort(seeds.begin(), seeds.end());
+    if (std::adjacent_find(seeds.begin(), seeds.end()) != seeds.end())
+      std::cerr << "crush-post: warning: runs with the same seed in parameter set " << parameters_text(g)
+                << " (the same run twice?)\n";
+    out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups, const std::string &key) {
+  std::vector<const BatchGroup *> out;
+  for (const BatchGroup &g : groups)
+    if (g.parameter(key)) out.push_back(&g);
+  std::stable_sort(out.begin(), out.end(), [&](const BatchGroup *a, const BatchGroup *b) {
+    const std::string va = *a->parameter(key), vb = *b->parameter(key);
+    const auto na = as_number(va), nb = as_number(vb);
+    if (na && nb && *na != *nb) return *na < *nb;
+    if (!(na && nb) && va != vb) return va < vb;
+    return parameters_text(*a, key) < parameters_text(*b, key);
+  });
+  return out;
+}
+
+void setup_batch(CLI::App &app) {
+  struct Options {
+    std::vector<std::string> dirs;
+    MeasureOptions measure;
+    std::vector<std::string> ignore, axes = {"rpm", "V", "C"};
+    std::string json, csv, out;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App *cmd = app.add_subcommand("batch", "mean and 95 % confidence interval of the measures per parameter set");
+  cmd->add_option("DIR", o->dirs, "run folder with ledger.csv, or a folder with run folders below it")->required();
+  add_measure_options(*cmd, o->measure);
+  cmd->add_option("--ignore", o->ignore, "header keys that do not define a parameter set (comma-separated)")
+      ->delimiter(',');
+  cmd->add_option("--axes", o->axes, "header keys to tabulate against (comma-separated)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--json", o->json, "write groups and statistics as JSON to FILE");
+  cmd->add_option("--csv", o->csv, "write one row per parameter set (mean and ci95 of every measure) to FILE");
+  cmd->add_option("--out", o->out, "write batch.json, batch.csv and batch_<axis>.csv into folder DIR");
+  cmd->callback([o] {
+    const ProductOptions options = o->measure.product_options();
+    const std::vector<BatchGroup> groups = collect_batch(o->dirs, options, o->ignore);
+    const std::vector<std::string> names = batch_measure_names(options.sieves_mm);
+
+    std::set<std::string> keys;
+    for (const BatchGroup &g : groups)
+      for (const auto &kv : g.parameters) keys.insert(kv.first);
+    auto csv_of = [&](const std::vector<const BatchGroup *> &rows) {
+      std::string text = "# size=" + to_string(options.size) + " units=mm eta_bin_mm=" +
+                         format("%.9g", options.bin_mm) + " ci95=Student-t half-width\n";
+      for (const std::string &k : keys) text += k + ",";
+      text += "runs";
+      for (const std::string &n : names) text += "," + n + "_mean," + n + "_ci95";
+      text += "\n";
+      for (const BatchGroup *g : rows) {
+        for (const std::string &k : keys) text += g->parameter(k).value_or("") + ",";
+        text += std::to_string(g->products.size());
+        for (const std::string &n : names) {
+          const auto it = g->measures.find(n);
+          if (it == g->measures.end()) text += ",,";
+          else text += format(",%.9g,", it->second.mean) + (it->second.ci95 ? format("%.9g", *it->second.ci95) : "");
+        }
+        text += "\n";
+      }
+      return text;
+    };
+    std::vector<const BatchGroup *> all;
+    for (const BatchGroup &g : groups) all.push_back(&g);
+
+    nlohmann::json j;
+    j["size_definition"] = to_string(options.size);
+    j["units"] = "mm";
+    j["eta_bin_mm"] = options.bin_mm;
+    j["confidence"] = "95 % Student-t interval: mean ± ci95";
+    j["groups"] = nlohmann::json::array();
+    for (const BatchGroup &g : groups) {
+      nlohmann::json jg;
+      for (const auto &[k, v] : g.parameters) jg["parameters"][k] = v;
+      if (g.parameters.empty()) jg["parameters"] = nlohmann::json::object();
+      jg["runs"] = g.products.size();
+      jg["seeds"] = g.seeds;
+      jg["ledgers"] = g.ledgers;
+      for (const auto &[n, s] : g.measures) jg["measures"][n] = statistic_json(s);
+      j["groups"].push_back(jg);
+    }
+
+    std::string table = format("%zu runs in %zu parameter sets; size %s, mm; mean ± 95 %% CI\n",
+                               [&] { size_t n = 0; for (const auto &g : groups) n += g.products.size(); return n; }(),
+                               groups.size(), to_string(options.size).c_str());
+    std::vector<OutputFile> outputs;
+    for (const std::string &axis : o->axes) {
+      const auto rows = sorted_by(groups, axis);
+      if (rows.empty()) continue;
+      table += "\nagainst " + axis + ":\n" +
+               format("%10s  %-28s %4s  %-20s %-20s %-20s %-16s\n", axis.c_str(), "other parameters", "runs",
+                      "eta", "t10_%", "largest_mm", "count");
+      nlohmann::json ja = nlohmann::json::array();
+      for (const BatchGroup *g : rows) {
+        table += format("%10s  %-28s %4zu  %-20s %-20s %-20s %-16s\n", g->parameter(axis)->c_str(),
+                        parameters_text(*g, axis).c_str(), g->products.size(),
+                        ci_text(g->measures.at("eta")).c_str(), ci_text(g->measures.at("t10_percent")).c_str(),
+                        ci_text(g->measures.at("largest_mm")).c_str(), ci_text(g->measures.at("count")).c_str());
+        ja.push_back(static_cast<int>(g - groups.data()));
+      }
+      j["against"][axis] = ja;
+      if (!o->out.empty()) outputs.push_back({o->out + "/batch_" + axis + ".csv", csv_of(rows)});
+    }
+    if (!j.contains("against")) {
+      table += "\n" + format("%-40s %4s  %-20s %-20s %-20s\n", "parameters", "runs", "eta", "t10_%", "largest_mm");
+      for (const BatchGroup &g : groups)
+        table += format("%-40s %4zu  %-20s %-20s %-20s\n", parameters_text(g).c_str(), g.products.size(),
+                        ci_text(g.measures.at("eta")).c_str(), ci_text(g.measures.at("t10_percent")).c_str(),
+                        ci_text(g.measures.at("largest_mm")).c_str());
+    }
+    const std::string json = j.dump(2) + "\n";
+    if (!o->json.empty()) outputs.push_back({o->json, json});
+    if (!o->csv.empty()) outputs.push_back({o->csv, csv_of(all)});
+    if (!o->out.empty()) {
+      std::filesystem::create_directories(o->out);
+      outputs.push_back({o->out + "/batch.json", json});
+      outputs.push_back({o->out + "/batch.csv", csv_of(all)});
+    }
+    write_outputs(outputs);
+    std::cout << table;
+  });
+}
+
+}  // namespace crush::post

@@ -1,0 +1,89 @@
+// crush-post: shared pieces of the sub-commands (product, batch, plot, events, shapes).
+#ifndef CRUSH_POST_POST_H
+#define CRUSH_POST_POST_H
+
+#include "model/product.h"
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <map>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crush::post {
+
+// Options shared by product, batch and plot: size definition, bin width, sieves.
+struct MeasureOptions {
+  std::string size = "d_eq";
+  double bin_mm = 1.0;
+  std::vector<double> sieves_mm = standard_sieves_mm();
+  ProductOptions product_options() const;
+};
+void add_measure_options(CLI::App &command, MeasureOptions &options);
+
+// One file to write; all outputs of a command are prepared first and written at the end, each
+// atomically, so a bad input leaves nothing behind.
+struct OutputFile {
+  std::string path, text;
+};
+void write_outputs(const std::vector<OutputFile> &files);
+
+std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
+
+// The program's own command line (for re-running itself under xvfb-run).
+void set_command_line(int argc, char **argv);
+const std::vector<std::string> &command_line();
+
+// Runs a program (searched in PATH) with arguments, in folder cwd when not empty; returns its exit
+// status, or throws naming the program when it cannot be started.
+int run_program(const std::vector<std::string> &argv, const std::string &cwd = "");
+
+// Thrown to end crush-post with a given exit status (e.g. that of a re-run under xvfb-run, which
+// printed its own messages).
+struct ExitStatus {
+  int code;
+};
+
+// product: the JSON object of the fixed interface (plus extras), the bin and sieve CSV tables, and
+// the readable table.
+nlohmann::json product_json(const Product &p, const std::string &ledger_path);
+std::string product_bins_csv(const Product &p);
+std::string product_sieves_csv(const Product &p);
+std::string product_table(const Product &p, const std::string &ledger_path);
+
+// batch: runs grouped by parameter set (all header keys but seed, time, feed_mass, feed_size,
+// e_dissipated and ignored ones), each measure as mean and 95 % confidence interval.
+struct Statistic {
+  int n = 0;
+  double mean = 0.0, sd = 0.0;
+  std::optional<double> ci95;  // half-width, Student t; none for n < 2
+};
+Statistic statistic(const std::vector<double> &values);
+
+struct BatchGroup {
+  std::vector<std::pair<std::string, std::string>> parameters;  // sorted by key
+  std::vector<std::string> ledgers;
+  std::vector<long long> seeds;
+  std::vector<Product> products;
+  std::map<std::string, Statistic> measures;  // eta, t10_percent, largest_mm, ... passing_<s>
+  std::optional<std::string> parameter(const std::string &key) const;
+};
+// The measures in table order, the passing ones last.
+std::vector<std::string> batch_measure_names(const std::vector<double> &sieves_mm);
+std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, const ProductOptions &options,
+                                      const std::vector<std::string> &ignored_keys);
+// Groups having the key, sorted by its value (numerically where it is a number).
+std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups, const std::string &key);
+
+void setup_product(CLI::App &app);
+void setup_batch(CLI::App &app);
+void setup_plot(CLI::App &app);
+void setup_events(CLI::App &app);
+void setup_shapes(CLI::App &app);
+
+}  // namespace crush::post
+
+#endif
