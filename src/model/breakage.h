@@ -1,0 +1,73 @@
+// One breakage event of SPEC §3.3–3.5, end to end and without LIGGGHTS: t10 from the breakage
+// energy, fragment masses from the progeny curve, Voronoi cells of the parent's polyhedron with
+// those masses (smaller cells near the contact that broke it), a sphere clump per cell, and the
+// fines. Every fragment is described in its own principal frame, placed in the parent's frame.
+#ifndef CRUSH_MODEL_BREAKAGE_H
+#define CRUSH_MODEL_BREAKAGE_H
+
+#include <cstdint>
+#include <vector>
+
+#include "model/clump.h"
+#include "model/polyhedron.h"
+#include "model/progeny.h"
+#include "model/tavares_parameters.h"
+
+namespace crush::tavares {
+
+// Geometry choices of fragment bodies (keywords of fix breakage/tavares).
+struct FragmentOptions {
+  int spheres = 8;                    // spheres per clump
+  double single_sphere_size = 0.0;    // fragments with d_eq below this are one sphere (m)
+  double impact_concentration = 1.0;  // how strongly small cells gather at the impact point
+  int fines_cells = 4;                // cells that carry the fines' volume (removed, not simulated)
+};
+
+// A parent body at the moment it breaks. The shape is in the body frame: centroid at the origin.
+struct BreakingBody {
+  long long id = 0;
+  int generation = 0;
+  ConvexPolyhedron shape;
+  double mass = 0.0;             // kg; the density is mass / shape volume
+  double fracture_energy = 0.0;  // E_{n-1}, J/kg
+  double breakage_energy = 0.0;  // e_c,b, J/kg
+  Eigen::Vector3d impact = Eigen::Vector3d::Zero();  // contact point in the body frame
+};
+
+struct FragmentBody {
+  ConvexPolyhedron shape;   // in its principal frame, centroid at the origin
+  Eigen::Matrix3d axes;     // principal axes (columns) in the parent frame, right-handed
+  Eigen::Vector3d offset;   // centroid in the parent frame
+  double mass = 0.0;        // kg (cell volume × parent density)
+  double density = 0.0;     // kg/m³, the parent's
+  Eigen::Vector3d moments;  // principal moments of inertia, kg·m²
+  double size = 0.0;        // volume-equivalent diameter, m
+  std::vector<Sphere> spheres;  // the clump, in the principal frame, inside the cell
+};
+
+struct BreakageOutcome {
+  double t10 = 0.0;  // %
+  std::vector<FragmentBody> fragments;
+  FinesRecord fines;
+  // Centroid of the fines' cells in the parent frame: the fines leave with the parent's rigid-body
+  // velocity there, which conserves the linear momentum of the replaced set exactly.
+  Eigen::Vector3d fines_offset = Eigen::Vector3d::Zero();
+  double max_cell_volume_error = 0.0;  // relative, of the Voronoi split
+};
+
+// Breaks the body. Deterministic for (seed, id, generation). Masses of fragments and fines add up
+// to the parent mass; the cells tile the parent. Throws std::invalid_argument / runtime_error with
+// the reason when the inputs are not usable.
+BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &options,
+                           const BreakingBody &body, std::uint64_t seed);
+
+// The volume-equivalent diameter of a polyhedron of this volume, (6V/π)^(1/3).
+double volume_equivalent_size(double volume);
+
+// A polyhedron inscribed in a sphere of this radius (vertices on a Fibonacci lattice of n points),
+// the shape given to plain spheres when they break.
+ConvexPolyhedron inscribed_polyhedron(double radius, int n = 48);
+
+}  // namespace crush::tavares
+
+#endif

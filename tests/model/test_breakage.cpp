@@ -1,0 +1,95 @@
+// One breakage event: conservation of mass, momentum and kinetic energy, tiling and clumps.
+#include "model/breakage.h"
+
+#include <gtest/gtest.h>
+
+#include "model/body_random.h"
+
+namespace crush::tavares {
+namespace {
+
+BreakingBody box_body(long long id, double breakage_energy) {
+  BreakingBody b;
+  b.id = id;
+  b.shape = ConvexPolyhedron::box({-0.012, -0.009, -0.006}, {0.012, 0.009, 0.006});
+  b.mass = 2700.0 * b.shape.volume();
+  b.fracture_energy = 200.0;
+  b.breakage_energy = breakage_energy;
+  b.impact = {0.012, 0.0, 0.0};
+  return b;
+}
+
+TEST(Breakage, ConservesMassMomentumAndDoesNotAddKineticEnergy) {
+  Parameters p;
+  p.min_size = 2e-3;
+  FragmentOptions options;
+  for (long long id = 1; id <= 20; ++id) {
+    const BreakingBody body = box_body(id, 200.0 + 50.0 * id);
+    const BreakageOutcome out = break_body(p, options, body, 7);
+    ASSERT_GE(out.fragments.size(), 2u);
+    double mass = out.fines.mass;
+    const Eigen::Vector3d v(3.0, -1.0, 0.5), w(100.0, -40.0, 250.0);
+    Eigen::Vector3d momentum = out.fines.mass * (v + w.cross(out.fines_offset));
+    double kinetic = 0.5 * out.fines.mass * (v + w.cross(out.fines_offset)).squaredNorm();
+    for (const FragmentBody &f : out.fragments) {
+      mass += f.mass;
+      const Eigen::Vector3d vf = v + w.cross(f.offset);
+      momentum += f.mass * vf;
+      const Eigen::Vector3d wf = f.axes.transpose() * w;  // in the fragment's principal frame
+      kinetic += 0.5 * f.mass * vf.squaredNorm() + 0.5 * wf.dot(f.moments.cwiseProduct(wf));
+      EXPECT_GE(f.size, p.min_size * 0.999);
+      EXPECT_NEAR(f.axes.determinant(), 1.0, 1e-12);
+      for (const Sphere &s : f.spheres) EXPECT_GE(f.shape.inscribed_radius(s.centre), s.radius);
+    }
+    EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
+    EXPECT_TRUE(momentum.isApprox(body.mass * v, 1e-9));
+    const Eigen::Matrix3d inertia = body.shape.inertia(2700.0);
+    const double parent_kinetic = 0.5 * body.mass * v.squaredNorm() + 0.5 * w.dot(inertia * w);
+    EXPECT_LE(kinetic, parent_kinetic * (1.0 + 1e-12));
+  }
+}
+
+TEST(Breakage, IsDeterministicForASeedAndDiffersBetweenSeeds) {
+  const Parameters p;
+  const BreakingBody body = box_body(3, 600.0);
+  const BreakageOutcome a = break_body(p, {}, body, 11), b = break_body(p, {}, body, 11);
+  const BreakageOutcome c = break_body(p, {}, body, 12);
+  ASSERT_EQ(a.fragments.size(), b.fragments.size());
+  for (size_t i = 0; i < a.fragments.size(); ++i)
+    EXPECT_EQ(a.fragments[i].mass, b.fragments[i].mass);
+  bool differs = a.fragments.size() != c.fragments.size();
+  for (size_t i = 0; !differs && i < a.fragments.size(); ++i)
+    differs = a.fragments[i].mass != c.fragments[i].mass;
+  EXPECT_TRUE(differs);
+}
+
+TEST(Breakage, HigherEnergyGivesFinerProduct) {
+  Parameters p;
+  p.min_size = 1e-3;
+  const BreakageOutcome low = break_body(p, {}, box_body(5, 210.0), 1);
+  const BreakageOutcome high = break_body(p, {}, box_body(5, 2000.0), 1);
+  EXPECT_GT(high.t10, low.t10);
+  double largest_low = 0.0, largest_high = 0.0;
+  for (const auto &f : low.fragments) largest_low = std::max(largest_low, f.mass);
+  for (const auto &f : high.fragments) largest_high = std::max(largest_high, f.mass);
+  EXPECT_LT(largest_high, largest_low);
+}
+
+TEST(Breakage, SmallFragmentsAreSingleSpheres) {
+  Parameters p;
+  p.min_size = 2e-3;
+  FragmentOptions options;
+  options.single_sphere_size = 5e-3;
+  const BreakageOutcome out = break_body(p, options, box_body(9, 800.0), 3);
+  for (const FragmentBody &f : out.fragments)
+    EXPECT_EQ(f.spheres.size(), f.size < 5e-3 ? 1u : 8u);
+}
+
+TEST(Breakage, InscribedPolyhedronStaysInsideTheSphere) {
+  const ConvexPolyhedron p = inscribed_polyhedron(0.01);
+  for (const auto &v : p.vertices()) EXPECT_NEAR(v.norm(), 0.01, 1e-15);
+  EXPECT_GT(p.volume(), 0.8 * 4.0 / 3.0 * M_PI * 1e-6);
+}
+
+}  // namespace
+}  // namespace crush::tavares
