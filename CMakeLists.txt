@@ -27,6 +27,7 @@ add_subdirectory(src/model)
 add_subdirectory(src/liggghts)
 add_subdirectory(src/tools)
 add_subdirectory(post)
+add_subdirectory(bench)
 
 add_executable(liggghts-crush src/main.cpp)
 target_link_libraries(liggghts-crush PRIVATE crush_liggghts crush_warnings)

@@ -1,0 +1,6 @@
+# Benchmarks and accuracy measurements, run by hand (not part of ctest).
+add_executable(progeny_accuracy progeny_accuracy.cpp)
+target_link_libraries(progeny_accuracy PRIVATE crush_model crush_warnings)
+
+add_executable(split_fill split_fill.cpp)
+target_link_libraries(split_fill PRIVATE crush_model crush_warnings)

@@ -1,0 +1,63 @@
+// How closely sampled fragments follow the progeny curve P(x) (SPEC §3.5): for each family and
+// t10, samples many parents (different seeds) and reports the mean and worst sup |F − P| over
+// [min_size, L) in cumulative %, the mean realised passing at L/2, L/4, L/10 against P, the mean
+// number of fragments and the time per sample. Run by hand: build-*/bench/progeny_accuracy [seeds]
+#include "model/progeny.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace crush;
+using namespace crush::tavares;
+
+int main(int argc, char **argv) {
+  const int seeds = argc > 1 ? std::stoi(argv[1]) : 1000;
+  const double density = 2700.0, size = 0.020;
+  const double mass = density * M_PI / 6.0 * size * size * size;
+  const std::vector<BetaRow> table = {{2, 1.0, 6.0}, {4, 1.0, 2.5}, {25, 1.0, 0.4}, {50, 1.0, 0.2}, {75, 1.0, 0.13}};
+  std::printf("# parent d = %.0f mm, rho = %.0f kg/m3, %d seeds each; deviations in cumulative %%\n",
+              size * 1e3, density, seeds);
+  std::printf("%-16s %5s %8s %9s %9s %9s %11s %11s %11s %10s %9s\n", "family", "t10", "jitter",
+              "mean_dev", "max_dev", "mean_wmax", "F-P@L/2", "F-P@L/4", "F-P@L/10", "fragments",
+              "us/sample");
+  for (const ProgenyFamily family : {ProgenyFamily::linear, ProgenyFamily::gaudin_schumann, ProgenyFamily::beta}) {
+    for (const double t10 : {5.0, 10.0, 20.0, 40.0}) {
+      for (const double jitter : {0.0, 0.5, 1.0}) {
+      const double min_size = 1e-3;
+        const ProgenyCurve curve(family, t10, table);
+        double sum_dev = 0.0, max_dev = 0.0, sum_wmax = 0.0, fragments = 0.0;
+        double bias[3] = {0, 0, 0};
+        const double sieves[3] = {size / 2, size / 4, size / 10};
+        const auto start = std::chrono::steady_clock::now();
+        for (int seed = 0; seed < seeds; ++seed) {
+          BodyRng rng(seed, 1, 0, RandomStream::fragments);
+          const FragmentSample s = sample_fragments(mass, size, density, curve, min_size, rng, jitter);
+          const double dev = realised_curve_deviation(s, curve, mass, size, min_size);
+          sum_dev += dev;
+          max_dev = std::max(max_dev, dev);
+          double wmax = 0.0;
+          for (const Fragment &f : s.fragments) wmax = std::max(wmax, f.mass / mass);
+          sum_wmax += 100.0 * wmax;
+          fragments += s.fragments.size();
+          for (int j = 0; j < 3; ++j) {
+            double finer = s.fines.mass;
+            for (const Fragment &f : s.fragments)
+              if (f.size <= sieves[j]) finer += f.mass;
+            bias[j] += 100.0 * finer / mass - curve.passing(sieves[j], size);
+          }
+        }
+        const double seconds =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        std::printf("%-16s %5.0f %8.1f %9.2f %9.2f %9.2f %11.3f %11.3f %11.3f %10.1f %9.1f\n",
+                    to_string(family).c_str(), t10, jitter, sum_dev / seeds, max_dev,
+                    sum_wmax / seeds, bias[0] / seeds, bias[1] / seeds, bias[2] / seeds,
+                    fragments / seeds, 1e6 * seconds / seeds);
+      }
+    }
+  }
+  return 0;
+}
