@@ -61,3 +61,10 @@ foreach(partner sphere primitive mesh)
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endforeach()
 endforeach()
+
+# Contact model, further checks of issue 3 (tests/scenes/contact/*.sh; each says what it asserts).
+# Multisphere bodies: restitution of the equivalent plain sphere, stiffness from the body size.
+add_test(NAME contact.multisphere_vs_sphere
+         COMMAND ${SCENES}/contact/multisphere.sh ${CRUSH_EXE} 0.2 0.9
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# (end of the issue 3 contact checks)
