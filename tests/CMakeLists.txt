@@ -61,6 +61,7 @@ foreach(partner sphere primitive mesh)
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endforeach()
 endforeach()
+add_subdirectory(post)
 
 # Contact model, further checks of issue 3 (tests/scenes/contact/*.sh; each says what it asserts).
 # Multisphere bodies: restitution of the equivalent plain sphere, stiffness from the body size.

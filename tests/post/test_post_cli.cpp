@@ -1,0 +1,305 @@
+// Command-line tests of crush-post: every sub-command on synthetic run files written here, checking
+// the JSON answers, valid PNG/SVG/VTP output, and that bad files give file:line errors, a non-zero
+// exit status and no output.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kHeader = "kind,id,parent,generation,mass,volume,d_eq,d_sieve,a,b,c,x,y,z,vx,vy,vz,qw,qx,qy,qz\n";
+
+fs::path fresh_dir(const std::string &name) {
+  const fs::path dir = fs::path(testing::TempDir()) / ("crush_post_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+void write(const fs::path &path, const std::string &text) {
+  fs::create_directories(path.parent_path());
+  std::ofstream(path) << text;
+}
+
+std::string slurp(const fs::path &path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string row(const std::string &kind, int id, double grams, double d_eq_mm, double d_sieve_mm, double x = 0) {
+  std::ostringstream r;
+  r.precision(17);
+  r << kind << "," << id << ",1,1," << 1e-3 * grams << ",1e-7," << 1e-3 * d_eq_mm << "," << 1e-3 * d_sieve_mm
+    << ",0,0,0," << x << ",0,0,0,0,0,1,0,0,0\n";
+  return r.str();
+}
+
+// The ledger of the README example: 10 g feed of 20 mm; bodies 1.5, 2.5, 3.5 and 15.5 mm (d_sieve
+// 1, 2, 3, 12.5 mm) and 1 g of fines below 0.5 mm.
+std::string example_ledger() {
+  return "# crush-ledger v1 feed_mass=0.01 feed_size=0.02 seed=3 time=0.5 rpm=1300 V=0.92 C=25 e_dissipated=88.5\n" +
+         kHeader + row("body", 2, 6, 15.5, 12.5) + row("body", 3, 1, 3.5, 3, 0.02) + row("body", 4, 1, 2.5, 2, 0.04) +
+         row("body", 5, 1, 1.5, 1, 0.06) + row("fines", 1, 1, 0.5, 0.5);
+}
+
+struct Result {
+  int status;
+  std::string out, err;
+};
+
+Result crush_post(const std::string &args, const fs::path &dir) {
+  const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+  const int raw = std::system((std::string(CRUSH_POST_EXE) + " " + args + " > " + out + " 2> " + err).c_str());
+  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, slurp(out), slurp(err)};
+}
+
+nlohmann::json read_json(const fs::path &path) { return nlohmann::json::parse(slurp(path)); }
+
+void expect_png(const fs::path &path) {
+  ASSERT_TRUE(fs::exists(path)) << path;
+  const std::string bytes = slurp(path);
+  ASSERT_GT(bytes.size(), 1000u) << path;
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << path;
+}
+
+void expect_svg(const fs::path &path) {
+  ASSERT_TRUE(fs::exists(path)) << path;
+  vtkNew<vtkXMLDataParser> parser;
+  parser->SetFileName(path.c_str());
+  ASSERT_EQ(parser->Parse(), 1) << path << " is not well-formed XML";
+  ASSERT_NE(parser->GetRootElement(), nullptr);
+  EXPECT_STREQ(parser->GetRootElement()->GetName(), "svg") << path;
+}
+
+TEST(PostProduct, JsonHasTheFixedKeysAndHandComputedValues) {
+  const fs::path dir = fresh_dir("product");
+  write(dir / "run" / "ledger.csv", example_ledger());
+  const Result r = crush_post("product " + (dir / "run/ledger.csv").string() + " --json " + (dir / "p.json").string() +
+                                  " --csv " + (dir / "bins.csv").string(),
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("d_eq (volume-equivalent diameter)"), std::string::npos) << r.out;
+  const nlohmann::json j = read_json(dir / "p.json");
+  EXPECT_EQ(j["size_definition"], "d_eq");
+  EXPECT_EQ(j["units"], "mm");
+  EXPECT_DOUBLE_EQ(j["feed_mass_kg"].get<double>(), 0.01);
+  EXPECT_EQ(j["count"], 4);
+  EXPECT_NEAR(j["largest_mm"].get<double>(), 15.5, 1e-9);
+  EXPECT_NEAR(j["mean_mm"].get<double>(), 23.0 / 4, 1e-9);
+  EXPECT_NEAR(j["t10_percent"].get<double>(), 20.0 + 10.0 * std::log(2.0 / 1.5) / std::log(2.5 / 1.5), 1e-9);
+  EXPECT_NEAR(j["eta"].get<double>(), 0.4, 1e-12);  // bins 0..3 of 1 mm; 15.5 mm is isolated
+  EXPECT_EQ(j["eta_bin_mm"], 1.0);
+  EXPECT_NEAR(j["fines_mass_kg"].get<double>(), 0.001, 1e-15);
+  EXPECT_NEAR(j["e_dissipated_J_per_kg"].get<double>(), 88.5, 1e-12);
+  const std::vector<double> want = {10, 10, 20, 20, 30, 40, 40, 40, 40, 100};
+  ASSERT_EQ(j["passing"].size(), want.size());
+  for (size_t i = 0; i < want.size(); ++i) EXPECT_NEAR(j["passing"][i]["percent"].get<double>(), want[i], 1e-9) << i;
+  EXPECT_NEAR(j["passing"][3]["sieve_mm"].get<double>(), 2.36, 1e-12);
+  const std::string csv = slurp(dir / "bins.csv");
+  EXPECT_NE(csv.find("lower_mm,upper_mm,count,mass_kg"), std::string::npos);
+  EXPECT_NE(csv.find("\n15,16,1,0.006,0,60,100\n"), std::string::npos) << csv;
+}
+
+TEST(PostProduct, SieveSizeBinAndSieveOptions) {
+  const fs::path dir = fresh_dir("product_options");
+  write(dir / "ledger.csv", example_ledger());
+  const Result r = crush_post("product " + (dir / "ledger.csv").string() + " --size d_sieve --bin 2 --sieves 2.5,1 --out " +
+                                  (dir / "out").string(),
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(dir / "out/product.json");
+  EXPECT_EQ(j["size_definition"], "d_sieve");
+  EXPECT_NEAR(j["largest_mm"].get<double>(), 12.5, 1e-9);
+  ASSERT_EQ(j["passing"].size(), 2u);
+  EXPECT_NEAR(j["passing"][0]["sieve_mm"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(j["passing"][0]["percent"].get<double>(), 20.0, 1e-9);  // fines 0.5 mm and the 1 mm body
+  EXPECT_NEAR(j["passing"][1]["percent"].get<double>(), 30.0, 1e-9);
+  EXPECT_NEAR(j["eta"].get<double>(), 0.4, 1e-12);  // 2 mm bins 0-1 hold 4 g, bin 6 holds 6 g
+  EXPECT_EQ(j["eta_bin_mm"], 2.0);
+  EXPECT_TRUE(fs::exists(dir / "out/bins.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/sieves.csv"));
+  EXPECT_NE(crush_post("product " + (dir / "ledger.csv").string() + " --size d_max", dir).status, 0);
+  EXPECT_NE(crush_post("product " + (dir / "ledger.csv").string() + " --bin -1", dir).status, 0);
+}
+
+void expect_rejected(const std::string &name, const std::string &text, const std::string &where, const std::string &what) {
+  const fs::path dir = fresh_dir("bad_" + name);
+  const fs::path ledger = dir / "ledger.csv";
+  write(ledger, text);
+  const fs::path json = dir / "p.json";
+  const Result r = crush_post("product " + ledger.string() + " --json " + json.string() + " --out " + (dir / "out").string(), dir);
+  EXPECT_NE(r.status, 0) << name;
+  EXPECT_NE(r.err.find(ledger.string() + ":" + where), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find(what), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(json)) << name;
+  EXPECT_FALSE(fs::exists(json.string() + ".tmp")) << name;
+  EXPECT_FALSE(fs::exists(dir / "out/product.json")) << name;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+}
+
+TEST(PostProduct, BadLedgersGiveFileLineErrorsAndWriteNothing) {
+  std::string text = example_ledger();
+  expect_rejected("mass", text.replace(text.find("feed_mass=0.01"), 14, "feed_mass=0.011"), "1:", "add up to");
+  text = example_ledger();
+  expect_rejected("version", text.replace(text.find("v1"), 2, "v7"), "1:", "unknown ledger format version 'v7'");
+  text = example_ledger();
+  expect_rejected("row", text.replace(text.find("body,3,1,1,"), 11, "body,3,1,x,"), "4:", "generation = 'x'");
+  text = example_ledger();
+  expect_rejected("short", text + "body,9,1,1,0.001\n", "8:", "expected 21");
+}
+
+// A run whose eta is `eta` exactly: a 2-bin continuous run of eta·10 g and an isolated 15.5 mm body.
+std::string ledger_with_eta(double eta, int seed, const std::string &parameters) {
+  std::ostringstream header;
+  header << "# crush-ledger v1 feed_mass=0.01 feed_size=0.02 seed=" << seed << " time=1 " << parameters << "\n";
+  return header.str() + kHeader + row("body", 2, 5 * eta, 0.5, 0.5) + row("body", 3, 5 * eta, 1.5, 1.5) +
+         row("body", 4, 10 * (1 - eta), 15.5, 15.5);
+}
+
+fs::path write_batch(const std::string &name) {
+  const fs::path dir = fresh_dir(name);
+  const double low[] = {0.4, 0.5, 0.6};
+  for (int s = 0; s < 3; ++s)
+    write(dir / "runs" / ("rpm1000_s" + std::to_string(s)) / "ledger.csv",
+          ledger_with_eta(low[s], s + 1, "rpm=1000 V=0.92 C=25 e_dissipated=" + std::to_string(10 * (s + 1))));
+  for (int s = 0; s < 2; ++s)
+    write(dir / "runs" / ("rpm1500_s" + std::to_string(s)) / "ledger.csv",
+          ledger_with_eta(0.75, s + 1, "rpm=1500 V=0.92 C=25"));
+  return dir;
+}
+
+TEST(PostBatch, MeanAndStudentConfidenceIntervalPerParameterSet) {
+  const fs::path dir = write_batch("batch");
+  const Result r = crush_post("batch " + (dir / "runs").string() + " --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("against rpm"), std::string::npos) << r.out;
+  const nlohmann::json j = read_json(dir / "out/batch.json");
+  ASSERT_EQ(j["groups"].size(), 2u);
+  const nlohmann::json &low = j["groups"][j["against"]["rpm"][0].get<int>()];
+  const nlohmann::json &high = j["groups"][j["against"]["rpm"][1].get<int>()];
+  EXPECT_EQ(low["parameters"]["rpm"], "1000");
+  EXPECT_EQ(low["runs"], 3);
+  EXPECT_NEAR(low["measures"]["eta"]["mean"].get<double>(), 0.5, 1e-12);
+  // sd 0.1, n 3: half-width t(0.975, 2) · 0.1 / √3 with t(0.975, 2) = 4.302652729911275.
+  EXPECT_NEAR(low["measures"]["eta"]["ci95"].get<double>(), 4.302652729911275 * 0.1 / std::sqrt(3.0), 1e-9);
+  EXPECT_NEAR(low["measures"]["e_dissipated_J_per_kg"]["mean"].get<double>(), 20.0, 1e-9);
+  EXPECT_EQ(high["parameters"]["rpm"], "1500");
+  EXPECT_NEAR(high["measures"]["eta"]["mean"].get<double>(), 0.75, 1e-12);
+  EXPECT_NEAR(high["measures"]["eta"]["ci95"].get<double>(), 0.0, 1e-12);
+  EXPECT_FALSE(high["measures"].contains("e_dissipated_J_per_kg"));
+  EXPECT_TRUE(fs::exists(dir / "out/batch.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/batch_rpm.csv"));
+  EXPECT_TRUE(fs::exists(dir / "out/batch_V.csv"));
+
+  write(dir / "runs/broken/ledger.csv", "# crush-ledger v2 feed_mass=1 feed_size=1 seed=1 time=0\n");
+  const Result bad = crush_post("batch " + (dir / "runs").string() + " --json " + (dir / "bad.json").string(), dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("broken/ledger.csv:1:"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+}
+
+TEST(PostPlot, ProductAndBatchFiguresAreValidPngAndSvg) {
+  const fs::path dir = write_batch("plot");
+  write(dir / "one" / "ledger.csv", example_ledger());
+  Result r = crush_post("plot " + (dir / "one/ledger.csv").string() + " --out " + (dir / "figures").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char *name : {"number_histogram", "mass_distribution", "cumulative_passing"}) {
+    expect_png(dir / "figures" / (std::string(name) + ".png"));
+    expect_svg(dir / "figures" / (std::string(name) + ".svg"));
+    EXPECT_TRUE(fs::exists(dir / "figures" / (std::string(name) + ".dat")));
+    EXPECT_FALSE(fs::exists(dir / "figures" / (std::string(name) + ".png.tmp")));
+  }
+  r = crush_post("plot --batch " + (dir / "runs").string() + " --out " + (dir / "batch").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char *name : {"eta_vs_rpm", "t10_vs_rpm", "eta_vs_V", "eta_vs_C"}) {
+    expect_png(dir / "batch" / (std::string(name) + ".png"));
+    expect_svg(dir / "batch" / (std::string(name) + ".svg"));
+  }
+  EXPECT_NE(slurp(dir / "batch/eta_vs_rpm.dat").find("1000 0.5 "), std::string::npos);
+}
+
+TEST(PostEvents, CountsPerGenerationAndEnergyAtBreakage) {
+  const fs::path dir = fresh_dir("events");
+  const std::string head = "# crush-events v1\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,fines_mass\n";
+  write(dir / "events.csv", head +
+                                "0.001,10,damage,1,0,0.02,50,200,160,0.2,0,0,0\n"
+                                "0.002,20,damage,1,0,0.02,100,160,100,0.375,0,0,0\n"
+                                "0.003,30,breakage,1,0,0.02,300,100,0,0,20,8,0.0001\n"
+                                "0.004,40,breakage,5,1,0.008,500,400,0,0,30,4,0.00002\n"
+                                "0.005,50,breakage,6,1,0.006,700,450,0,0,40,3,0\n");
+  const Result r = crush_post("events " + (dir / "events.csv").string() + " --json " + (dir / "e.json").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = read_json(dir / "e.json");
+  EXPECT_EQ(j["count"], 5);
+  ASSERT_EQ(j["generations"].size(), 2u);
+  EXPECT_EQ(j["generations"][0]["damage_events"], 2);
+  EXPECT_EQ(j["generations"][0]["breakage_events"], 1);
+  EXPECT_EQ(j["generations"][0]["fragments"], 8);
+  EXPECT_NEAR(j["generations"][0]["damage"]["mean"].get<double>(), 0.2875, 1e-12);
+  EXPECT_EQ(j["generations"][1]["breakage_events"], 2);
+  EXPECT_NEAR(j["generations"][1]["e_c_breakage_J_per_kg"]["mean"].get<double>(), 600.0, 1e-9);
+  EXPECT_NEAR(j["generations"][1]["t10_percent"]["max"].get<double>(), 40.0, 1e-12);
+  EXPECT_NEAR(j["generations"][1]["fines_mass_kg"].get<double>(), 2e-5, 1e-15);
+
+  write(dir / "bad.csv", head + "0.001,10,damage,1,0,0.02,50,200,160,1.5,0,0,0\n");
+  const Result bad = crush_post("events " + (dir / "bad.csv").string() + " --json " + (dir / "bad.json").string(), dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find((dir / "bad.csv").string() + ":3: damage = 1.5"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.json"));
+}
+
+TEST(PostShapes, PolyhedraAtTheirPosesWithCellDataAndAPicture) {
+  const fs::path dir = fresh_dir("shapes");
+  write(dir / "ledger.csv", example_ledger());
+  std::string shapes = "# crush-shapes v1\nid,x,y,z\n";
+  for (int id = 2; id <= 5; ++id)
+    for (int corner = 0; corner < 8; ++corner) {
+      const double h = 1e-3 * (id == 2 ? 6 : 1);
+      shapes += std::to_string(id) + "," + std::to_string(corner & 1 ? h : -h) + "," +
+                std::to_string(corner & 2 ? h : -h) + "," + std::to_string(corner & 4 ? h : -h) + "\n";
+    }
+  write(dir / "shapes.csv", shapes);
+  const Result r = crush_post("shapes " + (dir / "ledger.csv").string() + " --vtp " + (dir / "f.vtp").string() +
+                                  " --png " + (dir / "f.png").string() + " --width 320 --height 240",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName((dir / "f.vtp").c_str());
+  reader->Update();
+  vtkPolyData *data = reader->GetOutput();
+  EXPECT_EQ(data->GetNumberOfPolys(), 4 * 12);  // four cubes, two triangles per face
+  for (const char *array : {"id", "parent", "generation", "size_d_eq_m"})
+    EXPECT_NE(data->GetCellData()->GetArray(array), nullptr) << array;
+  double bounds[6];
+  data->GetBounds(bounds);
+  EXPECT_NEAR(bounds[0], -6e-3, 1e-9);  // body 2 at the origin, half-width 6 mm
+  EXPECT_NEAR(bounds[1], 0.06 + 1e-3, 1e-9);  // body 5 at x = 60 mm, half-width 1 mm
+  expect_png(dir / "f.png");
+
+  write(dir / "missing.csv", "# crush-shapes v1\nid,x,y,z\n2,0,0,0\n");
+  const Result bad = crush_post("shapes " + (dir / "ledger.csv").string() + " --shapes " + (dir / "missing.csv").string() +
+                                    " --vtp " + (dir / "bad.vtp").string(),
+                                dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("body id"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "bad.vtp"));
+}
+
+}  // namespace
