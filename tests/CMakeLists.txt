@@ -68,4 +68,10 @@ add_subdirectory(post)
 add_test(NAME contact.multisphere_vs_sphere
          COMMAND ${SCENES}/contact/multisphere.sh ${CRUSH_EXE} 0.2 0.9
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Sliding to rolling on a primitive floor (5/7 v0, sliding distance 12 v0^2/(49 mu_d g)), and
+# LIGGGHTS's rolling_friction epsd2 composed with our model (rolling deceleration 5/7 mu_r g).
+add_test(NAME contact.slide_to_roll
+         COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} slide WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME contact.rolling_friction_epsd2
+         COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} epsd2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # (end of the issue 3 contact checks)
