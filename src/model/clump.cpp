@@ -19,7 +19,8 @@ std::array<double, 4> low_discrepancy(int i) {
   double alpha = 1.0;
   for (double &x : u) {
     alpha /= phi;
-    x = std::fmod(0.5 + alpha * i, 1.0);
+    x = 0.5 + alpha * i;
+    x -= std::floor(x);
   }
   return u;
 }
@@ -131,22 +132,26 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
   struct Candidate {
     Eigen::Vector3d centre;
     double radius;
-    std::vector<std::uint64_t> holds;  // bit s: sample s lies in the sphere
+    size_t holds;  // first word of its bits in `bits`; bit s: sample s lies in the sphere
     bool used;
   };
   std::vector<Candidate> candidates;
-  candidates.reserve(samples.size() + 1);
+  std::vector<std::uint64_t> bits;
+  const size_t candidate_count = samples.size() / 2 + 1;  // every other sample, and the centroid
+  candidates.reserve(candidate_count);
+  bits.reserve(candidate_count * static_cast<size_t>(words));
   const auto add = [&](const Eigen::Vector3d &x) {
     const double r = cell.inscribed_radius(x) - margin;
     if (!(r > 0.0)) return;
-    Candidate c{x, r, std::vector<std::uint64_t>(static_cast<size_t>(words), 0), false};
+    candidates.push_back({x, r, bits.size(), false});
+    bits.resize(bits.size() + static_cast<size_t>(words), 0);
+    std::uint64_t *holds = &bits[candidates.back().holds];
     const double r2 = r * r;
     for (size_t s = 0; s < samples.size(); ++s)
-      if ((samples[s] - x).squaredNorm() <= r2) c.holds[s / 64] |= std::uint64_t{1} << (s % 64);
-    candidates.push_back(std::move(c));
+      if ((samples[s] - x).squaredNorm() <= r2) holds[s / 64] |= std::uint64_t{1} << (s % 64);
   };
   add(cell.centroid());
-  for (const Eigen::Vector3d &x : samples) add(towards_medial_axis(cell, x));
+  for (size_t s = 0; s < samples.size(); s += 2) add(towards_medial_axis(cell, samples[s]));
   if (candidates.empty())
     throw std::runtime_error("fill: the cell has no interior (volume " +
                              std::to_string(cell.volume()) + ")");
@@ -161,7 +166,7 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
       if (c.used) continue;
       int gain = 0;
       for (int w = 0; w < words; ++w)
-        gain += static_cast<int>(std::bitset<64>(c.holds[static_cast<size_t>(w)] &
+        gain += static_cast<int>(std::bitset<64>(bits[c.holds + static_cast<size_t>(w)] &
                                                  ~covered[static_cast<size_t>(w)]).count());
       // With nothing left to gain, spread the remaining spheres: farthest from those placed.
       double score = c.radius;
@@ -178,7 +183,8 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
     }
     if (best == nullptr) break;  // fewer interior candidates than spheres requested
     best->used = true;
-    for (int w = 0; w < words; ++w) covered[static_cast<size_t>(w)] |= best->holds[static_cast<size_t>(w)];
+    for (int w = 0; w < words; ++w)
+      covered[static_cast<size_t>(w)] |= bits[best->holds + static_cast<size_t>(w)];
     spheres.push_back({best->centre, best->radius});
   }
   while (static_cast<int>(spheres.size()) < n_spheres) spheres.push_back(spheres.back());

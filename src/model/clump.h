@@ -16,7 +16,7 @@ struct Sphere {
 };
 
 // Greedy maximum cover: the cell is represented by max(128, 16·n) quasi-random sample points
-// (fixed by the cell's geometry alone); each sample point moved onto the medial axis (two steps
+// (fixed by the cell's geometry alone); every other sample point moved onto the medial axis (two steps
 // of steepest ascent of the inscribed radius), and the centroid, is a candidate centre carrying
 // its largest inscribed sphere; each step takes the candidate whose sphere holds
 // the most sample points not yet covered (ties: the larger sphere). Radii are shrunk by 1e-9 of

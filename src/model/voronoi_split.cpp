@@ -6,6 +6,7 @@
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <stdexcept>
@@ -28,8 +29,10 @@ struct Frame {
 };
 
 // A power diagram clipped by the parent: cell i = {x : |x-p_i|² - w_i <= |x-p_j|² - w_j}.
+// Cells are held through pointers and kept between calls (one pool per thread): a voro++ cell
+// allocates its buffers on construction, which would otherwise dominate the cost.
 struct Diagram {
-  std::vector<voro::voronoicell_neighbor> cells;
+  std::vector<std::unique_ptr<voro::voronoicell_neighbor>> cells;
   std::vector<double> volume;
   std::vector<Eigen::Vector3d> centroid;  // working units, absolute
 };
@@ -55,12 +58,12 @@ class PowerDiagram {
   // False when a cell comes out empty.
   bool compute(const std::vector<double> &w, Diagram &out) const {
     const size_t n = seeds_.size();
-    out.cells.resize(n);
+    while (out.cells.size() < n) out.cells.push_back(std::make_unique<voro::voronoicell_neighbor>());
     out.volume.resize(n);
     out.centroid.resize(n);
     const double w_max = *std::max_element(w.begin(), w.end());
     for (size_t i = 0; i < n; ++i) {
-      voro::voronoicell_neighbor &cell = out.cells[i];
+      voro::voronoicell_neighbor &cell = *out.cells[i];
       const Eigen::Vector3d &p = seeds_[i];
       const Eigen::Vector3d l = frame_.lo - p, h = frame_.hi - p;
       cell.init(l.x(), h.x(), l.y(), h.y(), l.z(), h.z());
@@ -74,8 +77,11 @@ class PowerDiagram {
         if (!cell.nplane(d.x(), d.y(), d.z(), dist2 + w[i] - w[static_cast<size_t>(j)], j))
           return false;
       }
+      const double reach2 = 0.25 * cell.max_radius_squared();
       for (size_t k = 0; k < frame_.planes.size(); ++k) {
         const Plane &f = frame_.planes[k];
+        const double gap = f.offset - f.normal.dot(p);  // a plane beyond the cell's reach
+        if (gap > 0.0 && gap * gap > reach2) continue;   // cannot cut it
         if (!cell.nplane(f.normal.x(), f.normal.y(), f.normal.z(),
                          2.0 * (f.offset - f.normal.dot(p)), parent_id(k)))
           return false;
@@ -96,8 +102,8 @@ class PowerDiagram {
     std::vector<double> areas;
     std::vector<int> ids;
     for (size_t i = 0; i + 1 < n; ++i) {
-      diagram.cells[i].face_areas(areas);
-      diagram.cells[i].neighbors(ids);
+      diagram.cells[i]->face_areas(areas);
+      diagram.cells[i]->neighbors(ids);
       double diagonal = 0.0;
       for (size_t f = 0; f < ids.size(); ++f) {
         if (ids[f] < 0) continue;
@@ -261,7 +267,8 @@ SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<dou
   // until every cell exists; with zero weights (plain Voronoi) every cell holds its seed.
   PowerDiagram power(frame, n);
   power.set_seeds(seeds);
-  Diagram diagram, trial;
+  thread_local Diagram pool[2];
+  Diagram &diagram = pool[0], &trial = pool[1];
   std::vector<double> w(n);
   for (double factor = 1.0;; factor *= 0.5) {
     for (size_t i = 0; i < n; ++i) w[i] = factor * std::pow(3.0 * target[i] / (4.0 * M_PI), 2.0 / 3.0);
@@ -294,7 +301,7 @@ SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<dou
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d p = seeds[i];
     result.cells.push_back(ConvexPolyhedron::from_voro_cell(
-        diagram.cells[i], frame.origin + frame.scale * p, frame.scale, [&](int id, int &tag) {
+        *diagram.cells[i], frame.origin + frame.scale * p, frame.scale, [&](int id, int &tag) {
           if (id >= 0) {
             const Eigen::Vector3d d = seeds[static_cast<size_t>(id)] - p;
             const double dist = d.norm();

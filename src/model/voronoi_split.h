@@ -20,7 +20,7 @@ struct SplitOptions {
   double volume_tolerance = 1e-6;
   int max_newton_iterations = 40;
   // Lloyd steps: seeds moved to their cells' centroids, weights solved again.
-  int relaxation_steps = 2;
+  int relaxation_steps = 1;
 };
 
 struct SplitResult {
