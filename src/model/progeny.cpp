@@ -52,8 +52,8 @@ double t10(double e_cb, double e_hat, double A, double b_prime) {
 
 double breakage_t10(const Parameters &parameters, const StrengthDistribution &strength, double e_cb,
                     double fracture_energy) {
-  const double e_hat = parameters.t10_norm == T10Normalisation::e50b ? strength.e50b(e_cb)
-                                                                     : fracture_energy;
+  const double e_hat =
+      parameters.t10_norm == T10Normalisation::e50b ? strength.e50b(e_cb) : fracture_energy;
   return t10(e_cb, e_hat, parameters.A, parameters.b_prime);
 }
 
@@ -68,7 +68,8 @@ ProgenyCurve::ProgenyCurve(ProgenyFamily family, double t10, const std::vector<B
   validate_beta_table(beta_table);
   bool has_t10 = false;
   for (const BetaRow &row : beta_table) {
-    points_.push_back({-std::log(row.n), 100.0 * boost::math::ibeta(row.alpha, row.beta, t10 / 100.0)});
+    points_.push_back(
+        {-std::log(row.n), 100.0 * boost::math::ibeta(row.alpha, row.beta, t10 / 100.0)});
     has_t10 = has_t10 || row.n == 10.0;
   }
   if (!has_t10) points_.push_back({-std::log(10.0), t10});
@@ -77,11 +78,11 @@ ProgenyCurve::ProgenyCurve(ProgenyFamily family, double t10, const std::vector<B
             [](const Point &a, const Point &b) { return a.ln_y < b.ln_y; });
   for (size_t i = 0; i + 1 < points_.size(); ++i)
     if (points_[i].passing > points_[i + 1].passing)
-      throw std::invalid_argument(
-          "tavares: beta table gives t_n = " + number(points_[i].passing) + " % at n = " +
-          number(std::exp(-points_[i].ln_y)) + " above t_n = " + number(points_[i + 1].passing) +
-          " % at n = " + number(std::exp(-points_[i + 1].ln_y)) + " for t10 = " + number(t10) +
-          " %; t_n must not increase with n");
+      throw std::invalid_argument("tavares: beta table gives t_n = " + number(points_[i].passing) +
+                                  " % at n = " + number(std::exp(-points_[i].ln_y)) +
+                                  " above t_n = " + number(points_[i + 1].passing) +
+                                  " % at n = " + number(std::exp(-points_[i + 1].ln_y)) +
+                                  " for t10 = " + number(t10) + " %; t_n must not increase with n");
   const Point &finest = points_[0], &next = points_[1];
   exponent_ = finest.passing > 0.0 && next.passing > finest.passing
                   ? std::log(next.passing / finest.passing) / (next.ln_y - finest.ln_y)
@@ -95,9 +96,12 @@ double ProgenyCurve::passing_relative(double y) const {
   if (!(y > 0.0)) return 0.0;
   if (y >= 1.0) return 100.0;
   switch (family_) {
-    case ProgenyFamily::linear: return std::min(100.0, 10.0 * t10_ * y);
-    case ProgenyFamily::gaudin_schumann: return 100.0 * std::pow(y, exponent_);
-    case ProgenyFamily::beta: break;
+    case ProgenyFamily::linear:
+      return std::min(100.0, 10.0 * t10_ * y);
+    case ProgenyFamily::gaudin_schumann:
+      return 100.0 * std::pow(y, exponent_);
+    case ProgenyFamily::beta:
+      break;
   }
   const double ln_y = std::log(y);
   if (ln_y <= points_.front().ln_y)
@@ -161,7 +165,8 @@ FragmentSample sample_fragments(double parent_mass, double parent_size, double d
     const auto g = [&](double s) { return fraction_passing(s) + theta * k * s * s * s - c; };
     const double g_min = g(min_size);
     if (g_min >= 0.0) {  // less than a min_size fragment is left
-      fine_pieces.push_back({remaining * parent_mass, sphere_equivalent_size(remaining * parent_mass, density)});
+      fine_pieces.push_back(
+          {remaining * parent_mass, sphere_equivalent_size(remaining * parent_mass, density)});
       break;
     }
     std::uintmax_t iterations = 100;
@@ -195,25 +200,28 @@ FragmentSample sample_fragments(double parent_mass, double parent_size, double d
     for (const Fragment &piece : fine_pieces)
       if (piece.size <= edge) finer += piece.mass;
     fines.sizes.push_back(edge);
-    fines.passing.push_back(j == fines_bins || fines_mass <= 0.0
-                                ? 100.0
-                                : std::min(100.0, 100.0 * finer / fines_mass));
+    fines.passing.push_back(
+        j == fines_bins || fines_mass <= 0.0 ? 100.0 : std::min(100.0, 100.0 * finer / fines_mass));
   }
   return sample;
 }
 
 double realised_curve_deviation(const FragmentSample &sample, const ProgenyCurve &curve,
-                                double parent_mass, double parent_size, double min_size) {
+                                double parent_mass, double parent_size, double min_size,
+                                double max_size) {
+  const bool whole = !(max_size > 0.0) || max_size >= parent_size;
   // F just below and at each step, ascending in size; fines count below every x ≥ min_size.
   double finer = sample.fines.mass;
   double deviation = std::abs(100.0 * finer / parent_mass - curve.passing(min_size, parent_size));
   for (auto f = sample.fragments.rbegin(); f != sample.fragments.rend(); ++f) {
+    if (!whole && f->size >= max_size) break;
     const double p = curve.passing(f->size, parent_size);
     deviation = std::max(deviation, std::abs(100.0 * finer / parent_mass - p));
     finer += f->mass;
     deviation = std::max(deviation, std::abs(100.0 * finer / parent_mass - p));
   }
-  return std::max(deviation, std::abs(100.0 * finer / parent_mass - curve.top_passing()));
+  const double p_end = whole ? curve.top_passing() : curve.passing(max_size, parent_size);
+  return std::max(deviation, std::abs(100.0 * finer / parent_mass - p_end));
 }
 
 }  // namespace crush::tavares

@@ -29,8 +29,8 @@ double breakage_t10(const Parameters &parameters, const StrengthDistribution &st
 //   linear:          P = min(100, 10 t10 y)                 (jumps to 100 at y = 1 when t10 < 10)
 //   gaudin-schumann: P = 100 y^m, m = log10(100 / t10)
 //   beta:            t_n = 100 I_{t10/100}(α_n, β_n) at y = 1/n, plus (1, 100) and, when the table
-//                    has no n = 10, (1/10, t10); linear in ln y between the points, below the finest
-//                    point the power law through the two finest points.
+//                    has no n = 10, (1/10, t10); linear in ln y between the points, below the
+//                    finest point the power law through the two finest points.
 class ProgenyCurve {
  public:
   // Throws std::invalid_argument for t10 ∉ (0, 100], a malformed beta table, or a table whose t_n
@@ -40,8 +40,8 @@ class ProgenyCurve {
 
   double passing(double x, double parent_size) const { return passing_relative(x / parent_size); }
   double passing_relative(double y) const;
-  // lim P(y) for y → 1⁻: 100 except for `linear` with t10 < 10. The rest, 100 − top_passing(), is the
-  // mass of the unbroken residue: no fragment can be coarser than the parent.
+  // lim P(y) for y → 1⁻: 100 except for `linear` with t10 < 10. The rest, 100 − top_passing(), is
+  // the mass of the unbroken residue: no fragment can be coarser than the parent.
   double top_passing() const;
   double t10() const { return t10_; }
   ProgenyFamily family() const { return family_; }
@@ -53,7 +53,7 @@ class ProgenyCurve {
   };
   ProgenyFamily family_;
   double t10_;
-  double exponent_ = 0.0;     // m of gaudin-schumann; slope of the fine tail of beta
+  double exponent_ = 0.0;      // m of gaudin-schumann; slope of the fine tail of beta
   std::vector<Point> points_;  // beta only, ln y increasing, last (0, 100)
 };
 
@@ -65,9 +65,9 @@ struct Fragment {
 // The fragments below min_size, not simulated (SPEC §3.5): their total mass and their size
 // distribution as a cumulative curve on bins of equal width min_size / bins.
 struct FinesRecord {
-  double mass = 0.0;             // kg
-  std::vector<double> sizes;     // upper edges of the bins, increasing, the last is min_size (m)
-  std::vector<double> passing;   // cumulative % of the fines mass finer than sizes[j]; the last 100
+  double mass = 0.0;            // kg
+  std::vector<double> sizes;    // upper edges of the bins, increasing, the last is min_size (m)
+  std::vector<double> passing;  // cumulative % of the fines mass finer than sizes[j]; the last 100
   std::vector<double> bin_masses() const;  // mass in each bin (kg); sums to mass
 };
 
@@ -97,11 +97,13 @@ FragmentSample sample_fragments(double parent_mass, double parent_size, double d
                                 const ProgenyCurve &curve, double min_size, BodyRng &rng,
                                 double jitter = 0.5, int fines_bins = 10);
 
-// sup over x ∈ [min_size, L) of |F(x) − P(x)| in %, F the realised cumulative mass % passing x
-// (fines included), P the curve. The supremum of a step function against a monotone curve is
-// reached at the steps, so it is evaluated exactly there.
+// sup over x ∈ [min_size, max_size) of |F(x) − P(x)| in %, F the realised cumulative mass %
+// passing x (fines included), P the curve; max_size ≤ 0 means the parent size L. The supremum of
+// a step function against a monotone curve is reached at the steps, so it is evaluated exactly
+// there.
 double realised_curve_deviation(const FragmentSample &sample, const ProgenyCurve &curve,
-                                double parent_mass, double parent_size, double min_size);
+                                double parent_mass, double parent_size, double min_size,
+                                double max_size = 0.0);
 
 }  // namespace crush::tavares
 

@@ -28,7 +28,8 @@ double e50_of_size(const Parameters &parameters, double size) {
 StrengthDistribution::StrengthDistribution(double e50, double emax_ratio, double sigma2)
     : e50_(e50), emax_(emax_ratio * e50), sigma_(std::sqrt(sigma2)) {
   if (!(e50 > 0.0) || !std::isfinite(e50))
-    throw std::invalid_argument("tavares: e50 = " + number(e50) + " J/kg is not allowed; E50 must be finite and > 0");
+    throw std::invalid_argument("tavares: e50 = " + number(e50) +
+                                " J/kg is not allowed; E50 must be finite and > 0");
   if (!(emax_ratio > 1.0) || !std::isfinite(emax_ratio))
     throw std::invalid_argument("tavares: emax_ratio = " + number(emax_ratio) +
                                 " is not allowed; emax_ratio must be finite and > 1");
@@ -40,7 +41,8 @@ StrengthDistribution::StrengthDistribution(double e50, double emax_ratio, double
 }
 
 StrengthDistribution::StrengthDistribution(const Parameters &parameters, double size)
-    : StrengthDistribution(e50_of_size(parameters, size), parameters.emax_ratio, parameters.sigma2) {}
+    : StrengthDistribution(e50_of_size(parameters, size), parameters.emax_ratio,
+                           parameters.sigma2) {}
 
 double StrengthDistribution::standard_score(double e) const {
   // (ln E* − ln E*50)/σ written as ln(E/E50) + ln((Emax − E50)/(Emax − E)): exactly 0 at E50

@@ -26,7 +26,8 @@ class StrengthDistribution {
   double cdf(double e) const;       // P(E); 0 for E ≤ 0, 1 for E ≥ Emax
   double pdf(double e) const;       // dP/dE, 1/(J/kg); 0 outside (0, Emax)
   double quantile(double u) const;  // P⁻¹(u) in closed form, u ∈ (0, 1); throws otherwise
-  // E50b(e) = P⁻¹(P(e)/2): median strength of the bodies that break at specific energy e (SPEC §3.3).
+  // E50b(e) = P⁻¹(P(e)/2): median strength of the bodies that break at specific energy e (SPEC
+  // §3.3).
   double e50b(double e) const;
   // Initial fracture energy of a body with strength quantile u (body_quantile()).
   double sample(double u) const { return quantile(u); }
@@ -36,7 +37,7 @@ class StrengthDistribution {
 
   double e50_;
   double emax_;
-  double sigma_;      // √σ²
+  double sigma_;  // √σ²
   double ln_e50_star_;
 };
 

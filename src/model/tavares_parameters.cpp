@@ -16,8 +16,8 @@ std::string number(double value) {
 }
 
 [[noreturn]] void reject(const std::string &keyword, double value, const std::string &allowed) {
-  throw std::invalid_argument("tavares: " + keyword + " = " + number(value) +
-                              " is not allowed; " + keyword + " must be " + allowed);
+  throw std::invalid_argument("tavares: " + keyword + " = " + number(value) + " is not allowed; " +
+                              keyword + " must be " + allowed);
 }
 
 // The comparisons are written so that NaN fails them.
@@ -114,9 +114,12 @@ std::string to_string(T10Normalisation normalisation) {
 
 std::string to_string(ProgenyFamily family) {
   switch (family) {
-    case ProgenyFamily::linear: return "linear";
-    case ProgenyFamily::gaudin_schumann: return "gaudin-schumann";
-    case ProgenyFamily::beta: return "beta";
+    case ProgenyFamily::linear:
+      return "linear";
+    case ProgenyFamily::gaudin_schumann:
+      return "gaudin-schumann";
+    case ProgenyFamily::beta:
+      return "beta";
   }
   return "linear";
 }

@@ -10,7 +10,7 @@ namespace crush::tavares {
 
 // Which energy normalises the breakage energy in t10 = A [1 - exp(-b' e_cb / Ê)] (SPEC §3.3).
 enum class T10Normalisation {
-  e50b,      // Ê = E50b(e_cb) = P⁻¹(P(e_cb)/2), the median strength of the bodies that break at e_cb
+  e50b,  // Ê = E50b(e_cb) = P⁻¹(P(e_cb)/2), the median strength of the bodies that break at e_cb
   fracture,  // Ê = E_{n-1}, the body's own current fracture energy
 };
 
@@ -26,19 +26,19 @@ struct BetaRow {
 };
 
 struct Parameters {
-  double e_inf = 150.0;        // E∞ of E50(d) = E∞ [1 + (d0/d)^φ], J/kg
-  double d0 = 0.79e-3;         // d0, m
-  double phi = 1.3;            // φ
-  double sigma2 = 0.09;        // σ², variance of ln E* (SPEC §5 reads the source's σ₂ as σ²)
-  double emax_ratio = 4.0;     // Emax / E50
-  double gamma = 5.0;          // γ of the damage law
-  double A = 63.4;             // A of t10, in %
-  double b_prime = 0.033;      // b′ of t10, dimensionless
+  double e_inf = 150.0;     // E∞ of E50(d) = E∞ [1 + (d0/d)^φ], J/kg
+  double d0 = 0.79e-3;      // d0, m
+  double phi = 1.3;         // φ
+  double sigma2 = 0.09;     // σ², variance of ln E* (SPEC §5 reads the source's σ₂ as σ²)
+  double emax_ratio = 4.0;  // Emax / E50
+  double gamma = 5.0;       // γ of the damage law
+  double A = 63.4;          // A of t10, in %
+  double b_prime = 0.033;   // b′ of t10, dimensionless
   T10Normalisation t10_norm = T10Normalisation::e50b;
   ProgenyFamily progeny = ProgenyFamily::linear;  // the study's own form
   std::vector<BetaRow> beta_table;                // needed when progeny == beta
-  double e_min = 0.1;          // loading cycles below this specific energy do nothing, J/kg
-  double min_size = 1.0e-3;    // fragments smaller than this become unresolved fines, m
+  double e_min = 0.1;        // loading cycles below this specific energy do nothing, J/kg
+  double min_size = 1.0e-3;  // fragments smaller than this become unresolved fines, m
 
   // Throws std::invalid_argument naming the keyword, the value and the allowed range for the first
   // parameter out of range (σ² ≤ 0, Emax/E50 ≤ 1, E∞ ≤ 0, d0 < 0, φ < 0, γ ≤ 0, A ∉ (0,100],

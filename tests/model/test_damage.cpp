@@ -27,7 +27,8 @@ double bisect_damage(double ratio, double gamma) {
 
 TEST(Damage, ResidualOfTheImplicitEquationIsBelow1e12) {
   for (double gamma : {2.0, 5.0, 7.0}) {
-    for (double ratio : {1e-6, 1e-4, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 0.999, 1 - 1e-6, 1 - 1e-9}) {
+    for (double ratio :
+         {1e-6, 1e-4, 0.01, 0.1, 0.3, 0.5, 0.7, 0.9, 0.99, 0.999, 1 - 1e-6, 1 - 1e-9}) {
       const double d = solve_damage(ratio, gamma);
       EXPECT_GT(d, 0.0);
       EXPECT_LT(d, 1.0);
@@ -47,7 +48,8 @@ TEST(Damage, AgreesWithTheExplicitInverse) {
 TEST(Damage, SmallRatioFollowsTheLeadingOrder) {
   // D* → [2γ r / (2γ + 5)]^(2γ/5) as r → 0; at γ = 5, D* ≈ (2r/3)².
   const double r = 1e-6;
-  EXPECT_NEAR(solve_damage(r, 5.0), std::pow(2.0 * r / 3.0, 2.0), 1e-6 * std::pow(2.0 * r / 3.0, 2.0));
+  EXPECT_NEAR(solve_damage(r, 5.0), std::pow(2.0 * r / 3.0, 2.0),
+              1e-6 * std::pow(2.0 * r / 3.0, 2.0));
   EXPECT_EQ(solve_damage(0.0, 5.0), 0.0);
 }
 

@@ -18,9 +18,12 @@ constexpr double density = 2700.0;
 double sphere_mass(double size) { return density * M_PI / 6.0 * size * size * size; }
 
 // t_n rows with α = 1, for which I_x(1, β) = 1 − (1 − x)^β is known in closed form.
-const std::vector<BetaRow> analytic_table = {{2, 1.0, 6.0}, {4, 1.0, 2.5}, {25, 1.0, 0.4}, {50, 1.0, 0.2}};
+const std::vector<BetaRow> analytic_table = {
+    {2, 1.0, 6.0}, {4, 1.0, 2.5}, {25, 1.0, 0.4}, {50, 1.0, 0.2}};
 
-double exact_tn(double beta, double t10) { return 100.0 * (1.0 - std::pow(1.0 - t10 / 100.0, beta)); }
+double exact_tn(double beta, double t10) {
+  return 100.0 * (1.0 - std::pow(1.0 - t10 / 100.0, beta));
+}
 
 // Neumaier sum, so that the test's own rounding does not hide or fake an error.
 double compensated_sum(const std::vector<double> &values) {
@@ -49,9 +52,9 @@ TEST(T10, LimitsAndFormula) {
 }
 
 TEST(T10, E50bNormalisationGivesAtLeastTheFractureOne) {
-  // A body breaks as soon as e_c exceeds E_{n−1}, so e_cb = E_{n−1}; E50b(e_cb) is the median of the
-  // strengths below e_cb, hence below E_{n−1}, and t10 with E50b is the larger. Intact and damaged
-  // bodies alike.
+  // A body breaks as soon as e_c exceeds E_{n−1}, so e_cb = E_{n−1}; E50b(e_cb) is the median of
+  // the strengths below e_cb, hence below E_{n−1}, and t10 with E50b is the larger. Intact and
+  // damaged bodies alike.
   Parameters e50b, fracture;
   fracture.t10_norm = T10Normalisation::fracture;
   const StrengthDistribution strength(e50b, 0.020);
@@ -92,7 +95,8 @@ TEST(ProgenyCurve, BetaUsesTheIncompleteBetaAndInterpolatesOnLogSize) {
   const double t = 30.0;
   const ProgenyCurve beta(ProgenyFamily::beta, t, analytic_table);
   for (const BetaRow &row : analytic_table)
-    EXPECT_NEAR(beta.passing_relative(1.0 / row.n), exact_tn(row.beta, t), 1e-10) << "n = " << row.n;
+    EXPECT_NEAR(beta.passing_relative(1.0 / row.n), exact_tn(row.beta, t), 1e-10)
+        << "n = " << row.n;
   // Halfway between n = 4 and n = 10 in ln size, halfway between t4 and t10.
   EXPECT_NEAR(beta.passing_relative(1.0 / std::sqrt(40.0)), 0.5 * (exact_tn(2.5, t) + t), 1e-10);
   // Between n = 2 and the parent (100 % at n = 1).
@@ -135,7 +139,8 @@ Charges charges(const FragmentSample &s, const ProgenyCurve &curve, double mass,
 
 TEST(SampleFragments, ConservesMassExactlyOverManyRandomParents) {
   BodyRng draw(5, 0, 0, RandomStream::geometry);
-  const ProgenyFamily families[] = {ProgenyFamily::linear, ProgenyFamily::gaudin_schumann, ProgenyFamily::beta};
+  const ProgenyFamily families[] = {ProgenyFamily::linear, ProgenyFamily::gaudin_schumann,
+                                    ProgenyFamily::beta};
   for (int parent = 0; parent < 10000; ++parent) {
     const double size = 0.005 + 0.035 * draw.uniform();
     const double mass = sphere_mass(size) * (0.5 + draw.uniform());  // sizes need not be d_eq
@@ -155,13 +160,15 @@ TEST(SampleFragments, ConservesMassExactlyOverManyRandomParents) {
     }
     ASSERT_GE(s.fines.mass, 0.0);
     ASSERT_NEAR(compensated_sum(masses), mass, 1e-12 * mass) << "parent " << parent;
-    ASSERT_TRUE(std::is_sorted(s.fragments.begin(), s.fragments.end(),
-                               [](const Fragment &a, const Fragment &b) { return a.size > b.size; }));
+    ASSERT_TRUE(
+        std::is_sorted(s.fragments.begin(), s.fragments.end(),
+                       [](const Fragment &a, const Fragment &b) { return a.size > b.size; }));
 
     // Deterministic bound (see sample_fragments): one straddling fragment at max(θ, 1 − θ) ≤
     // (1 + jitter)/2 of its mass, plus the fragments and leftovers the walk cut short.
     const Charges c = charges(s, curve, mass, size, min_size);
-    const double bound = 100.0 * ((0.5 + 0.5 * jitter) * c.largest + c.smallest + c.leftover + c.residue);
+    const double bound =
+        100.0 * ((0.5 + 0.5 * jitter) * c.largest + c.smallest + c.leftover + c.residue);
     ASSERT_LE(realised_curve_deviation(s, curve, mass, size, min_size), bound + 1e-9)
         << "parent " << parent << " family " << to_string(curve.family()) << " t10 " << t;
   }
@@ -177,7 +184,8 @@ TEST(SampleFragments, DeviationIsSetByTheLargestFragment) {
     const int seeds = 200;
     for (int seed = 0; seed < seeds; ++seed) {
       BodyRng a(seed, 1, 0, RandomStream::fragments), b(seed, 1, 0, RandomStream::fragments);
-      const FragmentSample midpoint = sample_fragments(mass, size, density, curve, min_size, a, 0.0);
+      const FragmentSample midpoint =
+          sample_fragments(mass, size, density, curve, min_size, a, 0.0);
       const FragmentSample jittered = sample_fragments(mass, size, density, curve, min_size, b);
       const double w_mid = 100.0 * midpoint.fragments.front().mass / mass;
       const double w_jit = 100.0 * jittered.fragments.front().mass / mass;
@@ -196,10 +204,11 @@ TEST(SampleFragments, MeanRealisedCurveFollowsPBelowTheCoarsestFragments) {
   // Averaged over seeds, the mass passing L/10 and L/4 matches P within 4 standard errors plus a
   // quarter of the mass fraction w(x) of one fragment of that size: near the top of the curve few
   // fragments lie above x, so where the straddling one falls is not yet mixed and its count keeps
-  // a bias of a fraction of w(x) (0.17 w(x) measured at the worst case here, linear t10 = 25 at L/4).
-  // jitter 1 is far worse (−2.9 % at L/4 for gaudin-schumann): see sample_fragments.
+  // a bias of a fraction of w(x) (0.17 w(x) measured at the worst case here, linear t10 = 25 at
+  // L/4). jitter 1 is far worse (−2.9 % at L/4 for gaudin-schumann): see sample_fragments.
   const double size = 0.020, mass = sphere_mass(size), min_size = 1e-3;
-  for (const ProgenyFamily family : {ProgenyFamily::linear, ProgenyFamily::gaudin_schumann, ProgenyFamily::beta}) {
+  for (const ProgenyFamily family :
+       {ProgenyFamily::linear, ProgenyFamily::gaudin_schumann, ProgenyFamily::beta}) {
     const ProgenyCurve curve(family, 25.0, analytic_table);
     for (const double sieve : {size / 10, size / 4}) {
       const int seeds = 400;
@@ -238,7 +247,8 @@ TEST(SampleFragments, FinesRecordIsACumulativeCurveOfTheFinesMass) {
   // Below the leftovers, the fines follow P scaled to their mass: at a quarter of min_size
   // P(x)/P(min_size) = (1/4)^m of the curve's own share of the fines.
   const double own = mass * curve.passing(min_size, size) / 100.0;
-  EXPECT_NEAR(f.passing[1] * f.mass / 100.0, own * std::pow(0.25, std::log10(100.0 / 30.0)), 1e-12 * own);
+  EXPECT_NEAR(f.passing[1] * f.mass / 100.0, own * std::pow(0.25, std::log10(100.0 / 30.0)),
+              1e-12 * own);
 }
 
 TEST(SampleFragments, SameKeySameFragments) {
@@ -248,7 +258,8 @@ TEST(SampleFragments, SameKeySameFragments) {
   const FragmentSample x = sample_fragments(mass, size, density, curve, 1e-3, a);
   const FragmentSample y = sample_fragments(mass, size, density, curve, 1e-3, b);
   ASSERT_EQ(x.fragments.size(), y.fragments.size());
-  for (size_t i = 0; i < x.fragments.size(); ++i) EXPECT_EQ(x.fragments[i].mass, y.fragments[i].mass);
+  for (size_t i = 0; i < x.fragments.size(); ++i)
+    EXPECT_EQ(x.fragments[i].mass, y.fragments[i].mass);
   EXPECT_EQ(x.fines.mass, y.fines.mass);
 }
 
@@ -275,7 +286,8 @@ TEST(SampleFragments, BadArgumentsNameTheirValue) {
   EXPECT_THROW(sample_fragments(0.0, 0.01, density, curve, 1e-3, rng), std::invalid_argument);
   EXPECT_THROW(sample_fragments(1e-3, 0.01, -1.0, curve, 1e-3, rng), std::invalid_argument);
   EXPECT_THROW(sample_fragments(1e-3, 0.01, density, curve, 1e-3, rng, 1.5), std::invalid_argument);
-  EXPECT_THROW(sample_fragments(1e-3, 0.01, density, curve, 1e-3, rng, 0.5, 0), std::invalid_argument);
+  EXPECT_THROW(sample_fragments(1e-3, 0.01, density, curve, 1e-3, rng, 0.5, 0),
+               std::invalid_argument);
 }
 
 }  // namespace

@@ -18,7 +18,8 @@ struct Case {
   const char *name;
   double e50, emax_ratio, sigma2;
 };
-const Case cases[] = {{"limestone", 0.0, 4.0, 0.09}, {"broad", 80.0, 10.0, 0.5}, {"narrow", 400.0, 1.5, 0.02}};
+const Case cases[] = {
+    {"limestone", 0.0, 4.0, 0.09}, {"broad", 80.0, 10.0, 0.5}, {"narrow", 400.0, 1.5, 0.02}};
 
 StrengthDistribution make(const Case &c) {
   if (c.e50 > 0.0) return StrengthDistribution(c.e50, c.emax_ratio, c.sigma2);
@@ -28,7 +29,7 @@ StrengthDistribution make(const Case &c) {
 TEST(Strength, E50OfSizeFollowsTheSizeLaw) {
   const Parameters p;  // E∞ = 150 J/kg, d0 = 0.79 mm, φ = 1.3
   EXPECT_NEAR(e50_of_size(p, 0.020), 150.0 * (1.0 + std::pow(0.79 / 20.0, 1.3)), 1e-12);
-  EXPECT_NEAR(e50_of_size(p, 0.79e-3), 300.0, 1e-12);  // d = d0 doubles E∞
+  EXPECT_NEAR(e50_of_size(p, 0.79e-3), 300.0, 1e-12);       // d = d0 doubles E∞
   EXPECT_GT(e50_of_size(p, 0.002), e50_of_size(p, 0.020));  // smaller is stronger
   EXPECT_THROW(e50_of_size(p, 0.0), std::invalid_argument);
   const StrengthDistribution s(p, 0.020);
@@ -40,7 +41,8 @@ TEST(Strength, CdfMatchesTheFormulaAndItsMedianIsE50) {
   const StrengthDistribution s(100.0, 4.0, 0.09);
   const double e = 70.0, emax = 400.0;
   const double e_star = e * emax / (emax - e), e50_star = 100.0 * emax / 300.0;
-  const double expected = 0.5 * (1.0 + std::erf((std::log(e_star) - std::log(e50_star)) / std::sqrt(2 * 0.09)));
+  const double expected =
+      0.5 * (1.0 + std::erf((std::log(e_star) - std::log(e50_star)) / std::sqrt(2 * 0.09)));
   EXPECT_NEAR(s.cdf(e), expected, 1e-15);
   EXPECT_NEAR(s.cdf(100.0), 0.5, 1e-15);
   EXPECT_EQ(s.cdf(0.0), 0.0);
@@ -63,7 +65,8 @@ TEST(Strength, PdfIsTheDerivativeOfTheCdf) {
 TEST(Strength, InverseCdfRoundTripsTo1e12Relative) {
   for (const Case &c : cases) {
     const StrengthDistribution s = make(c);
-    for (double u : {1e-12, 1e-9, 1e-6, 1e-3, 0.02, 0.1, 0.3, 0.5, 0.7, 0.9, 0.98, 0.999, 1 - 1e-6, 1 - 1e-9})
+    for (double u :
+         {1e-12, 1e-9, 1e-6, 1e-3, 0.02, 0.1, 0.3, 0.5, 0.7, 0.9, 0.98, 0.999, 1 - 1e-6, 1 - 1e-9})
       EXPECT_NEAR(s.cdf(s.quantile(u)), u, 1e-12 * u) << c.name << " u = " << u;
     // E from P(E): a double u near 1 holds few digits of 1 − u, so stay below u = 1 − 10^-4 there.
     const double e_low = s.quantile(1e-12), e_high = s.quantile(1 - 1e-4);
@@ -90,7 +93,8 @@ TEST(Strength, SamplesFollowTheDistribution) {
     for (int i = 0; i < n; ++i) e[i] = s.sample(body_quantile(20240601, i, 0));
     EXPECT_LT(*std::max_element(e.begin(), e.end()), s.emax()) << c.name;
     std::sort(e.begin(), e.end());
-    // Kolmogorov–Smirnov: D_n against the 1 % critical value 1.6276/√n (asymptotic, exact enough at n = 10^5).
+    // Kolmogorov–Smirnov: D_n against the 1 % critical value 1.6276/√n (asymptotic, exact enough at
+    // n = 10^5).
     double d = 0.0;
     for (int i = 0; i < n; ++i) {
       const double f = s.cdf(e[i]);

@@ -66,15 +66,18 @@ TEST(TavaresParameters, BetaTableIsCheckedWhenTheFamilyIsBeta) {
   EXPECT_THROW(p.validate(), std::invalid_argument);  // no table
   p.beta_table = {{2, 1.5, 0.8}, {4, 1.2, 1.0}};
   EXPECT_NO_THROW(p.validate());
-  for (const BetaRow bad : {BetaRow{1, 1, 1}, BetaRow{3, 0, 1}, BetaRow{3, 1, -1}, BetaRow{4, 1, 1}}) {
+  for (const BetaRow bad :
+       {BetaRow{1, 1, 1}, BetaRow{3, 0, 1}, BetaRow{3, 1, -1}, BetaRow{4, 1, 1}}) {
     Parameters q = p;
     q.beta_table.push_back(bad);
-    EXPECT_THROW(q.validate(), std::invalid_argument) << bad.n << " " << bad.alpha << " " << bad.beta;
+    EXPECT_THROW(q.validate(), std::invalid_argument)
+        << bad.n << " " << bad.alpha << " " << bad.beta;
   }
 }
 
 TEST(TavaresParameters, ParsesBetaTablesAndKeywords) {
-  const auto table = parse_beta_table("# n alpha beta\n2 1.5 0.8\n4 1.2 1.0 ; 25 0.9 2.5\n\n", "test");
+  const auto table =
+      parse_beta_table("# n alpha beta\n2 1.5 0.8\n4 1.2 1.0 ; 25 0.9 2.5\n\n", "test");
   ASSERT_EQ(table.size(), 3u);
   EXPECT_EQ(table[2].n, 25.0);
   EXPECT_EQ(table[2].beta, 2.5);
