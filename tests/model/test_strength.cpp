@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 #include <vector>
 
@@ -86,11 +87,15 @@ TEST(Strength, E50bIsTheMedianOfTheWeakerBodies) {
 }
 
 TEST(Strength, SamplesFollowTheDistribution) {
+  // A run seed per case: the KS statistic is invariant under the monotone map u -> E, so the same
+  // quantiles would give the same D for every parameter set.
   const int n = 100000;
+  std::uint64_t seed = 20240601;
   for (const Case &c : cases) {
     const StrengthDistribution s = make(c);
+    ++seed;
     std::vector<double> e(n);
-    for (int i = 0; i < n; ++i) e[i] = s.sample(body_quantile(20240601, i, 0));
+    for (int i = 0; i < n; ++i) e[i] = s.sample(body_quantile(seed, i, 0));
     EXPECT_LT(*std::max_element(e.begin(), e.end()), s.emax()) << c.name;
     std::sort(e.begin(), e.end());
     // Kolmogorov–Smirnov: D_n against the 1 % critical value 1.6276/√n (asymptotic, exact enough at
