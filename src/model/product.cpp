@@ -147,7 +147,10 @@ Product compute_product(const Ledger &ledger, const ProductOptions &options) {
   out.e_dissipated = ledger.header.number("e_dissipated");
 
   const std::vector<Piece> pieces = ledger_pieces(ledger, options.size);
-  const double total = out.feed_mass_kg;
+  // Percentages of the product mass: the rows' sum, equal to feed_mass within the ledger's 1e-9, so
+  // that the distributions add up to 100 % and eta stays <= 1 to rounding.
+  double total = 0.0;
+  for (const Piece &p : pieces) total += p.mass_kg;
   double size_sum = 0.0;
   for (const Piece &p : pieces) {
     if (p.fines) {

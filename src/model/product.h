@@ -2,7 +2,8 @@
 // bin, cumulative mass % passing at sieves, t10 relative to the feed size, largest fragment, number
 // and mean size of fragments, and η (the maximum continuous crushing degree).
 //
-// Rules (all sizes in mm, masses in kg, percentages of the feed mass):
+// Rules (all sizes in mm, masses in kg, percentages of the product mass = the sum of the rows,
+// which the ledger reader holds equal to feed_mass within 1e-9):
 // - A piece is a ledger row; its size is d_eq or d_sieve (SizeDefinition). Body rows are fragments;
 //   fines rows are unresolved fines of upper size d and enter only mass measures.
 // - Bins of width w from 0: bin k is [k·w, (k+1)·w) for a body; a fines row of upper size d lies in
@@ -14,7 +15,7 @@
 //   P = 0 below the smallest size and 100 at and above the largest.
 // - η: the occupied bins (mass > 0, fines included) split into runs of consecutive occupied bins; the
 //   longest run wins, on equal length the one with more mass, then the finer one; η = its mass /
-//   feed mass. By this definition an unbroken particle (one occupied bin) has η = 1.
+//   product mass. By this definition an unbroken particle (one occupied bin) has η = 1.
 // - count, mean and largest are over bodies only (0 when there are none).
 // - Sizes within 1e-9 (relative) of a bin edge or sieve are taken as lying on it.
 #ifndef CRUSH_MODEL_PRODUCT_H
