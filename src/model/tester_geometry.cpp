@@ -57,9 +57,9 @@ TriangleMesh prism(const std::vector<V2> &polygon, double z0, double z1) {
 
 // Closed solid of revolution about z of a closed profile (r, z), counter-clockwise in the (r, z)
 // half-plane; profile edges on the axis are skipped, profile points on the axis become apexes.
-// Edges away from the axis are split at geometrically growing radii so that the triangles stay
-// about as long as they are wide.
-TriangleMesh revolve(const std::vector<V2> &profile, int segments) {
+// Edges away from the axis are split at radii growing by 1 + aspect * (2 pi / segments), so that the
+// triangles are about `aspect` times as long as they are wide.
+TriangleMesh revolve(const std::vector<V2> &profile, int segments, double aspect = 2.0) {
   const double step = 2.0 * pi / segments;
   std::vector<V2> points;
   for (size_t k = 0; k < profile.size(); ++k) {
@@ -67,7 +67,7 @@ TriangleMesh revolve(const std::vector<V2> &profile, int segments) {
     points.push_back(p);
     const double r_lo = std::min(p.x(), q.x()), r_hi = std::max(p.x(), q.x());
     if (r_lo <= 0.0) continue;
-    const int pieces = std::max(1, int(std::lround(std::log(r_hi / r_lo) / std::log(1.0 + 2.0 * step))));
+    const int pieces = std::max(1, int(std::lround(std::log(r_hi / r_lo) / std::log(1.0 + aspect * step))));
     for (int i = 1; i < pieces; ++i) {
       const double r = p.x() * std::pow(q.x() / p.x(), double(i) / pieces);
       const double s = (r - p.x()) / (q.x() - p.x());
@@ -266,12 +266,14 @@ std::vector<MeshPart> rotor_body(const TesterParameters &p) {
   validate(p);
   const TesterLayout l = layout(p);
   const double R = l.rim_radius, inlet = p.inlet_diameter / 2;
+  // Coarse rings: with a speed ramp the body turns with move/mesh, whose cost grows with its triangles.
+  const double coarse = 8.0;
   return {{"disc", revolve({{0, l.disc_bottom_z}, {R, l.disc_bottom_z}, {R, l.disc_top_z}, {0, l.disc_top_z}},
                            p.segments)},
           {"cone", revolve({{0, 0}, {inlet, 0}, {0, p.cone_height}}, p.segments)},
           {"top_plate", revolve({{inlet, l.top_plate_bottom_z}, {R, l.top_plate_bottom_z},
                                  {R, l.top_plate_top_z}, {inlet, l.top_plate_top_z}},
-                                p.segments)}};
+                                p.segments, coarse)}};
 }
 
 std::vector<MeshPart> chamber(const TesterParameters &p) {
