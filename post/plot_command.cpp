@@ -120,7 +120,7 @@ std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups) {
       figures.push_back({name, data,
                          "set title " + quoted(label + " against " + axis + " (mean ± 95 % CI)") +
                              " noenhanced\nset xlabel " + quoted(axis) + " noenhanced\nset ylabel " + quoted(label) +
-                             " noenhanced\nset grid\nset key outside right\nset offsets graph 0.05, graph 0.05, 0, 0\n" +
+                             " noenhanced\nset grid\nset key outside right\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n" +
                              plot + "\n"});
     }
   }
