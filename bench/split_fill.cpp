@@ -6,6 +6,7 @@
 #include "model/voronoi_split.h"
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -30,6 +31,7 @@ int main(int argc, char **argv) {
 
   double total = 0.0, best = 1e30, worst_error = 0.0, coverage = 0.0, gap = 0.0, split_time = 0.0;
   int diagrams = 0;
+  const std::clock_t cpu0 = std::clock();
   for (int r = 0; r < repetitions; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
     const crush::SplitResult split =
@@ -50,6 +52,9 @@ int main(int argc, char **argv) {
         gap += q.largest_surface_gap / split.cells[i].equivalent_diameter() / split.cells.size();
       }
   }
+  const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
+  std::printf("CPU time per split+fill (less sensitive to a loaded machine): %.3f ms\n",
+              1e3 * cpu / repetitions);
   std::printf("split into 50 + fill 8 spheres: mean %.3f ms, best %.3f ms over %d runs\n",
               1e3 * total / repetitions, 1e3 * best, repetitions);
   std::printf("of which split %.3f ms, fill %.3f ms\n", 1e3 * split_time / repetitions,
