@@ -178,6 +178,29 @@ TEST(TesterGeometry, ExitTrajectoriesHitAnImpactFacePerpendicularly) {
   EXPECT_LT(worst * 180 / pi, 3.0);
 }
 
+// The meshes committed under meshes/ are what crush-mesh makes from the defaults (meshes/README.md),
+// closed and oriented outwards after the round trip through the STL text.
+TEST(TesterGeometry, CommittedMeshesAreTheGeneratedOnes) {
+  const std::string file = __FILE__;
+  const std::string root = file.substr(0, file.rfind("/tests/model/"));
+  const TesterParameters p;
+  const std::vector<std::pair<std::string, std::vector<MeshPart>>> files = {
+      {"rotor_pipes", rotor_pipes(p)}, {"rotor_body", rotor_body(p)}, {"chamber", chamber(p)},
+      {"feed_tube", feed_tube(p)},     {"impact_plate", impact_plate(p)}};
+  for (const auto &[name, parts] : files) {
+    SCOPED_TRACE(name);
+    const TriangleMesh generated = merge(parts), stored = read_stl(root + "/meshes/" + name + ".stl");
+    ASSERT_EQ(stored.size(), generated.size()) << "regenerate: build/crush-mesh --out meshes";
+    double deviation = 0;
+    for (size_t i = 0; i < stored.size(); ++i)
+      deviation = std::max({deviation, (stored[i].a - generated[i].a).norm(), (stored[i].b - generated[i].b).norm(),
+                            (stored[i].c - generated[i].c).norm()});
+    EXPECT_LT(deviation, 1e-10) << "regenerate: build/crush-mesh --out meshes";
+    EXPECT_TRUE(is_closed(stored));
+    EXPECT_NEAR(signed_volume(stored), signed_volume(generated), 1e-9 * signed_volume(generated));
+  }
+}
+
 TEST(TesterGeometry, BadParameterNamesItTheValueAndWhatIsAllowed) {
   TesterParameters p;
   p.pipe_sides = 6;
