@@ -61,8 +61,10 @@ struct TangentialState {
 
 // One step of the tangential spring (SPEC §2.2): rotate the previous force into the current
 // tangent plane (unit normal n, magnitude kept), add −K_t·v_t·Δt, then cap at μ·F_n. A sticking
-// contact starts sliding when the trial force exceeds μ_s·F_n; a sliding one sticks again when the
-// trial force falls back inside μ_d·F_n.
+// contact starts sliding when the trial force exceeds μ_s·F_n. A sliding one goes on sliding while
+// the slip still drives the spring outwards past μ_d·F_n; it sticks again (and holds up to μ_s·F_n)
+// once the trial force falls back inside μ_d·F_n or the slip stops or reverses — so a contact at
+// rest whose force sits at the dynamic cap (or whose F_n shrank) is sticking, not sliding.
 inline void tangential_step(TangentialState &state, const double normal[3],
                             const double tangential_velocity[3], double stiffness, double dt,
                             double normal_force, const Friction &friction) {
@@ -73,15 +75,18 @@ inline void tangential_step(TangentialState &state, const double normal[3],
   const double projected = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   if (projected > 0.0)
     for (int k = 0; k < 3; ++k) f[k] *= old_magnitude / projected;
-  for (int k = 0; k < 3; ++k) f[k] -= stiffness * tangential_velocity[k] * dt;
+  double outward = 0.0;  // (rotated force)·(spring increment) > 0: the slip loads the spring
+  for (int k = 0; k < 3; ++k) {
+    const double increment = -stiffness * tangential_velocity[k] * dt;
+    outward += f[k] * increment;
+    f[k] += increment;
+  }
 
   const double trial = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   const double static_limit = friction.static_coefficient * normal_force;
   const double dynamic_limit = friction.dynamic_coefficient * normal_force;
-  if (state.sliding)
-    state.sliding = trial > dynamic_limit;
-  else if (trial > static_limit)
-    state.sliding = true;
+  if (state.sliding) state.sliding = trial > dynamic_limit && outward > 0.0;
+  if (!state.sliding && trial > static_limit) state.sliding = true;
   if (state.sliding && trial > 0.0)
     for (int k = 0; k < 3; ++k) f[k] *= dynamic_limit / trial;
 }

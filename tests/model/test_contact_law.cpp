@@ -96,6 +96,30 @@ TEST(Tangential, SticksBelowStaticLimitThenSlidesAtDynamicLimit) {
   EXPECT_DOUBLE_EQ(state.force[0], 0.15);
 }
 
+// A contact that slid and came to rest sticks again: its force sat at the dynamic cap μ_d·F_n,
+// F_n then shrank a little, and a later load between μ_d·F_n and μ_s·F_n is held (static
+// friction), not capped at μ_d·F_n as if the contact were still sliding.
+TEST(Tangential, ContactAtRestAfterSlidingSticksAndHoldsUpToStaticLimit) {
+  const double n[3] = {0, 0, 1}, slip[3] = {-1.0, 0, 0}, rest[3] = {0, 0, 0}, load[3] = {-1.0, 0, 0};
+  const Friction friction{0.5, 0.2};
+  TangentialState state{{0, 0, 0}, false};
+  for (int i = 0; i < 6; ++i) tangential_step(state, n, slip, 100.0, 1e-3, 1.0, friction);
+  ASSERT_TRUE(state.sliding);
+  EXPECT_DOUBLE_EQ(state.force[0], 0.2);
+  tangential_step(state, n, rest, 100.0, 1e-3, 0.99, friction);  // at rest, F_n shrinks by 1 %
+  EXPECT_FALSE(state.sliding);
+  EXPECT_DOUBLE_EQ(state.force[0], 0.2);  // 0.2 ≤ μ_s·0.99: held
+  for (int i = 0; i < 2; ++i) tangential_step(state, n, load, 100.0, 1e-3, 0.99, friction);
+  EXPECT_FALSE(state.sliding);
+  EXPECT_NEAR(state.force[0], 0.4, 1e-12);  // above μ_d·F_n = 0.198, below μ_s·F_n = 0.495
+  // Slip that goes on keeps the contact sliding at the dynamic limit.
+  for (int i = 0; i < 2; ++i) tangential_step(state, n, slip, 100.0, 1e-3, 0.99, friction);
+  EXPECT_TRUE(state.sliding);
+  tangential_step(state, n, slip, 100.0, 1e-3, 0.99, friction);
+  EXPECT_TRUE(state.sliding);
+  EXPECT_DOUBLE_EQ(state.force[0], 0.2 * 0.99);
+}
+
 TEST(Tangential, SpringRotatesWithTheContactPlaneKeepingItsMagnitude) {
   const double n[3] = {0, std::sin(0.1), std::cos(0.1)}, v[3] = {0, 0, 0};
   TangentialState state{{0, 0.3, 0}, false};
