@@ -74,4 +74,9 @@ add_test(NAME contact.slide_to_roll
          COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} slide WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME contact.rolling_friction_epsd2
          COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} epsd2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Flat multisphere block on an incline (tilted gravity): sticks below mu_s, slides at g(sin - mu_d cos).
+foreach(mode stick slide)
+  add_test(NAME contact.incline_block.${mode}
+           COMMAND ${SCENES}/contact/incline.sh ${CRUSH_EXE} ${mode} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
 # (end of the issue 3 contact checks)
