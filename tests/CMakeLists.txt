@@ -79,4 +79,7 @@ foreach(mode stick slide)
   add_test(NAME contact.incline_block.${mode}
            COMMAND ${SCENES}/contact/incline.sh ${CRUSH_EXE} ${mode} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+# e = 1, mu = 0: energy of a gas of spheres in a box conserved over > 10^4 collisions.
+add_test(NAME contact.elastic_gas_energy
+         COMMAND ${SCENES}/contact/gas.sh ${CRUSH_EXE} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # (end of the issue 3 contact checks)
