@@ -82,4 +82,9 @@ endforeach()
 # e = 1, mu = 0: energy of a gas of spheres in a box conserved over > 10^4 collisions.
 add_test(NAME contact.elastic_gas_energy
          COMMAND ${SCENES}/contact/gas.sh ${CRUSH_EXE} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Serial and 2 ranks give the same thermo output (to 1e-9 relative: summation order).
+add_test(NAME contact.serial_vs_mpi
+         COMMAND ${SCENES}/contact/mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(contact.serial_vs_mpi PROPERTIES PROCESSORS 2)
 # (end of the issue 3 contact checks)
