@@ -22,7 +22,9 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include "liggghts/command_crush_feed.h"
 #include "liggghts/contact_styles.h"
+#include "liggghts/fix_breakage_tavares.h"
 #include "liggghts/fix_crush_banner.h"
 #include "liggghts/fix_crush_contact.h"
 
@@ -60,8 +62,21 @@ struct FixStyle {
 const FixStyle kFixes[] = {
     {"crush/banner", &create_fix<LAMMPS_NS::FixCrushBanner>,
      "prints a banner at init (example style of the build foundation)"},
+    {"breakage/tavares", &create_fix<LAMMPS_NS::FixBreakageTavares>,
+     "Tavares breakage with cumulative damage; fragments as Voronoi-cell clumps"},
     {"crush/contact", &create_fix<LAMMPS_NS::FixCrushContact>,
      "per-sphere contact energy and largest normal force; contact timestep check"},
+};
+
+struct CommandStyle {
+  const char *name;
+  CommandCreator run;
+  const char *summary;
+};
+
+const CommandStyle kCommands[] = {
+    {"crush/feed", &crush_feed_command,
+     "creates a particle (STL polyhedron as a sphere clump) tracked by fix breakage/tavares"},
 };
 
 const StyleInfo kContactModels[] = {
@@ -80,11 +95,16 @@ void register_styles(LAMMPS_NS::LAMMPS *lmp) {
   if (!lmp || !lmp->modify) return;
   auto &fixes = *(lmp->modify->*stolen(FixMapTag{}));
   for (const FixStyle &f : kFixes) fixes[f.name] = f.create;
+  if (lmp->input) {
+    auto &commands = *(lmp->input->*stolen(CommandMapTag{}));
+    for (const CommandStyle &c : kCommands) commands[c.name] = c.run;
+  }
 }
 
 std::vector<StyleInfo> registered_styles() {
   std::vector<StyleInfo> out;
   for (const FixStyle &f : kFixes) out.push_back({"fix", f.name, f.summary});
+  for (const CommandStyle &c : kCommands) out.push_back({"command", c.name, c.summary});
   for (const StyleInfo &m : kContactModels) out.push_back(m);
   return out;
 }

@@ -1,0 +1,585 @@
+#include "liggghts/fix_breakage_tavares.h"
+
+#include <mpi.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "atom.h"
+#include "atom_vec.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_multisphere.h"
+#include "fix_property_atom.h"
+#include "modify.h"
+#include "multisphere.h"
+#include "update.h"
+
+#include "liggghts/fix_crush_contact.h"
+#include "model/body_random.h"
+#include "model/damage.h"
+#include "model/strength.h"
+
+namespace LAMMPS_NS {
+
+namespace {
+
+double number(const std::string &keyword, const char *text) {
+  char *end = nullptr;
+  const double value = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(value))
+    throw std::invalid_argument("keyword " + keyword + ": '" + text + "' is not a number");
+  return value;
+}
+
+long long integer(const std::string &keyword, const char *text, long long lo) {
+  const double value = number(keyword, text);
+  if (value != std::floor(value) || value < lo)
+    throw std::invalid_argument("keyword " + keyword + ": '" + text + "' is not allowed; use an integer >= " +
+                                std::to_string(lo));
+  return static_cast<long long>(value);
+}
+
+bool yes_no(const std::string &keyword, const std::string &text) {
+  if (text == "yes") return true;
+  if (text == "no") return false;
+  throw std::invalid_argument("keyword " + keyword + ": '" + text + "' is not allowed; use yes or no");
+}
+
+std::string read_file(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument("cannot read file " + path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+Eigen::Matrix3d right_handed(Eigen::Matrix3d axes) {
+  if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+  return axes;
+}
+
+}  // namespace
+
+FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
+  try {
+    parse(narg, arg);
+    parameters_.validate();
+  } catch (const std::exception &e) {
+    fail(e.what());
+  }
+  vector_flag = 1;
+  size_vector = 5;
+  global_freq = 1;
+  extvector = 0;
+  force_reneighbor = 1;
+  next_reneighbor = -1;
+}
+
+void FixBreakageTavares::fail(const std::string &message) {
+  error->all(FLERR, ("fix breakage/tavares: " + message).c_str());
+  std::abort();
+}
+
+void FixBreakageTavares::parse(int narg, char **arg) {
+  using crush::tavares::parse_progeny_family;
+  using crush::tavares::parse_t10_normalisation;
+  crush::tavares::Parameters &p = parameters_;
+  const std::map<std::string, double *> reals = {
+      {"e_inf", &p.e_inf},     {"d0", &p.d0},         {"phi", &p.phi},
+      {"sigma2", &p.sigma2},   {"emax_ratio", &p.emax_ratio}, {"gamma", &p.gamma},
+      {"A", &p.A},             {"b_prime", &p.b_prime}, {"e_min", &p.e_min},
+      {"min_size", &p.min_size}, {"single_sphere_size", &fragment_options_.single_sphere_size},
+      {"impact_concentration", &fragment_options_.impact_concentration}};
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const std::string key = arg[iarg];
+    const int values = key == "label" ? 2 : 1;
+    if (iarg + values >= narg) throw std::invalid_argument("keyword " + key + " needs a value");
+    const char *value = arg[iarg + 1];
+    if (reals.count(key)) {
+      *reals.at(key) = number(key, value);
+    } else if (key == "t10_norm") {
+      p.t10_norm = parse_t10_normalisation(value);
+    } else if (key == "progeny") {
+      p.progeny = parse_progeny_family(value);
+    } else if (key == "beta_table") {
+      p.beta_table = crush::tavares::parse_beta_table(read_file(value), value);
+    } else if (key == "spheres") {
+      fragment_options_.spheres = static_cast<int>(integer(key, value, 1));
+    } else if (key == "fines_cells") {
+      fragment_options_.fines_cells = static_cast<int>(integer(key, value, 1));
+    } else if (key == "seed") {
+      seed_ = integer(key, value, 1);
+    } else if (key == "out") {
+      out_dir_ = value;
+    } else if (key == "ledger_every") {
+      ledger_every_ = integer(key, value, 0);
+    } else if (key == "breakage") {
+      breakage_ = yes_no(key, value);
+    } else if (key == "label") {
+      labels_.emplace_back(value, arg[iarg + 2]);
+      ++iarg;
+    } else {
+      throw std::invalid_argument(
+          "unknown keyword " + key +
+          "; allowed are e_inf d0 phi sigma2 emax_ratio gamma A b_prime e_min t10_norm progeny "
+          "beta_table min_size spheres single_sphere_size impact_concentration fines_cells seed "
+          "out ledger_every breakage label");
+    }
+  }
+  if (fragment_options_.single_sphere_size < 0.0)
+    throw std::invalid_argument("keyword single_sphere_size must be >= 0");
+  if (fragment_options_.impact_concentration < 0.0)
+    throw std::invalid_argument("keyword impact_concentration must be >= 0");
+}
+
+void FixBreakageTavares::post_create() {
+  if (!modify->find_fix_property("crushBodyId", "property/atom", "scalar", 0, 0, style, false)) {
+    const char *args[9] = {"crushBodyId", "all", "property/atom", "crushBodyId", "scalar",
+                           "yes", "no", "no", "0."};
+    modify->add_fix_property_atom(9, const_cast<char **>(args), style);
+  }
+  if (!modify->find_fix_style_strict("crush/contact", 0)) {
+    const char *args[3] = {"crush_contact", "all", "crush/contact"};
+    modify->add_fix(3, const_cast<char **>(args));
+  }
+}
+
+int FixBreakageTavares::setmask() { return FixConst::PRE_EXCHANGE | FixConst::END_OF_STEP; }
+
+void FixBreakageTavares::init() {
+  body_id_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property("crushBodyId", "property/atom", "scalar", 0, 0, style));
+  contact_ = static_cast<FixCrushContact *>(modify->find_fix_style_strict("crush/contact", 0));
+  if (modify->n_fixes_style_strict("multisphere") != 1)
+    fail("needs exactly one fix multisphere (fragments are multisphere bodies)");
+  multisphere_ = static_cast<FixMultisphere *>(modify->find_fix_style_strict("multisphere", 0));
+  if (comm->me == 0) {
+    std::error_code ignored;
+    std::filesystem::create_directories(out_dir_, ignored);
+  }
+  refresh_tag_map();
+}
+
+void FixBreakageTavares::add_feed(const Feed &feed) {
+  const crush::MassProperties mp = feed.shape.mass_properties(feed.density);
+  const Eigen::Matrix3d axes = right_handed(mp.principal_axes);
+  crush::ConvexPolyhedron shape = feed.shape.transformed(axes.transpose(), -axes.transpose() * mp.centroid);
+  Pending pending;
+  pending.id = register_body(0, 0, shape, mp.mass);
+  feed_mass_ += mp.mass;
+  feed_size_ = std::max(feed_size_, bodies_.at(pending.id).size);
+  crush::glue::BodySpec &spec = pending.spec;
+  spec.spheres = crush::fill(shape, feed.spheres);
+  spec.mass = mp.mass;
+  spec.density = feed.density;
+  spec.moments = mp.principal_moments;
+  spec.atom_type = feed.atom_type;
+  spec.groupbit = groupbit;
+  spec.pose.centre = feed.pose.centre + feed.pose.rotation * mp.centroid;
+  spec.pose.rotation = feed.pose.rotation * axes;
+  spec.pose.velocity = feed.pose.velocity;
+  spec.pose.omega = feed.pose.omega;
+  pending.in_space = spec.pose;
+  min_type_ = min_type_ ? std::min(min_type_, feed.atom_type) : feed.atom_type;
+  max_type_ = std::max(max_type_, feed.atom_type);
+  pending_.push_back(pending);
+  next_reneighbor = update->ntimestep + 1;
+}
+
+long long FixBreakageTavares::register_body(long long parent, int generation,
+                                            const crush::ConvexPolyhedron &shape, double mass) {
+  const long long id = next_id_++;
+  BodyState body;
+  body.parent = parent;
+  body.generation = generation;
+  body.mass = mass;
+  body.shape = shape;
+  body.size = crush::tavares::volume_equivalent_size(shape.volume());
+  const crush::tavares::StrengthDistribution strength(parameters_, body.size);
+  body.fracture_energy = strength.sample(crush::body_quantile(seed_, id, generation));
+  bodies_.emplace(id, body);
+  return id;
+}
+
+// Multisphere body tag -> body id, from the atoms (a body's owner may hold none of its atoms).
+void FixBreakageTavares::refresh_tag_map() {
+  std::vector<long long> local;
+  const double *ids = body_id_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const int tag = multisphere_->belongs_to(i);
+    if (ids[i] > 0.0 && tag >= 0) {
+      local.push_back(tag);
+      local.push_back(std::llround(ids[i]));
+    }
+  }
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<long long> all(offsets.back() + counts.back());
+  MPI_Allgatherv(local.data(), count, MPI_LONG_LONG, all.data(), counts.data(), offsets.data(),
+                 MPI_LONG_LONG, world);
+  id_of_tag_.clear();
+  for (size_t k = 0; k + 1 < all.size(); k += 2) id_of_tag_[static_cast<int>(all[k])] = all[k + 1];
+}
+
+std::map<long long, FixBreakageTavares::ContactRecord> FixBreakageTavares::gather_contacts() {
+  std::map<long long, ContactRecord> local;
+  const double *ids = body_id_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (ids[i] <= 0.0 || contact_->energy(i) <= 0.0) continue;
+    ContactRecord &r = local[std::llround(ids[i])];
+    r.energy += contact_->energy(i);
+    if (contact_->largest_normal_force(i) > r.force) {
+      r.force = contact_->largest_normal_force(i);
+      for (int k = 0; k < 3; ++k) r.x[k] = atom->x[i][k];
+    }
+  }
+  std::vector<double> packed;
+  for (const auto &[id, r] : local)
+    packed.insert(packed.end(), {static_cast<double>(id), r.energy, r.force, r.x[0], r.x[1], r.x[2]});
+  int count = static_cast<int>(packed.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(offsets.back() + counts.back());
+  MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, world);
+  std::map<long long, ContactRecord> merged;
+  for (size_t k = 0; k + 5 < all.size(); k += 6) {
+    ContactRecord &r = merged[std::llround(all[k])];
+    r.energy += all[k + 1];
+    if (all[k + 2] > r.force) {
+      r.force = all[k + 2];
+      for (int d = 0; d < 3; ++d) r.x[d] = all[k + 3 + d];
+    }
+  }
+  return merged;
+}
+
+// Poses of the requested bodies (all tracked bodies when ids is empty), from their owner ranks.
+std::map<long long, crush::glue::BodyPose> FixBreakageTavares::gather_poses(
+    const std::vector<long long> &ids, bool) {
+  const std::set<long long> wanted(ids.begin(), ids.end());
+  std::vector<double> packed;
+  Multisphere &data = multisphere_->data();
+  for (int ibody = 0; ibody < data.n_body(); ++ibody) {
+    const auto it = id_of_tag_.find(data.tag(ibody));
+    if (it == id_of_tag_.end() || (!wanted.empty() && !wanted.count(it->second))) continue;
+    const crush::glue::BodyPose pose = crush::glue::body_pose(multisphere_, ibody);
+    packed.push_back(static_cast<double>(it->second));
+    packed.push_back(data.atomtype(ibody));
+    for (int k = 0; k < 3; ++k) packed.push_back(pose.centre[k]);
+    for (int k = 0; k < 9; ++k) packed.push_back(pose.rotation.data()[k]);
+    for (int k = 0; k < 3; ++k) packed.push_back(pose.velocity[k]);
+    for (int k = 0; k < 3; ++k) packed.push_back(pose.omega[k]);
+  }
+  constexpr int kRecord = 20;
+  int count = static_cast<int>(packed.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(offsets.back() + counts.back());
+  MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, world);
+  std::map<long long, crush::glue::BodyPose> poses;
+  for (size_t k = 0; k + kRecord - 1 < all.size(); k += kRecord) {
+    crush::glue::BodyPose &pose = poses[std::llround(all[k])];
+    const double *r = &all[k + 2];
+    pose.centre = Eigen::Vector3d(r[0], r[1], r[2]);
+    pose.rotation = Eigen::Map<const Eigen::Matrix3d>(r + 3);
+    pose.velocity = Eigen::Vector3d(r[12], r[13], r[14]);
+    pose.omega = Eigen::Vector3d(r[15], r[16], r[17]);
+  }
+  return poses;
+}
+
+// Bodies are created at the first step of a run, never during its setup: LIGGGHTS's setup of a
+// newly defined fix multisphere resets the body of every atom present then.
+void FixBreakageTavares::setup_pre_exchange() {
+  if (!pending_.empty() || !doomed_.empty()) next_reneighbor = update->ntimestep + 1;
+}
+
+void FixBreakageTavares::pre_exchange() {
+  if (next_reneighbor != update->ntimestep) return;
+  next_reneighbor = -1;
+  if (!pending_.empty() || !doomed_.empty()) replace_bodies();
+}
+
+// Removes all broken parents of the step first, then creates every pending body (DESIGN.md:
+// interleaving body removal and creation corrupts the multisphere body map).
+void FixBreakageTavares::replace_bodies() {
+  std::vector<long long> parents = doomed_;
+  for (const Pending &p : pending_)
+    if (p.parent) parents.push_back(p.parent);
+  std::map<long long, crush::glue::BodyPose> poses;
+  std::map<long long, int> owner_type;
+  if (!parents.empty()) poses = gather_poses(parents, true);
+
+  const std::set<long long> doomed(doomed_.begin(), doomed_.end());
+  Multisphere &data = multisphere_->data();
+  std::map<long long, bool> owned;  // parents whose rigid body lives on this rank
+  for (int ibody = 0; ibody < data.n_body(); ++ibody) {
+    const auto it = id_of_tag_.find(data.tag(ibody));
+    if (it != id_of_tag_.end() && doomed.count(it->second)) {
+      owned[it->second] = true;
+      owner_type[it->second] = data.atomtype(ibody);
+    }
+  }
+  // Atoms first (every rank), then the rigid bodies (their owners).
+  double *ids = body_id_->vector_atom;
+  int i = 0;
+  while (i < atom->nlocal) {
+    if (ids[i] > 0.0 && doomed.count(std::llround(ids[i]))) {
+      atom->avec->copy(atom->nlocal - 1, i, 1);
+      atom->nlocal--;
+    } else {
+      ++i;
+    }
+  }
+  for (const long long id : doomed_)
+    for (const auto &[tag, body] : id_of_tag_)
+      if (body == id && data.map(tag) >= 0) data.remove_body(data.map(tag));
+
+  int created = 0;
+  for (Pending &p : pending_) {
+    crush::glue::BodySpec spec = p.spec;
+    bool mine;
+    if (p.parent) {
+      mine = owned.count(p.parent) > 0;
+      const crush::glue::BodyPose &parent = poses.at(p.parent);
+      const Eigen::Vector3d r = parent.rotation * p.spec.pose.centre;
+      spec.pose.centre = parent.centre + r;
+      spec.pose.rotation = parent.rotation * p.spec.pose.rotation;
+      spec.pose.velocity = parent.velocity + parent.omega.cross(r);
+      spec.pose.omega = parent.omega;
+      if (mine) spec.atom_type = owner_type.at(p.parent);
+    } else {
+      const double *c = spec.pose.centre.data();
+      mine = domain->is_in_subdomain(const_cast<double *>(c));
+    }
+    if (!mine) continue;
+    const int first = crush::glue::create_body(lmp, multisphere_, spec);
+    const int n = static_cast<int>(spec.spheres.size());
+    ids = body_id_->vector_atom;
+    for (int k = first; k < first + n; ++k) ids[k] = static_cast<double>(p.id);
+    created += n;
+  }
+  crush::glue::finalize_new_bodies(lmp, multisphere_, created);
+  bigint nlocal = atom->nlocal;
+  MPI_Allreduce(&nlocal, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  pending_.clear();
+  doomed_.clear();
+  refresh_tag_map();
+}
+
+void FixBreakageTavares::end_of_step() {
+  if (!contact_ || bodies_.empty()) return;
+  const std::map<long long, ContactRecord> records = gather_contacts();
+  std::vector<std::pair<long long, ContactRecord>> breaking;
+  for (const auto &[id, record] : records) {
+    const auto it = bodies_.find(id);
+    if (it == bodies_.end()) continue;
+    BodyState &body = it->second;
+    const double e_c = record.energy / body.mass;
+    if (breakage_ && e_c > body.fracture_energy) {
+      breaking.emplace_back(id, record);
+    } else if (e_c >= parameters_.e_min) {
+      body.loading = true;
+      body.cycle_peak = std::max(body.cycle_peak, e_c);
+    }
+  }
+  for (auto &[id, body] : bodies_) {
+    if (!body.loading) continue;
+    const auto r = records.find(id);
+    const double e_c = r == records.end() ? 0.0 : r->second.energy / body.mass;
+    if (e_c < parameters_.e_min) damage_body(id, body);
+  }
+  if (!breaking.empty()) {
+    std::vector<long long> ids;
+    for (const auto &b : breaking) ids.push_back(b.first);
+    const auto poses = gather_poses(ids, true);
+    for (const auto &[id, record] : breaking)
+      break_body(id, record.energy / bodies_.at(id).mass, record.x, poses.at(id));
+    next_reneighbor = update->ntimestep + 1;
+  }
+  if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
+}
+
+// End of a sub-critical loading cycle: E_n = E_{n-1}(1 − D*) (SPEC §3.2).
+void FixBreakageTavares::damage_body(long long id, BodyState &body) {
+  const double peak = body.cycle_peak;
+  body.loading = false;
+  body.cycle_peak = 0.0;
+  if (peak < parameters_.e_min || peak >= body.fracture_energy) return;
+  crush::BreakageEvent event;
+  event.time = current_time();
+  event.step = update->ntimestep;
+  event.kind = crush::EventKind::damage;
+  event.id = id;
+  event.generation = body.generation;
+  event.size = body.size;
+  event.e_c = peak;
+  event.energy_before = body.fracture_energy;
+  event.damage = crush::tavares::solve_damage(peak / body.fracture_energy, parameters_.gamma);
+  body.fracture_energy = crush::tavares::next_fracture_energy(body.fracture_energy, peak,
+                                                              parameters_.gamma, parameters_.e_min);
+  event.energy_after = body.fracture_energy;
+  events_.push_back(event);
+  ++damage_events_;
+}
+
+void FixBreakageTavares::break_body(long long id, double energy, const double *impact_space,
+                                    const crush::glue::BodyPose &pose) {
+  BodyState &body = bodies_.at(id);
+  crush::tavares::BreakingBody breaking;
+  breaking.id = id;
+  breaking.generation = body.generation;
+  breaking.shape = body.shape;
+  breaking.mass = body.mass;
+  breaking.fracture_energy = body.fracture_energy;
+  breaking.breakage_energy = energy;
+  breaking.impact = pose.rotation.transpose() *
+                    (Eigen::Vector3d(impact_space[0], impact_space[1], impact_space[2]) - pose.centre);
+  crush::tavares::BreakageOutcome outcome;
+  try {
+    outcome = crush::tavares::break_body(parameters_, fragment_options_, breaking, seed_);
+  } catch (const std::exception &e) {
+    fail("body " + std::to_string(id) + " cannot break: " + e.what());
+  }
+
+  for (const crush::tavares::FragmentBody &f : outcome.fragments) {
+    Pending p;
+    p.parent = id;
+    p.id = register_body(id, body.generation + 1, f.shape, f.mass);
+    p.spec.spheres = f.spheres;
+    p.spec.mass = f.mass;
+    p.spec.density = f.density;
+    p.spec.moments = f.moments;
+    p.spec.groupbit = groupbit;
+    p.spec.pose.centre = f.offset;   // relative to the parent, composed at creation
+    p.spec.pose.rotation = f.axes;
+    const Eigen::Vector3d r = pose.rotation * f.offset;
+    p.in_space = {pose.centre + r, pose.rotation * f.axes, pose.velocity + pose.omega.cross(r),
+                  pose.omega};
+    pending_.push_back(p);
+  }
+  const Eigen::Vector3d r = pose.rotation * outcome.fines_offset;
+  const std::vector<double> bins = outcome.fines.bin_masses();
+  for (size_t k = 0; k < bins.size(); ++k) {
+    if (!(bins[k] > 0.0)) continue;
+    crush::LedgerRow row;
+    row.kind = crush::LedgerKind::fines;
+    row.id = id;
+    row.parent = body.parent;
+    row.generation = body.generation;
+    row.mass = bins[k];
+    row.volume = bins[k] * body.shape.volume() / body.mass;
+    row.d_eq = row.d_sieve = row.a = row.b = row.c = outcome.fines.sizes[k];
+    row.position = pose.centre + r;
+    row.velocity = pose.velocity + pose.omega.cross(r);
+    fines_.push_back(row);
+  }
+
+  crush::BreakageEvent event;
+  event.time = current_time();
+  event.step = update->ntimestep;
+  event.kind = crush::EventKind::breakage;
+  event.id = id;
+  event.generation = body.generation;
+  event.size = body.size;
+  event.e_c = energy;
+  event.energy_before = body.fracture_energy;
+  event.t10 = outcome.t10;
+  event.fragments = static_cast<int>(outcome.fragments.size());
+  event.fines_mass = outcome.fines.mass;
+  events_.push_back(event);
+  ++breakage_events_;
+  if (comm->me == 0) {
+    char line[256];
+    std::snprintf(line, sizeof line,
+                  "breakage/tavares: step %lld body %lld (generation %d, %.3g mm) broke at %.4g J/kg "
+                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g fines\n",
+                  static_cast<long long>(update->ntimestep), id, body.generation, body.size * 1e3,
+                  energy, body.fracture_energy, outcome.t10, event.fragments,
+                  outcome.fines.mass * 1e3);
+    if (screen) fputs(line, screen);
+    if (logfile) fputs(line, logfile);
+  }
+  bodies_.erase(id);
+  doomed_.push_back(id);
+}
+
+double FixBreakageTavares::current_time() const {
+  return update->atime + (update->ntimestep - update->atimestep) * update->dt;
+}
+
+void FixBreakageTavares::post_run() { write_outputs(); }
+
+void FixBreakageTavares::write_outputs() {
+  const auto poses = gather_poses({}, false);
+  if (comm->me != 0) return;
+  crush::Ledger ledger;
+  ledger.header.feed_mass = feed_mass_;
+  ledger.header.feed_size = feed_size_;
+  ledger.header.seed = seed_;
+  ledger.header.time = current_time();
+  for (const auto &[key, value] : labels_) ledger.header.set(key, value);
+  crush::BodyShapes shapes;
+  std::map<long long, crush::glue::BodyPose> pending_poses;
+  for (const Pending &p : pending_) pending_poses[p.id] = p.in_space;
+  for (const auto &[id, body] : bodies_) {
+    crush::LedgerRow row;
+    row.id = id;
+    row.parent = body.parent;
+    row.generation = body.generation;
+    row.mass = body.mass;
+    row.volume = body.shape.volume();
+    row.d_eq = body.size;
+    row.d_sieve = body.shape.sieve_size();
+    const Eigen::Vector3d abc = body.shape.principal_dimensions();
+    row.a = abc[0];
+    row.b = abc[1];
+    row.c = abc[2];
+    auto pose = poses.find(id);
+    if (pose == poses.end()) pose = pending_poses.find(id);  // created at the next exchange
+    if (pose != pending_poses.end()) {
+      row.position = pose->second.centre;
+      row.velocity = pose->second.velocity;
+      row.orientation = Eigen::Quaterniond(pose->second.rotation).normalized();
+    }
+    ledger.rows.push_back(row);
+    shapes[id] = body.shape.vertices();
+  }
+  ledger.rows.insert(ledger.rows.end(), fines_.begin(), fines_.end());
+  try {
+    crush::write_ledger(out_dir_ + "/ledger.csv", ledger);
+    crush::write_shapes(out_dir_ + "/shapes.csv", shapes);
+    crush::write_events(out_dir_ + "/events.csv", events_);
+  } catch (const std::exception &e) {
+    error->one(FLERR, (std::string("fix breakage/tavares: ") + e.what()).c_str());
+  }
+}
+
+double FixBreakageTavares::compute_vector(int n) {
+  double fines = 0.0, mass = 0.0;
+  for (const crush::LedgerRow &row : fines_) fines += row.mass;
+  for (const auto &[id, body] : bodies_) mass += body.mass;
+  switch (n) {
+    case 0: return static_cast<double>(bodies_.size());
+    case 1: return breakage_events_;
+    case 2: return damage_events_;
+    case 3: return fines;
+    default: return mass + fines;
+  }
+}
+
+}  // namespace LAMMPS_NS

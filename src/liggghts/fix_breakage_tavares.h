@@ -1,0 +1,126 @@
+// fix breakage/tavares: Tavares breakage with cumulative damage (SPEC §3). Every body it tracks
+// is a multisphere rigid body it created itself (fed by the crush/feed command, or a fragment);
+// each step it reads the bodies' specific contact energy from fix crush/contact, follows their
+// loading cycles, weakens them after sub-critical cycles and replaces a body whose energy exceeds
+// its fracture energy by Voronoi fragments of its polyhedron (clumps of spheres), writing the
+// unresolved fines, the ledger, the shapes and the event log of DESIGN.md.
+//
+//   fix ID group breakage/tavares keyword value ...
+//     material:  e_inf d0 phi sigma2 emax_ratio gamma A b_prime e_min (SPEC §3, §5 defaults)
+//     product:   t10_norm e50b|fracture, progeny linear|gaudin-schumann|beta, beta_table FILE,
+//                min_size (fines below, m)
+//     fragments: spheres N (per clump), single_sphere_size S (m), impact_concentration C,
+//                fines_cells N
+//     run:       seed N, out DIR, ledger_every N (steps; 0: end of each run only),
+//                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header)
+//
+// Global vector: 1 bodies, 2 breakage events, 3 damage events, 4 fines mass (kg),
+// 5 mass of bodies and fines (kg, constant).
+#ifndef CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
+#define CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
+
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "fix.h"
+
+#include "liggghts/body_builder.h"
+#include "model/breakage.h"
+#include "model/ledger.h"
+
+namespace LAMMPS_NS {
+
+class FixBreakageTavares : public Fix {
+ public:
+  FixBreakageTavares(LAMMPS *lmp, int narg, char **arg);
+  void post_create() override;
+  int setmask() override;
+  void init() override;
+  void setup_pre_exchange() override;
+  void pre_exchange() override;
+  void end_of_step() override;
+  void post_run() override;
+  double compute_vector(int n) override;
+  // Atom types of the bodies this fix creates (LIGGGHTS checks them before any atom exists).
+  int min_type() override { return min_type_; }
+  int max_type() override { return max_type_; }
+
+  // A particle to create at the next exchange (crush/feed): shape in its STL frame, pose of that
+  // frame in space.
+  struct Feed {
+    crush::ConvexPolyhedron shape;
+    double density = 0.0;
+    int spheres = 8;
+    int atom_type = 1;
+    crush::glue::BodyPose pose;
+  };
+  void add_feed(const Feed &feed);
+
+ private:
+  struct BodyState {
+    long long parent = 0;
+    int generation = 0;
+    double fracture_energy = 0.0;  // current E_{n}, J/kg
+    double mass = 0.0;
+    crush::ConvexPolyhedron shape;  // body frame = LIGGGHTS principal frame, centroid at origin
+    double size = 0.0;              // volume-equivalent diameter, m
+    bool loading = false;           // inside a loading cycle (e_c >= e_min)
+    double cycle_peak = 0.0;        // peak e_c of the current cycle, J/kg
+  };
+  // A body to create at the next exchange, placed relative to its parent (or, for a feed, in space).
+  struct Pending {
+    long long id = 0;
+    long long parent = 0;  // 0 for a feed
+    crush::glue::BodySpec spec;  // pose relative to the parent frame for fragments
+    crush::glue::BodyPose in_space;  // where it would be now, for outputs written before creation
+  };
+  struct ContactRecord {
+    double energy = 0.0, force = 0.0;
+    double x[3] = {0.0, 0.0, 0.0};
+  };
+
+  void parse(int narg, char **arg);
+  long long register_body(long long parent, int generation, const crush::ConvexPolyhedron &shape,
+                          double mass);
+  std::map<long long, ContactRecord> gather_contacts();
+  std::map<long long, crush::glue::BodyPose> gather_poses(const std::vector<long long> &ids,
+                                                          bool everywhere);
+  void break_body(long long id, double energy, const double *impact_space,
+                  const crush::glue::BodyPose &pose);
+  void damage_body(long long id, BodyState &body);
+  void replace_bodies();
+  void refresh_tag_map();
+  void write_outputs();
+  double current_time() const;
+  [[noreturn]] void fail(const std::string &message);
+
+  crush::tavares::Parameters parameters_;
+  crush::tavares::FragmentOptions fragment_options_;
+  long long seed_ = 1;
+  std::string out_dir_ = ".";
+  long long ledger_every_ = 0;
+  bool breakage_ = true;
+  std::vector<std::pair<std::string, std::string>> labels_;
+
+  class FixPropertyAtom *body_id_ = nullptr;  // per-atom id of the tracked body (0: none)
+  class FixCrushContact *contact_ = nullptr;
+  class FixMultisphere *multisphere_ = nullptr;
+
+  std::map<long long, BodyState> bodies_;  // replicated on every rank
+  std::map<int, long long> id_of_tag_;     // multisphere body tag -> body id
+  std::vector<Pending> pending_;
+  std::vector<long long> doomed_;  // bodies to remove at the next exchange
+  std::vector<crush::LedgerRow> fines_;
+  std::vector<crush::BreakageEvent> events_;
+  long long next_id_ = 1;
+  double feed_mass_ = 0.0, feed_size_ = 0.0;
+  int breakage_events_ = 0, damage_events_ = 0;
+  int min_type_ = 0, max_type_ = 0;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif
