@@ -87,4 +87,29 @@ add_test(NAME contact.serial_vs_mpi
          COMMAND ${SCENES}/contact/mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(contact.serial_vs_mpi PROPERTIES PROCESSORS 2)
+# Bad input: an error naming the property or keyword, the value and what is allowed, exit 1; the
+# timestep check warns (and runs on) or stops.
+function(crush_contact_expect name pattern count status)
+  add_test(NAME contact.input.${name}
+           COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/contact/in.error_${name}
+                   "${pattern}" ${count} ${status})
+endfunction()
+crush_contact_expect(restitution_zero
+  "ERROR: model hysteretic/linear: coefficientRestitution 0.000000 for types 1 1 is not allowed; use 0 < e <= 1" 1 1)
+crush_contact_expect(restitution_above_one
+  "ERROR: model hysteretic/linear: coefficientRestitution 1.200000 for types 1 1 is not allowed; use 0 < e <= 1" 1 1)
+crush_contact_expect(dynamic_friction
+  "ERROR: tangential linear/coulomb: coefficientFrictionDynamic 0.600000 for types 1 1 is not allowed; use 0 <= mu_d <= coefficientFriction (0.500000)" 1 1)
+crush_contact_expect(residual_factor
+  "ERROR: model hysteretic/linear: residualForceFactor = 1.500000 is out of range; allowed is 0.000000 to 0.999999" 1 1)
+crush_contact_expect(negative_modulus
+  "ERROR: model hysteretic/linear: youngsModulus -10000000.000000 of type 1 must be > 0" 1 1)
+crush_contact_expect(dt_fraction
+  "ERROR: fix crush/contact: dt_fraction 2 is not allowed; use a number in (0, 1]" 1 1)
+crush_contact_expect(unknown_keyword
+  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction and dt_action" 1 1)
+crush_contact_expect(dt_warn
+  "WARNING: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 0)
+crush_contact_expect(dt_error
+  "ERROR: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 1)
 # (end of the issue 3 contact checks)
