@@ -113,3 +113,25 @@ crush_contact_expect(dt_warn
 crush_contact_expect(dt_error
   "ERROR: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 1)
 # (end of the issue 3 contact checks)
+
+# Scene checks of issue 7 (meshes, rotary impact, impact plate and stream decks), short runs of the
+# decks in input/ from the repository root; outputs under the build tree.
+set(SCENE_OUT ${CMAKE_CURRENT_BINARY_DIR}/scenes)
+foreach(seed 1 2)
+  add_test(NAME scene.rotary_exit.seed${seed}
+           COMMAND ${SCENES}/scene_rotary_exit.sh ${CRUSH_EXE} ${SCENE_OUT}/rotary_exit.seed${seed} ${seed})
+endforeach()
+foreach(case "1000;0" "1500;0" "1000;0.3")
+  list(GET case 0 rpm)
+  list(GET case 1 ramp)
+  add_test(NAME scene.rotor_speed.rpm${rpm}.ramp${ramp}
+           COMMAND ${SCENES}/scene_rotor_speed.sh ${CRUSH_EXE} ${SCENE_OUT}/rotor_speed.${rpm}.${ramp} ${rpm} ${ramp})
+endforeach()
+foreach(case "25.2;5" "10;1")
+  list(GET case 0 speed)
+  list(GET case 1 shape)
+  add_test(NAME scene.impact_plate.speed${speed}.shape${shape}
+           COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.${speed}.${shape} ${speed} ${shape})
+endforeach()
+add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
+# (end of the issue 7 scene checks)

@@ -1,0 +1,47 @@
+#!/bin/bash
+# Rotary impact scene, short: the particle reaches the rotor, travels along a pipe, leaves the rim at
+# the speed of the friction-corrected estimate (within 15 %), hits an anvil, and never leaves the
+# chamber or passes through a mesh.
+#   scene_rotary_exit.sh EXE OUT SEED
+# Estimate: a body sliding outwards along the trailing wall of a radial pipe turning at w, pressed on
+# it by the Coriolis force 2 m w v_r, with sliding friction mu (stock contact: mu_d = 0.01):
+#   r'' = w^2 r - 2 mu w r'  ->  v_r(R) = w sqrt(R^2 - r0^2) k,  k = sqrt(1 + mu^2) - mu
+# (exact for mu = 0, and for r0 << R); leaving the rim at v = w sqrt(R^2 + k^2 (R^2 - r0^2)).
+source "$(dirname "$0")/scene_lib.sh"
+exe=$1 out=$2 seed=$3
+rpm=1000 mu=0.01
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.21 \
+  -var offset 0.012 -var steps_per_contact 25 -var dump_dt 1 -var progress_dt 0.01 -var series_dt 2e-5
+
+R=$(tester rim_radius) r0=$(tester entry_radius) a=$(tester bore_radius) tip=$(tester anvil_tip_radius)
+root_r=$(tester anvil_root_radius) floor_z=$(tester chamber_floor_z) lid_z=$(tester chamber_lid_z)
+rp=$(awk -F'size ' '/^rotary_impact: particle/ {split($2, w, " "); print w[1] / 2; exit}' "$out/log.liggghts")
+awk -v rpm=$rpm -v mu=$mu -v R="$R" -v r0="$r0" -v a="$a" -v tip="$tip" -v root_r="$root_r" \
+    -v zf="$floor_z" -v zl="$lid_z" -v rp="$rp" '
+  function abs(x) { return x < 0 ? -x : x }
+  BEGIN { pi = atan2(0, -1); w = rpm * 2 * pi / 60; k = sqrt(1 + mu * mu) - mu
+          v_est = w * sqrt(R * R + k * k * (R * R - r0 * r0)); exit_v = 0; in_pipe = 0; bad = 0; rmax = 0 }
+  /^#/ { next }
+  { t = $1; bodies = $2; r = sqrt($10 * $10 + $11 * $11); z = $12; v = $13; tl = $14
+    if (bodies != 1) { print "FAIL: " bodies " bodies at t = " t; bad = 1; exit }
+    if ($7 >= root_r || $8 <= zf || $9 >= zl) { print "FAIL: a body left the chamber at t = " t " (r " $7 ", z " $8 ".." $9 ")"; bad = 1; exit }
+    if (!exit_v && r > r0 + rp && r < R - 0.005) {   # inside a pipe: in the bore of the nearest pipe
+      d = atan2($11, $10) - w * tl; d -= (pi / 2) * int(d / (pi / 2)); if (d < 0) d += pi / 2; if (d > pi / 4) d -= pi / 2
+      side = r * sin(d)
+      if (abs(side) > a - rp + 0.001 || z < rp - 0.001 || z > 2 * a - rp + 0.001) {
+        print "FAIL: outside the bore at t = " t " (r " r ", tangential " side ", z " z ")"; bad = 1; exit }
+      in_pipe++ }
+    if (!exit_v && r > R + 0.01) { exit_v = v; exit_t = t }
+    if (exit_v && r > rmax) { rmax = r; t_rmax = t }
+    if (exit_v && t > t_rmax + 0.002 && !after) { after = v } }
+  END { if (bad) exit 1
+        printf "estimate %.3f m/s (frictionless %.3f), exit speed %.3f m/s at t = %.4f s (%+.1f %%), %d samples in a pipe\n", \
+               v_est, w * sqrt(2 * R * R - r0 * r0), exit_v, exit_t, 100 * (exit_v - v_est) / v_est, in_pipe
+        printf "farthest r = %.4f m at t = %.4f s (anvil tips at %.3f m), speed 2 ms later %.3f m/s\n", rmax, t_rmax, tip, after
+        if (in_pipe < 20) { print "FAIL: the particle did not travel along a pipe"; exit 1 }
+        if (!exit_v) { print "FAIL: the particle did not leave the rotor"; exit 1 }
+        if (abs(exit_v - v_est) > 0.15 * v_est) { print "FAIL: exit speed not within 15 % of the estimate"; exit 1 }
+        if (rmax < tip - rp - 0.003) { print "FAIL: the particle did not reach the anvils"; exit 1 }
+        if (!after || after > 0.5 * exit_v) { print "FAIL: no impact on an anvil (speed after " after ")"; exit 1 } }
+' "$out/timeseries.txt"
+echo "scene_rotary_exit: pass"
