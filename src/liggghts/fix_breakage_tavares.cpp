@@ -173,11 +173,12 @@ void FixBreakageTavares::add_feed(const Feed &feed) {
   const Eigen::Matrix3d axes = right_handed(mp.principal_axes);
   crush::ConvexPolyhedron shape = feed.shape.transformed(axes.transpose(), -axes.transpose() * mp.centroid);
   Pending pending;
-  pending.id = register_body(0, 0, shape, mp.mass);
+  const std::vector<crush::Sphere> clump = crush::fill_within(shape, feed.spheres, nullptr);
+  pending.id = register_body(0, 0, shape, mp.mass, clump);
   feed_mass_ += mp.mass;
   feed_size_ = std::max(feed_size_, bodies_.at(pending.id).size);
   crush::glue::BodySpec &spec = pending.spec;
-  spec.spheres = crush::fill(shape, feed.spheres);
+  spec.spheres = clump;
   spec.mass = mp.mass;
   spec.density = feed.density;
   spec.moments = mp.principal_moments;
@@ -195,13 +196,15 @@ void FixBreakageTavares::add_feed(const Feed &feed) {
 }
 
 long long FixBreakageTavares::register_body(long long parent, int generation,
-                                            const crush::ConvexPolyhedron &shape, double mass) {
+                                            const crush::ConvexPolyhedron &shape, double mass,
+                                            const std::vector<crush::Sphere> &clump) {
   const long long id = next_id_++;
   BodyState body;
   body.parent = parent;
   body.generation = generation;
   body.mass = mass;
   body.shape = shape;
+  body.clump = clump;
   body.size = crush::tavares::volume_equivalent_size(shape.volume());
   const crush::tavares::StrengthDistribution strength(parameters_, body.size);
   body.fracture_energy = strength.sample(crush::body_quantile(seed_, id, generation));
@@ -447,6 +450,7 @@ void FixBreakageTavares::break_body(long long id, double energy, const double *i
   breaking.mass = body.mass;
   breaking.fracture_energy = body.fracture_energy;
   breaking.breakage_energy = energy;
+  breaking.clump = body.clump;
   breaking.impact = pose.rotation.transpose() *
                     (Eigen::Vector3d(impact_space[0], impact_space[1], impact_space[2]) - pose.centre);
   crush::tavares::BreakageOutcome outcome;
@@ -459,7 +463,7 @@ void FixBreakageTavares::break_body(long long id, double energy, const double *i
   for (const crush::tavares::FragmentBody &f : outcome.fragments) {
     Pending p;
     p.parent = id;
-    p.id = register_body(id, body.generation + 1, f.shape, f.mass);
+    p.id = register_body(id, body.generation + 1, f.shape, f.mass, f.spheres);
     p.spec.spheres = f.spheres;
     p.spec.mass = f.mass;
     p.spec.density = f.density;

@@ -66,6 +66,7 @@ class FixBreakageTavares : public Fix {
     double fracture_energy = 0.0;  // current E_{n}, J/kg
     double mass = 0.0;
     crush::ConvexPolyhedron shape;  // body frame = LIGGGHTS principal frame, centroid at origin
+    std::vector<crush::Sphere> clump;  // its spheres, body frame
     double size = 0.0;              // volume-equivalent diameter, m
     bool loading = false;           // inside a loading cycle (e_c >= e_min)
     double cycle_peak = 0.0;        // peak e_c of the current cycle, J/kg
@@ -84,7 +85,7 @@ class FixBreakageTavares : public Fix {
 
   void parse(int narg, char **arg);
   long long register_body(long long parent, int generation, const crush::ConvexPolyhedron &shape,
-                          double mass);
+                          double mass, const std::vector<crush::Sphere> &clump);
   std::map<long long, ContactRecord> gather_contacts();
   std::map<long long, crush::glue::BodyPose> gather_poses(const std::vector<long long> &ids,
                                                           bool everywhere);

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
@@ -28,9 +29,18 @@ ConvexPolyhedron inscribed_polyhedron(double radius, int n) {
 
 namespace {
 
-// The cell described in its own principal frame, and where that frame sits in the parent's.
+// Largest radius of a sphere centred at x (parent frame) inside one of the parent's spheres.
+double room_in_clump(const std::vector<Sphere> &clump, const Eigen::Vector3d &x) {
+  double room = -std::numeric_limits<double>::infinity();
+  for (const Sphere &s : clump) room = std::max(room, s.radius - (x - s.centre).norm());
+  return room;
+}
+
+// The cell described in its own principal frame, and where that frame sits in the parent's. Its
+// clump stays inside the parent's clump when the cell reaches into it (confined = false if not).
 FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
-                           const FragmentOptions &options) {
+                           const FragmentOptions &options, const std::vector<Sphere> &clump,
+                           bool &confined) {
   const MassProperties mp = cell.mass_properties(density);
   Eigen::Matrix3d axes = mp.principal_axes;
   if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
@@ -43,7 +53,17 @@ FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
   f.moments = mp.principal_moments;
   f.size = volume_equivalent_size(mp.volume);
   const int n = f.size < options.single_sphere_size ? 1 : options.spheres;
-  f.spheres = fill(f.shape, n);
+  confined = true;
+  if (!clump.empty()) {
+    const auto room = [&](const Eigen::Vector3d &x) {
+      return room_in_clump(clump, mp.centroid + axes * x);
+    };
+    f.spheres = fill_within(f.shape, n, room);
+  }
+  if (f.spheres.empty()) {
+    confined = clump.empty();
+    f.spheres = fill(f.shape, n);
+  }
   return f;
 }
 
@@ -74,7 +94,9 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
   const int fines_cells = sample.fines.mass > 0.0 ? options.fines_cells : 0;
   for (int k = 0; k < fines_cells; ++k) volumes.push_back(sample.fines.mass / density / fines_cells);
   if (volumes.size() == 1) {  // nothing to cut: the body survives as one fragment
-    out.fragments.push_back(describe_cell(body.shape, density, options));
+    bool confined = true;
+    out.fragments.push_back(describe_cell(body.shape, density, options, body.clump, confined));
+    out.unconfined_fragments = confined ? 0 : 1;
     return out;
   }
 
@@ -86,8 +108,11 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
                                            split_options);
   out.max_cell_volume_error = split.max_relative_volume_error;
   const size_t resolved = sample.fragments.size();
-  for (size_t i = 0; i < resolved; ++i)
-    out.fragments.push_back(describe_cell(split.cells[i], density, options));
+  for (size_t i = 0; i < resolved; ++i) {
+    bool confined = true;
+    out.fragments.push_back(describe_cell(split.cells[i], density, options, body.clump, confined));
+    if (!confined) ++out.unconfined_fragments;
+  }
 
   // Cells carry their exact volumes; the sample's masses only shaped them. Masses follow the cells,
   // and the fines take the rest, so that the total is the parent mass to rounding.

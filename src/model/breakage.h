@@ -32,6 +32,9 @@ struct BreakingBody {
   double fracture_energy = 0.0;  // E_{n-1}, J/kg
   double breakage_energy = 0.0;  // e_c,b, J/kg
   Eigen::Vector3d impact = Eigen::Vector3d::Zero();  // contact point in the body frame
+  // The body's own clump (body frame). Fragment spheres stay inside it where they can, so that
+  // the replacement creates no overlap with neighbours that the body did not already have.
+  std::vector<Sphere> clump;
 };
 
 struct FragmentBody {
@@ -53,6 +56,7 @@ struct BreakageOutcome {
   // velocity there, which conserves the linear momentum of the replaced set exactly.
   Eigen::Vector3d fines_offset = Eigen::Vector3d::Zero();
   double max_cell_volume_error = 0.0;  // relative, of the Voronoi split
+  int unconfined_fragments = 0;  // fragments with no room inside the parent's clump
 };
 
 // Breaks the body. Deterministic for (seed, id, generation). Masses of fragments and fines add up

@@ -1,5 +1,7 @@
 #include "model/clump.h"
 
+#include <functional>
+
 #include <algorithm>
 #include <array>
 #include <bitset>
@@ -122,6 +124,13 @@ std::vector<Eigen::Vector3d> sample_points(const ConvexPolyhedron &cell, int cou
 }
 
 std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
+  std::vector<Sphere> spheres = fill_within(cell, n_spheres, nullptr);
+  while (static_cast<int>(spheres.size()) < n_spheres) spheres.push_back(spheres.back());
+  return spheres;
+}
+
+std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
+                                const std::function<double(const Eigen::Vector3d &)> &room) {
   if (n_spheres < 1)
     throw std::runtime_error("fill: n_spheres is " + std::to_string(n_spheres) +
                              "; a clump needs at least 1 sphere");
@@ -141,7 +150,7 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
   candidates.reserve(candidate_count);
   bits.reserve(candidate_count * static_cast<size_t>(words));
   const auto add = [&](const Eigen::Vector3d &x) {
-    const double r = cell.inscribed_radius(x) - margin;
+    const double r = (room ? std::min(cell.inscribed_radius(x), room(x)) : cell.inscribed_radius(x)) - margin;
     if (!(r > 0.0)) return;
     candidates.push_back({x, r, bits.size(), false});
     bits.resize(bits.size() + static_cast<size_t>(words), 0);
@@ -152,6 +161,7 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
   };
   add(cell.centroid());
   for (size_t s = 0; s < samples.size(); s += 2) add(towards_medial_axis(cell, samples[s]));
+  if (candidates.empty() && room) return {};
   if (candidates.empty())
     throw std::runtime_error("fill: the cell has no interior (volume " +
                              std::to_string(cell.volume()) + ")");
@@ -187,7 +197,6 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
       covered[static_cast<size_t>(w)] |= bits[best->holds + static_cast<size_t>(w)];
     spheres.push_back({best->centre, best->radius});
   }
-  while (static_cast<int>(spheres.size()) < n_spheres) spheres.push_back(spheres.back());
   return spheres;
 }
 

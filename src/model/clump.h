@@ -6,6 +6,7 @@
 
 #include "model/polyhedron.h"
 
+#include <functional>
 #include <vector>
 
 namespace crush {
@@ -23,6 +24,12 @@ struct Sphere {
 // the cell size so that every sphere lies strictly inside, hence spheres of sibling cells never
 // overlap. Throws std::runtime_error for n_spheres < 1. Returns n_spheres spheres.
 std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres);
+
+// The same cover with every sphere also limited by room(x), the largest radius allowed at centre
+// x (e.g. to stay inside the clump of a parent body). Returns at most n_spheres spheres, none when
+// no point of the cell has room; unlike fill(), it does not repeat spheres to reach n_spheres.
+std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
+                                const std::function<double(const Eigen::Vector3d &)> &room);
 
 struct ClumpQuality {
   double coverage = 0.0;             // fraction of the cell's volume inside the union of spheres

@@ -82,13 +82,40 @@ TEST(Breakage, SmallFragmentsAreSingleSpheres) {
   options.single_sphere_size = 5e-3;
   const BreakageOutcome out = break_body(p, options, box_body(9, 800.0), 3);
   for (const FragmentBody &f : out.fragments)
-    EXPECT_EQ(f.spheres.size(), f.size < 5e-3 ? 1u : 8u);
+    EXPECT_EQ(f.spheres.size(), f.size < 5e-3 ? 1u : 8u);  // no parent clump: unconfined fill
 }
 
 TEST(Breakage, InscribedPolyhedronStaysInsideTheSphere) {
   const ConvexPolyhedron p = inscribed_polyhedron(0.01);
   for (const auto &v : p.vertices()) EXPECT_NEAR(v.norm(), 0.01, 1e-15);
   EXPECT_GT(p.volume(), 0.8 * 4.0 / 3.0 * M_PI * 1e-6);
+}
+
+}  // namespace
+}  // namespace crush::tavares
+
+namespace crush::tavares {
+namespace {
+
+TEST(Breakage, FragmentSpheresStayInsideTheParentClump) {
+  Parameters p;
+  p.min_size = 2e-3;
+  BreakingBody body = box_body(4, 900.0);
+  body.clump = fill(body.shape, 12);
+  const BreakageOutcome out = break_body(p, {}, body, 5);
+  int confined_spheres = 0;
+  for (const FragmentBody &f : out.fragments)
+    for (const Sphere &s : f.spheres) {
+      const Eigen::Vector3d centre = f.offset + f.axes * s.centre;  // parent frame
+      double room = -1.0;
+      for (const Sphere &c : body.clump) room = std::max(room, c.radius - (centre - c.centre).norm());
+      if (room >= s.radius - 1e-12) ++confined_spheres;
+    }
+  int spheres = 0;
+  for (const FragmentBody &f : out.fragments) spheres += static_cast<int>(f.spheres.size());
+  // Every sphere of a confined fragment lies inside the parent's clump.
+  EXPECT_GE(confined_spheres, spheres - 8 * out.unconfined_fragments);
+  EXPECT_LT(out.unconfined_fragments, static_cast<int>(out.fragments.size()));
 }
 
 }  // namespace
