@@ -72,7 +72,7 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
                          ForceData &j_forces) override {
     using namespace crush::contact;
     const double *density = atom->density;
-    const double size_i = body_size(sidata.mi, density[sidata.i]);
+    const double size_i = body_size(sidata.mi, density[sidata.i], sidata.radi);
     const double spring_i = body_stiffness(youngs_modulus_[sidata.itype], size_i, softening_);
     double loading;
     if (sidata.is_wall) {
@@ -80,7 +80,7 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
                                  body_stiffness(youngs_modulus_[sidata.jtype], size_i, softening_));
       split_.spring_j = 0.0;
     } else {
-      const double size_j = body_size(sidata.mj, density[sidata.j]);
+      const double size_j = body_size(sidata.mj, density[sidata.j], sidata.radj);
       split_.spring_j = body_stiffness(youngs_modulus_[sidata.jtype], size_j, softening_);
       loading = series_stiffness(spring_i, split_.spring_j);
     }

@@ -98,9 +98,8 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
         j_forces.delta_torque[k] -= sidata.crj * torque[k];
       }
     }
-    const double tangential = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-
     if (energy_fix_ && sidata.computeflag) {
+      const double tangential = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
       const double fn = scale * sidata.Fn, ft = scale * tangential;
       energy_fix_->tally(sidata.i, contact_energy_share(fn, ft, split_.spring_i), fn);
       if (!sidata.is_wall && sidata.j < atom->nlocal)

@@ -15,6 +15,16 @@ inline double body_size(double mass, double density) {
   return std::cbrt(6.0 * mass / (M_PI * density));
 }
 
+// The same for a body one of whose spheres has the given radius: when that sphere is the whole body
+// (mass = ρ·π·d³/6, d = 2·radius, as for every plain sphere) the size is d, without the cube root
+// that would otherwise cost a quarter of the force loop.
+inline double body_size(double mass, double density, double sphere_radius) {
+  const double d = 2.0 * sphere_radius;
+  const double sphere_mass = density * (M_PI / 6.0) * d * d * d;
+  if (std::abs(mass - sphere_mass) <= 1e-12 * sphere_mass) return d;
+  return body_size(mass, density);
+}
+
 // A body's own spring K_i = E_i·L_i, times the global numerical softening factor.
 inline double body_stiffness(double youngs_modulus, double size, double softening) {
   return softening * youngs_modulus * size;
@@ -69,12 +79,16 @@ inline void tangential_step(TangentialState &state, const double normal[3],
                             const double tangential_velocity[3], double stiffness, double dt,
                             double normal_force, const Friction &friction) {
   double *f = state.force;
-  const double old_magnitude = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
   const double fn_dot = f[0] * normal[0] + f[1] * normal[1] + f[2] * normal[2];
-  for (int k = 0; k < 3; ++k) f[k] -= fn_dot * normal[k];
-  const double projected = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-  if (projected > 0.0)
-    for (int k = 0; k < 3; ++k) f[k] *= old_magnitude / projected;
+  if (fn_dot != 0.0) {  // the tangent plane turned: project, then restore the magnitude
+    const double old_square = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+    for (int k = 0; k < 3; ++k) f[k] -= fn_dot * normal[k];
+    const double projected_square = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
+    if (projected_square > 0.0) {
+      const double scale = std::sqrt(old_square / projected_square);
+      for (int k = 0; k < 3; ++k) f[k] *= scale;
+    }
+  }
   double outward = 0.0;  // (rotated force)·(spring increment) > 0: the slip loads the spring
   for (int k = 0; k < 3; ++k) {
     const double increment = -stiffness * tangential_velocity[k] * dt;
@@ -82,13 +96,17 @@ inline void tangential_step(TangentialState &state, const double normal[3],
     f[k] += increment;
   }
 
-  const double trial = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
+  // Limits compared as squares (F_n ≥ 0); the root only where the force is capped.
+  const double trial_square = f[0] * f[0] + f[1] * f[1] + f[2] * f[2];
   const double static_limit = friction.static_coefficient * normal_force;
   const double dynamic_limit = friction.dynamic_coefficient * normal_force;
-  if (state.sliding) state.sliding = trial > dynamic_limit && outward > 0.0;
-  if (!state.sliding && trial > static_limit) state.sliding = true;
-  if (state.sliding && trial > 0.0)
-    for (int k = 0; k < 3; ++k) f[k] *= dynamic_limit / trial;
+  if (state.sliding)
+    state.sliding = trial_square > dynamic_limit * dynamic_limit && outward > 0.0;
+  if (!state.sliding && trial_square > static_limit * static_limit) state.sliding = true;
+  if (state.sliding && trial_square > 0.0) {
+    const double scale = dynamic_limit / std::sqrt(trial_square);
+    for (int k = 0; k < 3; ++k) f[k] *= scale;
+  }
 }
 
 // Elastic energy a contact stores in one body (SPEC §2.3): ½(F_n² + |F_t|²)/K_i'.

@@ -77,6 +77,14 @@ TEST(Stiffness, SeriesRuleAndBodySize) {
   EXPECT_NEAR(body_size(rho * M_PI * d * d * d / 6.0, rho), d, 1e-15);
 }
 
+TEST(Stiffness, BodySizeOfAPlainSphereIsItsDiameterAndOfAClumpItsVolumeEquivalentDiameter) {
+  const double d = 0.02, rho = 2700.0, sphere_mass = rho * M_PI * d * d * d / 6.0;
+  EXPECT_EQ(body_size(sphere_mass, rho, d / 2), d);  // the sphere is the whole body
+  // A clump of three such spheres: L = d·3^(1/3), whatever the radius of the sphere in contact.
+  EXPECT_NEAR(body_size(3 * sphere_mass, rho, d / 2), d * std::cbrt(3.0), 1e-15);
+  EXPECT_NEAR(body_size(3 * sphere_mass, rho, d / 4), d * std::cbrt(3.0), 1e-15);
+}
+
 TEST(Tangential, SticksBelowStaticLimitThenSlidesAtDynamicLimit) {
   const double n[3] = {0, 0, 1}, v[3] = {-1.0, 0, 0};
   const Friction friction{0.5, 0.2};
