@@ -9,8 +9,9 @@
 # a little: both the plain pair-time ratio and the per-contact ratio are printed.
 #   bench/contact_cost.sh [EXE] [N_SIDE] [LAYERS] [STEPS]     (defaults: build/liggghts-crush 22 22 2000)
 set -euo pipefail
-cd "$(dirname "$0")/.."
-exe=${1:-build/liggghts-crush} n=${2:-22} layers=${3:-22} steps=${4:-2000}
+root=$(cd "$(dirname "$0")/.." && pwd)
+exe=$(realpath "${1:-$root/build/liggghts-crush}") n=${2:-22} layers=${3:-22} steps=${4:-2000}
+cd "$root"
 dt=1e-6
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
