@@ -76,7 +76,7 @@ FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(
     fail(e.what());
   }
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 7;
   global_freq = 1;
   extvector = 0;
   force_reneighbor = 1;
@@ -205,6 +205,7 @@ long long FixBreakageTavares::register_body(long long parent, int generation,
   body.mass = mass;
   body.shape = shape;
   body.clump = clump;
+  for (const Eigen::Vector3d &v : shape.vertices()) max_bound_ = std::max(max_bound_, v.norm());
   body.size = crush::tavares::volume_equivalent_size(shape.volume());
   const crush::tavares::StrengthDistribution strength(parameters_, body.size);
   body.fracture_energy = strength.sample(crush::body_quantile(seed_, id, generation));
@@ -327,6 +328,24 @@ void FixBreakageTavares::replace_bodies() {
   std::map<long long, int> owner_type;
   if (!parents.empty()) poses = gather_poses(parents, true);
 
+  // Fines leave with the parent's rigid-body velocity at their cells' centroid; momentum and
+  // kinetic energy of each replaced set are checked at this instant.
+  std::map<long long, Eigen::Vector3d> momentum_after;  // entries made zero by add_momentum
+  const auto add_momentum = [&](long long parent, const Eigen::Vector3d &p) {
+    momentum_after.try_emplace(parent, Eigen::Vector3d::Zero()).first->second += p;
+  };
+  std::map<long long, double> energy_after;
+  for (const PendingFines &f : pending_fines_) {
+    const crush::glue::BodyPose &parent = poses.at(f.parent);
+    const Eigen::Vector3d r = parent.rotation * f.offset;
+    crush::LedgerRow &row = fines_[f.row];
+    row.position = parent.centre + r;
+    row.velocity = parent.velocity + parent.omega.cross(r);
+    add_momentum(f.parent, row.mass * row.velocity);
+    energy_after[f.parent] += 0.5 * row.mass * row.velocity.squaredNorm();
+  }
+  pending_fines_.clear();
+
   const std::set<long long> doomed(doomed_.begin(), doomed_.end());
   Multisphere &data = multisphere_->data();
   std::map<long long, bool> owned;  // parents whose rigid body lives on this rank
@@ -365,6 +384,10 @@ void FixBreakageTavares::replace_bodies() {
       spec.pose.velocity = parent.velocity + parent.omega.cross(r);
       spec.pose.omega = parent.omega;
       if (mine) spec.atom_type = owner_type.at(p.parent);
+      const Eigen::Vector3d w = spec.pose.rotation.transpose() * spec.pose.omega;
+      add_momentum(p.parent, spec.mass * spec.pose.velocity);
+      energy_after[p.parent] += 0.5 * spec.mass * spec.pose.velocity.squaredNorm() +
+                                0.5 * w.dot(spec.moments.cwiseProduct(w));
     } else {
       const double *c = spec.pose.centre.data();
       mine = domain->is_in_subdomain(const_cast<double *>(c));
@@ -376,6 +399,20 @@ void FixBreakageTavares::replace_bodies() {
     for (int k = first; k < first + n; ++k) ids[k] = static_cast<double>(p.id);
     created += n;
   }
+  for (const auto &[id, after] : momentum_after) {
+    const crush::glue::BodyPose &parent = poses.at(id);
+    const double mass = parent_mass_.at(id);
+    const Eigen::Vector3d w = parent.rotation.transpose() * parent.omega;
+    const double energy = 0.5 * mass * parent.velocity.squaredNorm() +
+                          0.5 * w.dot(parent_inertia_.at(id) * w);
+    // Momentum scale of the body's motion: its mass times the speed of its fastest point.
+    const double scale =
+        std::max(mass * (parent.velocity.norm() + parent.omega.norm() * max_bound_), 1e-300);
+    momentum_error_ = std::max(momentum_error_, (after - mass * parent.velocity).norm() / scale);
+    energy_gain_ = std::max(energy_gain_, (energy_after[id] - energy) / std::max(energy, 1e-300));
+  }
+  parent_mass_.clear();
+  parent_inertia_.clear();
   crush::glue::finalize_new_bodies(lmp, multisphere_, created);
   bigint nlocal = atom->nlocal;
   MPI_Allreduce(&nlocal, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
@@ -476,22 +513,22 @@ void FixBreakageTavares::break_body(long long id, double energy, const double *i
                   pose.omega};
     pending_.push_back(p);
   }
-  const Eigen::Vector3d r = pose.rotation * outcome.fines_offset;
-  const std::vector<double> bins = outcome.fines.bin_masses();
-  for (size_t k = 0; k < bins.size(); ++k) {
-    if (!(bins[k] > 0.0)) continue;
+  const auto add_fines = [&](double mass, double size, const Eigen::Vector3d &offset) {
     crush::LedgerRow row;
     row.kind = crush::LedgerKind::fines;
     row.id = id;
     row.parent = body.parent;
     row.generation = body.generation;
-    row.mass = bins[k];
-    row.volume = bins[k] * body.shape.volume() / body.mass;
-    row.d_eq = row.d_sieve = row.a = row.b = row.c = outcome.fines.sizes[k];
-    row.position = pose.centre + r;
-    row.velocity = pose.velocity + pose.omega.cross(r);
+    row.mass = mass;
+    row.volume = mass * body.shape.volume() / body.mass;
+    row.d_eq = row.d_sieve = row.a = row.b = row.c = size;
+    pending_fines_.push_back({id, offset, fines_.size()});
     fines_.push_back(row);
-  }
+  };
+  const std::vector<double> bins = outcome.fines.bin_masses();
+  for (size_t k = 0; k < bins.size(); ++k)
+    if (bins[k] > 0.0) add_fines(bins[k], outcome.fines.sizes[k], outcome.fines_offset);
+  for (const crush::tavares::FragmentBody &f : outcome.unsimulated) add_fines(f.mass, f.size, f.offset);
 
   crush::BreakageEvent event;
   event.time = current_time();
@@ -505,19 +542,22 @@ void FixBreakageTavares::break_body(long long id, double energy, const double *i
   event.t10 = outcome.t10;
   event.fragments = static_cast<int>(outcome.fragments.size());
   event.fines_mass = outcome.fines.mass;
+  for (const crush::tavares::FragmentBody &f : outcome.unsimulated) event.fines_mass += f.mass;
   events_.push_back(event);
   ++breakage_events_;
   if (comm->me == 0) {
     char line[256];
     std::snprintf(line, sizeof line,
                   "breakage/tavares: step %lld body %lld (generation %d, %.3g mm) broke at %.4g J/kg "
-                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g fines\n",
+                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g unresolved (%d pieces above min_size)\n",
                   static_cast<long long>(update->ntimestep), id, body.generation, body.size * 1e3,
                   energy, body.fracture_energy, outcome.t10, event.fragments,
-                  outcome.fines.mass * 1e3);
+                  event.fines_mass * 1e3, static_cast<int>(outcome.unsimulated.size()));
     if (screen) fputs(line, screen);
     if (logfile) fputs(line, logfile);
   }
+  parent_mass_[id] = body.mass;
+  parent_inertia_[id] = body.shape.inertia(body.mass / body.shape.volume());
   bodies_.erase(id);
   doomed_.push_back(id);
 }
@@ -582,7 +622,9 @@ double FixBreakageTavares::compute_vector(int n) {
     case 1: return breakage_events_;
     case 2: return damage_events_;
     case 3: return fines;
-    default: return mass + fines;
+    case 4: return mass + fines;
+    case 5: return momentum_error_;
+    default: return energy_gain_;
   }
 }
 

@@ -15,7 +15,9 @@
 //                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header)
 //
 // Global vector: 1 bodies, 2 breakage events, 3 damage events, 4 fines mass (kg),
-// 5 mass of bodies and fines (kg, constant).
+// 5 mass of bodies and fines (kg, constant), 6 largest relative change of linear momentum and
+// 7 largest relative gain of kinetic energy over the replacements so far (fragments + fines vs
+// parent, at the instant of replacement; the gain is ≤ 0 when no energy is injected).
 #ifndef CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 #define CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 
@@ -45,6 +47,8 @@ class FixBreakageTavares : public Fix {
   void post_run() override;
   double compute_vector(int n) override;
   // Atom types of the bodies this fix creates (LIGGGHTS checks them before any atom exists).
+  // Ghost atoms must reach across a whole body, or a body spanning two ranks loses atoms.
+  double extend_cut_ghost() override { return 2.0 * max_bound_; }
   int min_type() override { return min_type_; }
   int max_type() override { return max_type_; }
 
@@ -115,11 +119,23 @@ class FixBreakageTavares : public Fix {
   std::vector<Pending> pending_;
   std::vector<long long> doomed_;  // bodies to remove at the next exchange
   std::vector<crush::LedgerRow> fines_;
+  // Fines of parents broken this step, placed at the parent's pose when it is replaced.
+  struct PendingFines {
+    long long parent;
+    Eigen::Vector3d offset;  // centroid of the piece's cells, parent frame
+    size_t row;              // its row in fines_
+  };
+  std::vector<PendingFines> pending_fines_;
+  std::map<long long, double> parent_mass_;            // parents replaced at the next exchange
+  std::map<long long, Eigen::Matrix3d> parent_inertia_;  // their inertia, body frame
+  double momentum_error_ = 0.0;  // largest relative momentum change of a replacement
+  double energy_gain_ = 0.0;     // largest relative kinetic energy gain of a replacement
   std::vector<crush::BreakageEvent> events_;
   long long next_id_ = 1;
   double feed_mass_ = 0.0, feed_size_ = 0.0;
   int breakage_events_ = 0, damage_events_ = 0;
   int min_type_ = 0, max_type_ = 0;
+  double max_bound_ = 0.0;  // largest distance of a vertex from its body's centre, m
 };
 
 }  // namespace LAMMPS_NS

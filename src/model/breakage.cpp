@@ -96,7 +96,6 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
   if (volumes.size() == 1) {  // nothing to cut: the body survives as one fragment
     bool confined = true;
     out.fragments.push_back(describe_cell(body.shape, density, options, body.clump, confined));
-    out.unconfined_fragments = confined ? 0 : 1;
     return out;
   }
 
@@ -110,14 +109,15 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
   const size_t resolved = sample.fragments.size();
   for (size_t i = 0; i < resolved; ++i) {
     bool confined = true;
-    out.fragments.push_back(describe_cell(split.cells[i], density, options, body.clump, confined));
-    if (!confined) ++out.unconfined_fragments;
+    FragmentBody f = describe_cell(split.cells[i], density, options, body.clump, confined);
+    (confined ? out.fragments : out.unsimulated).push_back(std::move(f));
   }
 
   // Cells carry their exact volumes; the sample's masses only shaped them. Masses follow the cells,
   // and the fines take the rest, so that the total is the parent mass to rounding.
   double resolved_mass = 0.0;
   for (const FragmentBody &f : out.fragments) resolved_mass += f.mass;
+  for (const FragmentBody &f : out.unsimulated) resolved_mass += f.mass;
   out.fines.mass = std::max(0.0, body.mass - resolved_mass);
   double fines_volume = 0.0;
   for (size_t i = resolved; i < split.cells.size(); ++i) {

@@ -56,7 +56,10 @@ struct BreakageOutcome {
   // velocity there, which conserves the linear momentum of the replaced set exactly.
   Eigen::Vector3d fines_offset = Eigen::Vector3d::Zero();
   double max_cell_volume_error = 0.0;  // relative, of the Voronoi split
-  int unconfined_fragments = 0;  // fragments with no room inside the parent's clump
+  // Cells of resolved size with no room inside the parent's clump (they lie where the clump does
+  // not reach, at the surface): simulating them would create overlaps the parent did not have,
+  // so they leave as unresolved pieces of their own size (mass, size and offset only).
+  std::vector<FragmentBody> unsimulated;
 };
 
 // Breaks the body. Deterministic for (seed, id, generation). Masses of fragments and fines add up

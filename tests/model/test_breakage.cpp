@@ -28,6 +28,7 @@ TEST(Breakage, ConservesMassMomentumAndDoesNotAddKineticEnergy) {
     const BreakageOutcome out = break_body(p, options, body, 7);
     ASSERT_GE(out.fragments.size(), 2u);
     double mass = out.fines.mass;
+    ASSERT_TRUE(out.unsimulated.empty());  // no parent clump given: every cell is simulated
     const Eigen::Vector3d v(3.0, -1.0, 0.5), w(100.0, -40.0, 250.0);
     Eigen::Vector3d momentum = out.fines.mass * (v + w.cross(out.fines_offset));
     double kinetic = 0.5 * out.fines.mass * (v + w.cross(out.fines_offset)).squaredNorm();
@@ -113,9 +114,12 @@ TEST(Breakage, FragmentSpheresStayInsideTheParentClump) {
     }
   int spheres = 0;
   for (const FragmentBody &f : out.fragments) spheres += static_cast<int>(f.spheres.size());
-  // Every sphere of a confined fragment lies inside the parent's clump.
-  EXPECT_GE(confined_spheres, spheres - 8 * out.unconfined_fragments);
-  EXPECT_LT(out.unconfined_fragments, static_cast<int>(out.fragments.size()));
+  EXPECT_EQ(confined_spheres, spheres);  // every simulated sphere lies inside the parent's clump
+  EXPECT_FALSE(out.fragments.empty());
+  double mass = out.fines.mass;
+  for (const FragmentBody &f : out.fragments) mass += f.mass;
+  for (const FragmentBody &f : out.unsimulated) mass += f.mass;
+  EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
 }
 
 }  // namespace
