@@ -133,5 +133,10 @@ foreach(case "25.2;5" "10;1")
   add_test(NAME scene.impact_plate.speed${speed}.shape${shape}
            COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.${speed}.${shape} ${speed} ${shape})
 endforeach()
+# The clump path of the decks (particle multisphere) with a 3-sphere clump.
+add_test(NAME scene.impact_plate.multisphere
+         COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.multisphere 25.2 5
+                 -var particle multisphere -var shape_file ${SCENES}/in.clump3_multisphere
+                 -var p_nspheres 3 -var p_radius 0.005)
 add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
 # (end of the issue 7 scene checks)

@@ -1,26 +1,31 @@
 #!/bin/bash
 # Impact plate scene: the particle hits the plate at the requested speed (within 1 %), straight down,
-# and rebounds with the limestone-steel restitution coefficient of input/common/materials.in.
-#   scene_impact_plate.sh EXE OUT SPEED SHAPE
+# and (a sphere) rebounds with the limestone-steel restitution coefficient of input/common/materials.in.
+#   scene_impact_plate.sh EXE OUT SPEED SHAPE [DECK ARGUMENTS...]
 source "$(dirname "$0")/scene_lib.sh"
-exe=$1 out=$2 speed=$3 shape=$4
+exe=$1 out=$2 speed=$3 shape=$4; shift 4
 run_deck "$exe" input/impact_plate/in.impact_plate "$out" -var speed "$speed" -var shape "$shape" \
-  -var tend 0.0015 -var series_dt 2e-6 -var dump_dt 1
+  -var tend 0.0015 -var series_dt 2e-6 -var dump_dt 1 "$@"
+sphere=1; [[ " $* " == *" particle multisphere "* ]] && sphere=0
 e=$(awk '$1 == "variable" && $2 == "e_ls" { print $4 }' "$root/input/common/materials.in")
-awk -v speed="$speed" -v e="$e" '
+awk -v speed="$speed" -v e="$e" -v sphere=$sphere '
   function abs(x) { return x < 0 ? -x : x }
   /^#/ { next }
+  # Before the contact gravity alone acts and the speed grows; the contact begins at the first drop.
   { f = $3; v = $13; vz_sign = ($12 > last_z) ? 1 : -1
-    if (!hit && f > 0) { hit = 1; v_in = last_v }
-    if (hit && f == 0 && !out) { out = 1 }
+    if (!hit && NR > 2 && v < last_v) { hit = 1; v_in = last_v }
+    if (hit && !out && vz_sign > 0 && f < 1e-9 * f_peak) { out = 1 }
+    if (hit && f > f_peak) f_peak = f
     if (out) v_out = v
-    if ($2 != 1) { print "FAIL: " $2 " bodies"; exit 1 }
+    if ($2 != 1) { print "FAIL: " $2 " bodies"; bad = 1; exit 1 }
     last_v = v; last_z = $12 }
-  END { if (!hit) { print "FAIL: no contact with the plate"; exit 1 }
+  END { if (bad) exit 1
+        if (!out) v_out = v
+        if (!hit) { print "FAIL: no contact with the plate"; exit 1 }
         printf "impact speed %.4f m/s (requested %s, %+.3f %%), rebound %.4f m/s (ratio %.4f, e = %s)\n", \
                v_in, speed, 100 * (v_in - speed) / speed, v_out, v_out / v_in, e
         if (abs(v_in - speed) > 0.01 * speed) { print "FAIL: impact speed not within 1 %"; exit 1 }
         if (vz_sign < 0) { print "FAIL: no rebound"; exit 1 }
-        if (abs(v_out / v_in - e) > 0.02) { print "FAIL: rebound ratio differs from e by more than 0.02"; exit 1 } }
+        if (sphere && abs(v_out / v_in - e) > 0.02) { print "FAIL: rebound ratio differs from e by more than 0.02"; exit 1 } }
 ' "$out/timeseries.txt"
 echo "scene_impact_plate: pass"
