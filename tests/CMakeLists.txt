@@ -140,3 +140,34 @@ add_test(NAME scene.impact_plate.multisphere
                  -var p_nspheres 3 -var p_radius 0.005)
 add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
 # (end of the issue 7 scene checks)
+
+# fix breakage/tavares + crush/feed (SPEC §3): damage, repeated damage until breakage, breakage
+# with conservation checks and serial = 2-rank ledgers, and errors for bad input.
+foreach(case damage repeat break)
+  add_test(NAME breakage.plate.${case}
+           COMMAND ${SCENES}/breakage/plate.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
+set_tests_properties(breakage.plate.break PROPERTIES PROCESSORS 2)
+set(CRUSH_BAD_BREAKAGE
+    "unknown_keyword|fix b all breakage/tavares colour red|unknown keyword colour"
+    "sigma2|fix b all breakage/tavares sigma2 -1|sigma2"
+    "progeny|fix b all breakage/tavares progeny fancy|progeny"
+    "spheres|fix b all breakage/tavares spheres 0|keyword spheres"
+    "not_a_number|fix b all breakage/tavares e_inf abc|is not a number"
+    "feed_no_density|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl position 0 0 0|keyword density"
+    "feed_no_fix|crush/feed nofix shape input/shapes/particle7.stl density 2700 position 0 0 0|no fix breakage/tavares with ID nofix"
+    "feed_bad_file|fix b all breakage/tavares\ncrush/feed b shape nowhere.stl density 2700 position 0 0 0|cannot read STL file nowhere.stl")
+foreach(entry ${CRUSH_BAD_BREAKAGE})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 line)
+  list(GET parts 2 pattern)
+  set(deck ${CMAKE_CURRENT_BINARY_DIR}/breakage_bad/in.${name})
+  file(READ ${SCENES}/breakage/in.bad_input template)
+  string(REPLACE "\${fix_line}" "${line}" template "${template}")
+  string(REPLACE "\\n" "\n" template "${template}")
+  file(WRITE ${deck} "${template}")
+  add_test(NAME breakage.input.${name}
+           COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${deck} "${pattern}" 1 1)
+endforeach()

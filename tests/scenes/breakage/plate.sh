@@ -1,0 +1,66 @@
+#!/bin/bash
+# Scene checks of fix breakage/tavares on the plate deck (SPEC §3, issue checks):
+#   damage   a sub-critical impact only damages: E_n = E_{n-1}(1 - D*) with D* solving the damage
+#            equation (residual checked here, independently of the model code)
+#   repeat   the particle bounces between two plates (e = 1): damage accumulates over impacts
+#            until it breaks; each event starts from the previous event's fracture energy
+#   break    an impact above the strength breaks at once; mass of bodies + fines = feed mass to
+#            1e-12; momentum of every replacement conserved to 1e-9, no kinetic energy gained;
+#            serial and 2 ranks write the same ledger; crush-post reads it
+#   plate.sh EXE CRUSH_POST CASE
+set -euo pipefail
+exe=$1 post=$2 case=$3
+here=$(cd "$(dirname "$0")" && pwd)
+mpirun_cmd=$here/../../../scripts/mpirun
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+deck=tests/scenes/breakage/in.plate_breakage
+gamma=5
+
+check_damage_rows() {  # every damage row: E_after = E_before (1 - D), D solves the equation
+  awk -F, -v g=$gamma 'NR > 2 && $3 == "damage" {
+      n++; r = $7 / $8; d = $10
+      rhs = (2 * g / (2 * g - 5 * d + 5) * r) ^ (2 * g / 5)
+      if (sqrt((rhs - d)^2) > 1e-10 || sqrt(($9 - $8 * (1 - d))^2) > 1e-12 * $8) {
+        print "damage row " NR " inconsistent: ratio " r " D " d " residual " rhs - d; bad = 1 }
+    } END { if (!n) { print "no damage event"; exit 1 } print n " damage events consistent"; exit bad }' "$1"
+}
+
+case $case in
+damage)
+  "$exe" -in $deck -log none -echo none -var speed 3 -var tend 2e-3 -var out "$work/d" > "$work/log"
+  check_damage_rows "$work/d/events.csv"
+  if grep -q ",breakage," "$work/d/events.csv"; then echo "a sub-critical impact broke the particle"; exit 1; fi
+  ;;
+repeat)
+  "$exe" -in $deck -log none -echo none -var speed 14 -var e_wall 1.0 -var ceiling 0.027 \
+      -var tend 3e-3 -var out "$work/r" > "$work/log"
+  check_damage_rows "$work/r/events.csv"
+  awk -F, 'NR > 2 && $4 == 1 {  # the fed body: damage, damage, ..., breakage, chained
+      if (n && sqrt(($8 - last)^2) > 1e-12 * last) { print "event " NR ": E_before " $8 " != previous E_after " last; exit 1 }
+      n++; last = $9; kind = $3
+      if ($3 == "breakage") { if ($7 <= $8) { print "broke below its strength"; exit 1 } broke = 1; exit 0 }
+    } END { if (!broke || n < 3) { print "body 1: " n " events, broke " broke+0 " (want >= 2 damages then breakage)"; exit 1 }
+            print "body 1 damaged " n - 1 " times, then broke" }' "$work/r/events.csv"
+  ;;
+break)
+  "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var out "$work/s" > "$work/log1"
+  "$mpirun_cmd" -np 2 "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var out "$work/p" > "$work/log2"
+  grep -q ",breakage," "$work/s/events.csv" || { echo "no breakage at 25.2 m/s"; exit 1; }
+  awk -F, 'NR == 1 { match($0, /feed_mass=[^ ]*/); feed = substr($0, RSTART + 10, RLENGTH - 10) + 0 }
+    NR > 2 { sum += $5; n++ }
+    END { rel = (sum - feed) / feed; printf "%d rows, mass balance %.3g\n", n, rel
+          exit (rel > 1e-12 || rel < -1e-12) }' "$work/s/ledger.csv"
+  # The global vector of the fix (thermo columns dp, dE: LIGGGHTS drops the v_) at the end of the run.
+  awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
+    on && NF > 5 { dp = $col["dp"]; de = $col["dE"] }
+    END { printf "momentum error %.3g, kinetic energy gain %.3g\n", dp, de; exit !(dp <= 1e-9 && de <= 1e-12) }' "$work/log1"
+  if ! diff "$work/s/ledger.csv" "$work/p/ledger.csv" > /dev/null; then
+    echo "serial and 2-rank ledgers differ"; diff "$work/s/ledger.csv" "$work/p/ledger.csv" | head; exit 1
+  fi
+  echo "serial and 2-rank ledgers identical ($(wc -l < "$work/s/ledger.csv") lines)"
+  "$post" product "$work/s/ledger.csv" --json "$work/product.json" > /dev/null
+  grep -q '"t10_percent"' "$work/product.json"
+  ;;
+*) echo "unknown case $case"; exit 2 ;;
+esac
