@@ -10,8 +10,8 @@
 source "$(dirname "$0")/scene_lib.sh"
 exe=$1 out=$2 seed=$3
 rpm=1000 mu=0.01
-run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.21 \
-  -var offset 0.012 -var steps_per_contact 25 -var dump_dt 1 -var progress_dt 0.01 -var series_dt 2e-5
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.24 \
+  -var offset 0.007 -var steps_per_contact 25 -var dump_dt 1 -var progress_dt 0.01 -var series_dt 2e-5
 
 R=$(tester rim_radius) r0=$(tester entry_radius) a=$(tester bore_radius) tip=$(tester anvil_tip_radius)
 root_r=$(tester anvil_root_radius) floor_z=$(tester chamber_floor_z) lid_z=$(tester chamber_lid_z)
