@@ -143,12 +143,12 @@ add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCEN
 
 # fix breakage/tavares + crush/feed (SPEC §3): damage, repeated damage until breakage, breakage
 # with conservation checks and serial = 2-rank ledgers, and errors for bad input.
-foreach(case damage repeat break)
+foreach(case damage repeat break restart)
   add_test(NAME breakage.plate.${case}
            COMMAND ${SCENES}/breakage/plate.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
-set_tests_properties(breakage.plate.break PROPERTIES PROCESSORS 2)
+set_tests_properties(breakage.plate.break breakage.plate.restart PROPERTIES PROCESSORS 2)
 set(CRUSH_BAD_BREAKAGE
     "unknown_keyword|fix b all breakage/tavares colour red|unknown keyword colour"
     "sigma2|fix b all breakage/tavares sigma2 -1|sigma2"

@@ -46,6 +46,10 @@ class FixBreakageTavares : public Fix {
   void end_of_step() override;
   void post_run() override;
   double compute_vector(int n) override;
+  // The whole state of the fix (bodies, fines, events, pending replacements) travels in the
+  // restart file; redefine the fix with the same ID after read_restart and do not feed again.
+  void write_restart(FILE *fp) override;
+  void restart(char *buf) override;
   // Atom types of the bodies this fix creates (LIGGGHTS checks them before any atom exists).
   // Ghost atoms must reach across a whole body, or a body spanning two ranks loses atoms.
   double extend_cut_ghost() override { return 2.0 * max_bound_; }
@@ -88,6 +92,8 @@ class FixBreakageTavares : public Fix {
   };
 
   void parse(int narg, char **arg);
+  std::vector<double> pack_state() const;
+  void unpack_state(const double *data, size_t size);
   long long register_body(long long parent, int generation, const crush::ConvexPolyhedron &shape,
                           double mass, const std::vector<crush::Sphere> &clump);
   std::map<long long, ContactRecord> gather_contacts();
@@ -135,7 +141,8 @@ class FixBreakageTavares : public Fix {
   double feed_mass_ = 0.0, feed_size_ = 0.0;
   int breakage_events_ = 0, damage_events_ = 0;
   int min_type_ = 0, max_type_ = 0;
-  double max_bound_ = 0.0;  // largest distance of a vertex from its body's centre, m
+  double max_bound_ = 0.0;
+  double clock_ = 0.0;  // simulated time since the fix was defined (restarts included), s  // largest distance of a vertex from its body's centre, m
 };
 
 }  // namespace LAMMPS_NS

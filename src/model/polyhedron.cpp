@@ -73,6 +73,11 @@ ConvexPolyhedron::ConvexPolyhedron(std::vector<Eigen::Vector3d> vertices, std::v
   orient_faces_and_integrate();
 }
 
+ConvexPolyhedron ConvexPolyhedron::from_faces(std::vector<Eigen::Vector3d> vertices,
+                                              std::vector<Face> faces) {
+  return ConvexPolyhedron(std::move(vertices), std::move(faces));
+}
+
 ConvexPolyhedron ConvexPolyhedron::from_voro_cell(
     voro::voronoicell_neighbor &cell, const Eigen::Vector3d &origin, double scale,
     const std::function<Plane(int id, int &tag)> &plane_of_id) {

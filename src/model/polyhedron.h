@@ -56,6 +56,9 @@ class ConvexPolyhedron {
   // the centre c of the points.
   static ConvexPolyhedron from_points(const std::vector<Eigen::Vector3d> &points);
 
+  // A polyhedron given by its vertices and faces exactly as another one's vertices() and faces()
+  // (e.g. read back from a restart file): the same vertex order, faces and mass properties.
+  static ConvexPolyhedron from_faces(std::vector<Eigen::Vector3d> vertices, std::vector<Face> faces);
   // Axis-aligned box [lo, hi].
   static ConvexPolyhedron box(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi);
 

@@ -173,3 +173,20 @@ TEST(Polyhedron, BadInputIsNamed) {
 
 }  // namespace
 }  // namespace crush
+
+namespace crush {
+namespace {
+
+TEST(Polyhedron, FromFacesReproducesThePolyhedronExactly) {
+  const ConvexPolyhedron a = ConvexPolyhedron::from_points(
+      {{0, 0, 0}, {1, 0.1, 0}, {0.2, 1, 0.1}, {0.1, 0.2, 1}, {0.7, 0.8, 0.9}, {0.5, -0.2, 0.4}});
+  const ConvexPolyhedron b = ConvexPolyhedron::from_faces(a.vertices(), a.faces());
+  EXPECT_EQ(a.volume(), b.volume());
+  EXPECT_EQ(a.centroid(), b.centroid());
+  EXPECT_EQ(a.inertia(1.0), b.inertia(1.0));
+  ASSERT_EQ(a.faces().size(), b.faces().size());
+  for (size_t i = 0; i < a.faces().size(); ++i) EXPECT_EQ(a.faces()[i].vertices, b.faces()[i].vertices);
+}
+
+}  // namespace
+}  // namespace crush

@@ -7,6 +7,8 @@
 #   break    an impact above the strength breaks at once; mass of bodies + fines = feed mass to
 #            1e-12; momentum of every replacement conserved to 1e-9, no kinetic energy gained;
 #            serial and 2 ranks write the same ledger; crush-post reads it
+#   restart  a restart written after the breakage, read on 1 and on 2 ranks, continues to the
+#            same ledger and event log as the uninterrupted run
 #   plate.sh EXE CRUSH_POST CASE
 set -euo pipefail
 exe=$1 post=$2 case=$3
@@ -61,6 +63,19 @@ break)
   echo "serial and 2-rank ledgers identical ($(wc -l < "$work/s/ledger.csv") lines)"
   "$post" product "$work/s/ledger.csv" --json "$work/product.json" > /dev/null
   grep -q '"t10_percent"' "$work/product.json"
+  ;;
+restart)
+  "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var split 8000 -var out "$work/full" \
+      -var restart_file "$work/state.restart" > "$work/log"
+  grep -q ",breakage," "$work/full/events.csv" || { echo "no breakage before the restart"; exit 1; }
+  for np in 1 2; do
+    "$mpirun_cmd" -np $np "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var restarted 1 \
+        -var out "$work/cont$np" -var restart_file "$work/state.restart" > "$work/log$np"
+    for f in ledger.csv events.csv; do
+      diff -q "$work/full/$f" "$work/cont$np/$f" > /dev/null || { echo "$f differs after restart on $np ranks"; exit 1; }
+    done
+    echo "restart read on $np ranks: same ledger and events as the uninterrupted run"
+  done
   ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac
