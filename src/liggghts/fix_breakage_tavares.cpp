@@ -20,6 +20,7 @@
 #include "fix_property_atom.h"
 #include "modify.h"
 #include "multisphere.h"
+#include "neighbor.h"
 #include "update.h"
 
 #include "liggghts/fix_crush_contact.h"
@@ -271,21 +272,35 @@ std::map<long long, FixBreakageTavares::ContactRecord> FixBreakageTavares::gathe
 }
 
 // Poses of the requested bodies (all tracked bodies when ids is empty), from their owner ranks.
-std::map<long long, crush::glue::BodyPose> FixBreakageTavares::gather_poses(
-    const std::vector<long long> &ids, bool) {
+std::map<long long, FixBreakageTavares::OwnedPose> FixBreakageTavares::gather_poses(
+    const std::vector<long long> &ids) {
   const std::set<long long> wanted(ids.begin(), ids.end());
+  const auto is_wanted = [&](long long id) { return wanted.empty() || wanted.count(id) > 0; };
   std::vector<double> packed;
-  Multisphere &data = multisphere_->data();
-  for (int ibody = 0; ibody < data.n_body(); ++ibody) {
-    const auto it = id_of_tag_.find(data.tag(ibody));
-    if (it == id_of_tag_.end() || (!wanted.empty() && !wanted.count(it->second))) continue;
-    const crush::glue::BodyPose pose = crush::glue::body_pose(multisphere_, ibody);
-    packed.push_back(static_cast<double>(it->second));
-    packed.push_back(data.atomtype(ibody));
+  const auto pack = [&](long long id, int type, const crush::glue::BodyPose &pose) {
+    packed.push_back(static_cast<double>(id));
+    packed.push_back(type);
     for (int k = 0; k < 3; ++k) packed.push_back(pose.centre[k]);
     for (int k = 0; k < 9; ++k) packed.push_back(pose.rotation.data()[k]);
     for (int k = 0; k < 3; ++k) packed.push_back(pose.velocity[k]);
     for (int k = 0; k < 3; ++k) packed.push_back(pose.omega[k]);
+  };
+  Multisphere &data = multisphere_->data();
+  for (int ibody = 0; ibody < data.n_body(); ++ibody) {
+    const auto it = id_of_tag_.find(data.tag(ibody));
+    if (it != id_of_tag_.end() && is_wanted(it->second))
+      pack(it->second, data.atomtype(ibody), crush::glue::body_pose(multisphere_, ibody));
+  }
+  const double *body_ids = body_id_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (body_ids[i] <= 0.0 || multisphere_->belongs_to(i) >= 0) continue;
+    const long long id = std::llround(body_ids[i]);
+    if (!is_wanted(id)) continue;
+    crush::glue::BodyPose pose;
+    pose.centre = Eigen::Vector3d(atom->x[i][0], atom->x[i][1], atom->x[i][2]);
+    pose.velocity = Eigen::Vector3d(atom->v[i][0], atom->v[i][1], atom->v[i][2]);
+    pose.omega = Eigen::Vector3d(atom->omega[i][0], atom->omega[i][1], atom->omega[i][2]);
+    pack(id, atom->type[i], pose);
   }
   constexpr int kRecord = 20;
   int count = static_cast<int>(packed.size());
@@ -295,9 +310,14 @@ std::map<long long, crush::glue::BodyPose> FixBreakageTavares::gather_poses(
   std::vector<double> all(offsets.back() + counts.back());
   MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
                  MPI_DOUBLE, world);
-  std::map<long long, crush::glue::BodyPose> poses;
+  std::map<long long, OwnedPose> poses;
+  int rank = 0;
   for (size_t k = 0; k + kRecord - 1 < all.size(); k += kRecord) {
-    crush::glue::BodyPose &pose = poses[std::llround(all[k])];
+    while (rank + 1 < comm->nprocs && static_cast<int>(k) >= offsets[rank + 1]) ++rank;
+    OwnedPose &owned = poses[std::llround(all[k])];
+    owned.rank = rank;
+    owned.type = static_cast<int>(all[k + 1]);
+    crush::glue::BodyPose &pose = owned.pose;
     const double *r = &all[k + 2];
     pose.centre = Eigen::Vector3d(r[0], r[1], r[2]);
     pose.rotation = Eigen::Map<const Eigen::Matrix3d>(r + 3);
@@ -306,6 +326,48 @@ std::map<long long, crush::glue::BodyPose> FixBreakageTavares::gather_poses(
   }
   return poses;
 }
+
+// Sphere atoms of the fix group that are not yet tracked (fed by the deck's own insertion) become
+// bodies: the polyhedron inscribed in the sphere, with the sphere's mass, size its diameter. Ids
+// follow the spheres' positions, so they do not depend on how many ranks run.
+void FixBreakageTavares::register_plain_spheres() {
+  std::vector<double> local;
+  double *ids = body_id_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (ids[i] == 0.0 && (atom->mask[i] & groupbit) && multisphere_->belongs_to(i) < 0)
+      local.insert(local.end(), {atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->radius[i],
+                                 atom->rmass[i], static_cast<double>(atom->tag[i])});
+  int count = static_cast<int>(local.size()), total = 0;
+  MPI_Allreduce(&count, &total, 1, MPI_INT, MPI_SUM, world);
+  if (total == 0) return;
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(total);
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
+                 MPI_DOUBLE, world);
+  std::vector<const double *> spheres;
+  for (size_t k = 0; k < all.size(); k += 6) spheres.push_back(&all[k]);
+  std::sort(spheres.begin(), spheres.end(), [](const double *a, const double *b) {
+    return std::lexicographical_compare(a, a + 3, b, b + 3);
+  });
+  for (const double *s : spheres) {
+    const double radius = s[3], mass = s[4];
+    const crush::ConvexPolyhedron shape = crush::tavares::inscribed_polyhedron(radius);
+    const long long id = register_body(0, 0, shape, mass, {{Eigen::Vector3d::Zero(), radius}});
+    BodyState &body = bodies_.at(id);
+    body.plain_sphere = true;
+    body.size = 2.0 * radius;
+    body.fracture_energy = crush::tavares::StrengthDistribution(parameters_, body.size)
+                               .sample(crush::body_quantile(seed_, id, 0));
+    feed_mass_ += mass;
+    feed_size_ = std::max(feed_size_, body.size);
+    const int local_index = atom->map(static_cast<int>(std::llround(s[5])));
+    if (local_index >= 0 && local_index < atom->nlocal) ids[local_index] = static_cast<double>(id);
+  }
+}
+
+void FixBreakageTavares::setup(int) { register_plain_spheres(); }
 
 // Bodies are created at the first step of a run, never during its setup: LIGGGHTS's setup of a
 // newly defined fix multisphere resets the body of every atom present then.
@@ -325,9 +387,8 @@ void FixBreakageTavares::replace_bodies() {
   std::vector<long long> parents = doomed_;
   for (const Pending &p : pending_)
     if (p.parent) parents.push_back(p.parent);
-  std::map<long long, crush::glue::BodyPose> poses;
-  std::map<long long, int> owner_type;
-  if (!parents.empty()) poses = gather_poses(parents, true);
+  std::map<long long, OwnedPose> poses;
+  if (!parents.empty()) poses = gather_poses(parents);
 
   // Fines leave with the parent's rigid-body velocity at their cells' centroid; momentum and
   // kinetic energy of each replaced set are checked at this instant.
@@ -337,7 +398,7 @@ void FixBreakageTavares::replace_bodies() {
   };
   std::map<long long, double> energy_after;
   for (const PendingFines &f : pending_fines_) {
-    const crush::glue::BodyPose &parent = poses.at(f.parent);
+    const crush::glue::BodyPose &parent = poses.at(f.parent).pose;
     const Eigen::Vector3d r = parent.rotation * f.offset;
     crush::LedgerRow &row = fines_[f.row];
     row.position = parent.centre + r;
@@ -349,14 +410,6 @@ void FixBreakageTavares::replace_bodies() {
 
   const std::set<long long> doomed(doomed_.begin(), doomed_.end());
   Multisphere &data = multisphere_->data();
-  std::map<long long, bool> owned;  // parents whose rigid body lives on this rank
-  for (int ibody = 0; ibody < data.n_body(); ++ibody) {
-    const auto it = id_of_tag_.find(data.tag(ibody));
-    if (it != id_of_tag_.end() && doomed.count(it->second)) {
-      owned[it->second] = true;
-      owner_type[it->second] = data.atomtype(ibody);
-    }
-  }
   // Atoms first (every rank), then the rigid bodies (their owners).
   double *ids = body_id_->vector_atom;
   int i = 0;
@@ -377,14 +430,14 @@ void FixBreakageTavares::replace_bodies() {
     crush::glue::BodySpec spec = p.spec;
     bool mine;
     if (p.parent) {
-      mine = owned.count(p.parent) > 0;
-      const crush::glue::BodyPose &parent = poses.at(p.parent);
+      mine = poses.at(p.parent).rank == comm->me;
+      spec.atom_type = poses.at(p.parent).type;
+      const crush::glue::BodyPose &parent = poses.at(p.parent).pose;
       const Eigen::Vector3d r = parent.rotation * p.spec.pose.centre;
       spec.pose.centre = parent.centre + r;
       spec.pose.rotation = parent.rotation * p.spec.pose.rotation;
       spec.pose.velocity = parent.velocity + parent.omega.cross(r);
       spec.pose.omega = parent.omega;
-      if (mine) spec.atom_type = owner_type.at(p.parent);
       const Eigen::Vector3d w = spec.pose.rotation.transpose() * spec.pose.omega;
       add_momentum(p.parent, spec.mass * spec.pose.velocity);
       energy_after[p.parent] += 0.5 * spec.mass * spec.pose.velocity.squaredNorm() +
@@ -401,7 +454,7 @@ void FixBreakageTavares::replace_bodies() {
     created += n;
   }
   for (const auto &[id, after] : momentum_after) {
-    const crush::glue::BodyPose &parent = poses.at(id);
+    const crush::glue::BodyPose &parent = poses.at(id).pose;
     const double mass = parent_mass_.at(id);
     const Eigen::Vector3d w = parent.rotation.transpose() * parent.omega;
     const double energy = 0.5 * mass * parent.velocity.squaredNorm() +
@@ -424,6 +477,7 @@ void FixBreakageTavares::replace_bodies() {
 
 void FixBreakageTavares::end_of_step() {
   clock_ += update->dt;
+  if (neighbor->ago == 0) register_plain_spheres();  // new atoms appear at reneighbouring only
   if (!contact_ || bodies_.empty()) return;
   const std::map<long long, ContactRecord> records = gather_contacts();
   std::vector<std::pair<long long, ContactRecord>> breaking;
@@ -448,9 +502,9 @@ void FixBreakageTavares::end_of_step() {
   if (!breaking.empty()) {
     std::vector<long long> ids;
     for (const auto &b : breaking) ids.push_back(b.first);
-    const auto poses = gather_poses(ids, true);
+    const auto poses = gather_poses(ids);
     for (const auto &[id, record] : breaking)
-      break_body(id, record.energy / bodies_.at(id).mass, record.x, poses.at(id));
+      break_body(id, record.energy / bodies_.at(id).mass, record.x, poses.at(id).pose);
     next_reneighbor = update->ntimestep + 1;
   }
   if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
@@ -569,8 +623,10 @@ double FixBreakageTavares::current_time() const { return clock_; }
 void FixBreakageTavares::post_run() { write_outputs(); }
 
 void FixBreakageTavares::write_outputs() {
-  const auto poses = gather_poses({}, false);
+  const auto owned_poses = gather_poses({});
   if (comm->me != 0) return;
+  std::map<long long, crush::glue::BodyPose> poses;
+  for (const auto &[id, owned] : owned_poses) poses[id] = owned.pose;
   crush::Ledger ledger;
   ledger.header.feed_mass = feed_mass_;
   ledger.header.feed_size = feed_size_;
@@ -759,7 +815,7 @@ std::vector<double> FixBreakageTavares::pack_state() const {
   for (const auto &[id, b] : bodies_) {
     for (double x : {static_cast<double>(id), static_cast<double>(b.parent),
                      static_cast<double>(b.generation), b.fracture_energy, b.mass, b.size,
-                     b.loading ? 1.0 : 0.0, b.cycle_peak})
+                     b.plain_sphere ? 1.0 : 0.0, b.loading ? 1.0 : 0.0, b.cycle_peak})
       w.put(x);
     w.put(b.shape);
     w.put(b.clump);
@@ -822,6 +878,7 @@ void FixBreakageTavares::unpack_state(const double *data, size_t size) {
     b.fracture_energy = r.get();
     b.mass = r.get();
     b.size = r.get();
+    b.plain_sphere = r.get() != 0.0;
     b.loading = r.get() != 0.0;
     b.cycle_peak = r.get();
     b.shape = r.polyhedron();

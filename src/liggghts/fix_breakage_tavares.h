@@ -1,5 +1,7 @@
-// fix breakage/tavares: Tavares breakage with cumulative damage (SPEC §3). Every body it tracks
-// is a multisphere rigid body it created itself (fed by the crush/feed command, or a fragment);
+// fix breakage/tavares: Tavares breakage with cumulative damage (SPEC §3). It tracks the
+// multisphere bodies it creates itself (fed by the crush/feed command, and every fragment) and the
+// plain sphere atoms of its group (fed by the deck's own insertion; each is given the polyhedron
+// inscribed in it, with the sphere's mass and its diameter as size);
 // each step it reads the bodies' specific contact energy from fix crush/contact, follows their
 // loading cycles, weakens them after sub-critical cycles and replaces a body whose energy exceeds
 // its fracture energy by Voronoi fragments of its polyhedron (clumps of spheres), writing the
@@ -41,6 +43,7 @@ class FixBreakageTavares : public Fix {
   void post_create() override;
   int setmask() override;
   void init() override;
+  void setup(int vflag) override;
   void setup_pre_exchange() override;
   void pre_exchange() override;
   void end_of_step() override;
@@ -76,6 +79,7 @@ class FixBreakageTavares : public Fix {
     crush::ConvexPolyhedron shape;  // body frame = LIGGGHTS principal frame, centroid at origin
     std::vector<crush::Sphere> clump;  // its spheres, body frame
     double size = 0.0;              // volume-equivalent diameter, m
+    bool plain_sphere = false;      // a sphere atom of the deck, not a multisphere body
     bool loading = false;           // inside a loading cycle (e_c >= e_min)
     double cycle_peak = 0.0;        // peak e_c of the current cycle, J/kg
   };
@@ -97,8 +101,15 @@ class FixBreakageTavares : public Fix {
   long long register_body(long long parent, int generation, const crush::ConvexPolyhedron &shape,
                           double mass, const std::vector<crush::Sphere> &clump);
   std::map<long long, ContactRecord> gather_contacts();
-  std::map<long long, crush::glue::BodyPose> gather_poses(const std::vector<long long> &ids,
-                                                          bool everywhere);
+  // Where a tracked body is, which rank owns it (holds the multisphere body or, for a plain
+  // sphere, the atom) and its atom type.
+  struct OwnedPose {
+    crush::glue::BodyPose pose;
+    int rank = -1;
+    int type = 1;
+  };
+  std::map<long long, OwnedPose> gather_poses(const std::vector<long long> &ids);
+  void register_plain_spheres();
   void break_body(long long id, double energy, const double *impact_space,
                   const crush::glue::BodyPose &pose);
   void damage_body(long long id, BodyState &body);
