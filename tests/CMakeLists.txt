@@ -143,7 +143,7 @@ add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCEN
 
 # fix breakage/tavares + crush/feed (SPEC §3): damage, repeated damage until breakage, breakage
 # with conservation checks and serial = 2-rank ledgers, and errors for bad input.
-foreach(case damage repeat break restart)
+foreach(case damage repeat break sphere restart)
   add_test(NAME breakage.plate.${case}
            COMMAND ${SCENES}/breakage/plate.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -7,6 +7,7 @@
 #   break    an impact above the strength breaks at once; mass of bodies + fines = feed mass to
 #            1e-12; momentum of every replacement conserved to 1e-9, no kinetic energy gained;
 #            serial and 2 ranks write the same ledger; crush-post reads it
+#   sphere   the same for a plain sphere atom (nve/sphere) instead of a fed polyhedron
 #   restart  a restart written after the breakage, read on 1 and on 2 ranks, continues to the
 #            same ledger and event log as the uninterrupted run
 #   plate.sh EXE CRUSH_POST CASE
@@ -45,9 +46,9 @@ repeat)
     } END { if (!broke || n < 3) { print "body 1: " n " events, broke " broke+0 " (want >= 2 damages then breakage)"; exit 1 }
             print "body 1 damaged " n - 1 " times, then broke" }' "$work/r/events.csv"
   ;;
-break)
-  "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var out "$work/s" > "$work/log1"
-  "$mpirun_cmd" -np 2 "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var out "$work/p" > "$work/log2"
+break|sphere)
+  sphere=0; [[ $case == sphere ]] && sphere=1
+  "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var sphere $sphere -var out "$work/s" > "$work/log1"
   grep -q ",breakage," "$work/s/events.csv" || { echo "no breakage at 25.2 m/s"; exit 1; }
   awk -F, 'NR == 1 { match($0, /feed_mass=[^ ]*/); feed = substr($0, RSTART + 10, RLENGTH - 10) + 0 }
     NR > 2 { sum += $5; n++ }
@@ -57,12 +58,14 @@ break)
   awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
     on && NF > 5 { dp = $col["dp"]; de = $col["dE"] }
     END { printf "momentum error %.3g, kinetic energy gain %.3g\n", dp, de; exit !(dp <= 1e-9 && de <= 1e-12) }' "$work/log1"
+  "$post" product "$work/s/ledger.csv" --json "$work/product.json" > /dev/null
+  grep -q '"t10_percent"' "$work/product.json"
+  [[ $case == sphere ]] && exit 0
+  "$mpirun_cmd" -np 2 "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var out "$work/p" > "$work/log2"
   if ! diff "$work/s/ledger.csv" "$work/p/ledger.csv" > /dev/null; then
     echo "serial and 2-rank ledgers differ"; diff "$work/s/ledger.csv" "$work/p/ledger.csv" | head; exit 1
   fi
   echo "serial and 2-rank ledgers identical ($(wc -l < "$work/s/ledger.csv") lines)"
-  "$post" product "$work/s/ledger.csv" --json "$work/product.json" > /dev/null
-  grep -q '"t10_percent"' "$work/product.json"
   ;;
 restart)
   "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var split 8000 -var out "$work/full" \
