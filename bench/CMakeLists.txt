@@ -4,3 +4,6 @@ target_link_libraries(progeny_accuracy PRIVATE crush_model crush_warnings)
 
 add_executable(split_fill split_fill.cpp)
 target_link_libraries(split_fill PRIVATE crush_model crush_warnings)
+
+add_executable(breakage_event breakage_event.cpp)
+target_link_libraries(breakage_event PRIVATE crush_model CLI11::CLI11 crush_warnings)
