@@ -504,7 +504,8 @@ void FixBreakageTavares::end_of_step() {
     for (const auto &b : breaking) ids.push_back(b.first);
     const auto poses = gather_poses(ids);
     for (const auto &[id, record] : breaking)
-      break_body(id, record.energy / bodies_.at(id).mass, record.x, poses.at(id).pose);
+      break_body(id, record.energy / bodies_.at(id).mass, record.x, poses.at(id).pose,
+                 poses.at(id).type);
     next_reneighbor = update->ntimestep + 1;
   }
   if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
@@ -534,7 +535,7 @@ void FixBreakageTavares::damage_body(long long id, BodyState &body) {
 }
 
 void FixBreakageTavares::break_body(long long id, double energy, const double *impact_space,
-                                    const crush::glue::BodyPose &pose) {
+                                    const crush::glue::BodyPose &pose, int atom_type_of_parent) {
   BodyState &body = bodies_.at(id);
   crush::tavares::BreakingBody breaking;
   breaking.id = id;
@@ -568,6 +569,7 @@ void FixBreakageTavares::break_body(long long id, double energy, const double *i
     p.in_space = {pose.centre + r, pose.rotation * f.axes, pose.velocity + pose.omega.cross(r),
                   pose.omega};
     pending_.push_back(p);
+    if (contact_) contact_->expect_body(f.mass, f.density, atom_type_of_parent);
   }
   const auto add_fines = [&](double mass, double size, const Eigen::Vector3d &offset) {
     crush::LedgerRow row;

@@ -111,7 +111,7 @@ class FixBreakageTavares : public Fix {
   std::map<long long, OwnedPose> gather_poses(const std::vector<long long> &ids);
   void register_plain_spheres();
   void break_body(long long id, double energy, const double *impact_space,
-                  const crush::glue::BodyPose &pose);
+                  const crush::glue::BodyPose &pose, int atom_type_of_parent);
   void damage_body(long long id, BodyState &body);
   void replace_bodies();
   void refresh_tag_map();

@@ -10,6 +10,8 @@
 #include "comm.h"
 #include "error.h"
 #include "fix_property_global.h"
+#include "force.h"
+#include "pair.h"
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
@@ -39,7 +41,8 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
       if (value == "warn") dt_action_ = DtAction::warn;
       else if (value == "error") dt_action_ = DtAction::error;
       else if (value == "none") dt_action_ = DtAction::none;
-      else bad_argument(error, "dt_action " + value + " is not allowed; use warn, error or none");
+      else if (value == "adapt") dt_action_ = DtAction::adapt;
+      else bad_argument(error, "dt_action " + value + " is not allowed; use warn, error, none or adapt");
     } else {
       bad_argument(error, "unknown keyword " + key + "; allowed are dt_fraction and dt_action");
     }
@@ -61,12 +64,13 @@ FixCrushContact::~FixCrushContact() {
   memory->destroy(contact_);
 }
 
-int FixCrushContact::setmask() { return FixConst::PRE_FORCE; }
+int FixCrushContact::setmask() { return FixConst::PRE_FORCE | FixConst::END_OF_STEP; }
 
 void FixCrushContact::init() {
   if (!atom->rmass_flag || !atom->density_flag)
     error->all(FLERR, "fix crush/contact needs per-atom mass and density (atom_style sphere or granular)");
   lightest_mass_ = -1.0;
+  if (update->dt != adapted_dt_) deck_dt_ = update->dt;  // a timestep command since we last set it
 }
 
 void FixCrushContact::setup_pre_force(int) {
@@ -110,7 +114,16 @@ void FixCrushContact::check_timestep(bool force_report) {
   if (!std::isfinite(mass) || mass <= 0.0) return;
   if (!force_report && mass == lightest_mass_) return;
   lightest_mass_ = mass;
+  judge_timestep(mass, density, type, false);
+}
 
+void FixCrushContact::expect_body(double mass, double density, int type) {
+  if (lightest_mass_ > 0.0 && mass >= lightest_mass_) return;
+  lightest_mass_ = mass;
+  judge_timestep(mass, density, type, true);
+}
+
+void FixCrushContact::judge_timestep(double mass, double density, int type, bool at_once) {
   const int ntypes = atom->ntypes;
   auto *youngs = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
       "youngsModulus", "property/global", "peratomtype", ntypes, 0, style, false));
@@ -127,24 +140,51 @@ void FixCrushContact::check_timestep(bool force_report) {
   const double loading =
       crush::contact::body_stiffness(youngs->compute_vector(type - 1), size, softening);
   critical_time_ = crush::contact::critical_time(mass, loading / (e_min * e_min));
-  const double ratio = update->dt / critical_time_;
+  double dt = update->dt;
+  if (dt_action_ == DtAction::adapt) {
+    dt = std::min(deck_dt_ > 0.0 ? deck_dt_ : update->dt, dt_fraction_ * critical_time_);
+    if (at_once) apply_timestep(dt);
+    else if (dt != update->dt) pending_dt_ = dt;
+  }
+  const double ratio = dt / critical_time_;
 
   if (comm->me == 0) {
     char line[512];
     std::snprintf(line, sizeof line,
                   "crush/contact: lightest body m = %g kg, L = %g m: critical time 2*sqrt(m/K_nu) = "
-                  "%g s, dt/t_c = %g (allowed %g)\n",
-                  mass, size, critical_time_, ratio, dt_fraction_);
+                  "%g s, dt/t_c = %g (allowed %g)%s\n",
+                  mass, size, critical_time_, ratio, dt_fraction_,
+                  dt_action_ == DtAction::adapt ? ", timestep adapted" : "");
     if (screen) fputs(line, screen);
     if (logfile) fputs(line, logfile);
   }
-  if (ratio > dt_fraction_ && dt_action_ != DtAction::none) {
+  if (ratio > dt_fraction_ * (1.0 + 1e-12) && dt_action_ != DtAction::none &&
+      dt_action_ != DtAction::adapt) {
     char message[256];
     std::snprintf(message, sizeof message,
                   "fix crush/contact: timestep %g s is %g of the critical time %g s, above dt_fraction %g",
                   update->dt, ratio, critical_time_, dt_fraction_);
     if (dt_action_ == DtAction::error) error->all(FLERR, message);
     error->warning(FLERR, message);
+  }
+}
+
+void FixCrushContact::end_of_step() {
+  if (pending_dt_ > 0.0) apply_timestep(pending_dt_);
+  pending_dt_ = -1.0;
+}
+
+// Like fix dt/reset: the clock, the pair style and every fix take the new timestep; fix
+// multisphere keeps its timestep factors from init(), which only checks and recomputes them.
+void FixCrushContact::apply_timestep(double dt) {
+  if (dt == update->dt) return;
+  update->update_time();
+  update->dt = dt;
+  adapted_dt_ = dt;
+  if (force->pair) force->pair->reset_dt();
+  for (int i = 0; i < modify->nfix; ++i) {
+    modify->fix[i]->reset_dt();
+    if (std::strcmp(modify->fix[i]->style, "multisphere") == 0) modify->fix[i]->init();
   }
 }
 

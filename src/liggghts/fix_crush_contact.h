@@ -1,7 +1,7 @@
 // fix crush/contact: what the hysteretic/linear contacts deliver to each sphere in this step, and
 // the timestep check of the contact model.
 //
-//   fix ID group crush/contact [dt_fraction F] [dt_action warn|error|none]
+//   fix ID group crush/contact [dt_fraction F] [dt_action warn|error|none|adapt]
 //
 // Per atom (f_ID[1], f_ID[2]): the elastic contact energy ½(F_n² + |F_t|²)/K_i' summed over the
 // sphere's contacts (J, SPEC §2.3) and its largest normal contact force (N). Zeroed before the
@@ -9,6 +9,9 @@
 // once. Global vector (f_ID[1..4]): largest normal contact force, total contact energy, critical
 // time t_c = 2·√(m/K_nu) of the lightest body against a rigid partner, and dt/t_c. t_c is computed
 // at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns (or stops).
+// dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
+// fix breakage/tavares announces a lighter fragment (before it exists) and at the end of the step
+// otherwise (pair, fixes and fix multisphere take the new timestep).
 #ifndef CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 #define CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 
@@ -25,6 +28,7 @@ class FixCrushContact : public Fix {
   int setmask() override;
   void init() override;
   void setup_pre_force(int vflag) override;
+  void end_of_step() override;
   void pre_force(int vflag) override;
   double compute_vector(int n) override;
   void grow_arrays(int nmax) override;
@@ -39,10 +43,15 @@ class FixCrushContact : public Fix {
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }
 
-  enum class DtAction { warn, error, none };
+  enum class DtAction { warn, error, none, adapt };
+
+  // A body of this mass, density and atom type is about to appear (fix breakage/tavares).
+  void expect_body(double mass, double density, int type);
 
  private:
   void check_timestep(bool force_report);
+  void judge_timestep(double mass, double density, int type, bool at_once);
+  void apply_timestep(double dt);
   double lightest_body(double &density, int &type) const;
 
   double **contact_ = nullptr;
@@ -50,6 +59,9 @@ class FixCrushContact : public Fix {
   DtAction dt_action_ = DtAction::warn;
   double lightest_mass_ = -1.0;
   double critical_time_ = 0.0;
+  double deck_dt_ = 0.0;      // the deck's timestep: adapt never goes above it
+  double adapted_dt_ = -1.0;  // the last timestep this fix set
+  double pending_dt_ = -1.0;  // to set at the end of this step
 };
 
 }  // namespace LAMMPS_NS
