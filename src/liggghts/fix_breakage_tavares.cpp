@@ -18,6 +18,7 @@
 #include "error.h"
 #include "fix_multisphere.h"
 #include "fix_property_atom.h"
+#include "memory.h"
 #include "modify.h"
 #include "multisphere.h"
 #include "neighbor.h"
@@ -83,6 +84,36 @@ FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(
   force_reneighbor = 1;
   next_reneighbor = -1;
   restart_global = 1;
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+}
+
+FixBreakageTavares::~FixBreakageTavares() {
+  atom->delete_callback(id, 0);
+  memory->destroy(per_atom_);
+}
+
+void FixBreakageTavares::grow_arrays(int nmax) {
+  memory->grow(per_atom_, nmax, 3, "breakage/tavares:per_atom");
+  array_atom = per_atom_;
+}
+
+double FixBreakageTavares::memory_usage() { return 3.0 * atom->nmax * sizeof(double); }
+
+void FixBreakageTavares::fill_per_atom() {
+  const double *ids = body_id_ ? body_id_->vector_atom : nullptr;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    per_atom_[i][0] = per_atom_[i][1] = per_atom_[i][2] = 0.0;
+    if (!ids || ids[i] <= 0.0) continue;
+    const auto it = bodies_.find(std::llround(ids[i]));
+    if (it == bodies_.end()) continue;
+    per_atom_[i][0] = ids[i];
+    per_atom_[i][1] = it->second.generation;
+    per_atom_[i][2] = it->second.size;
+  }
 }
 
 void FixBreakageTavares::fail(const std::string &message) {
@@ -367,7 +398,10 @@ void FixBreakageTavares::register_plain_spheres() {
   }
 }
 
-void FixBreakageTavares::setup(int) { register_plain_spheres(); }
+void FixBreakageTavares::setup(int) {
+  register_plain_spheres();
+  fill_per_atom();
+}
 
 // Bodies are created at the first step of a run, never during its setup: LIGGGHTS's setup of a
 // newly defined fix multisphere resets the body of every atom present then.
@@ -478,6 +512,7 @@ void FixBreakageTavares::replace_bodies() {
 void FixBreakageTavares::end_of_step() {
   clock_ += update->dt;
   if (neighbor->ago == 0) register_plain_spheres();  // new atoms appear at reneighbouring only
+  fill_per_atom();
   if (!contact_ || bodies_.empty()) return;
   const std::map<long long, ContactRecord> records = gather_contacts();
   std::vector<std::pair<long long, ContactRecord>> breaking;
@@ -638,7 +673,11 @@ void FixBreakageTavares::write_outputs() {
   crush::BodyShapes shapes;
   std::map<long long, crush::glue::BodyPose> pending_poses;
   for (const Pending &p : pending_) pending_poses[p.id] = p.in_space;
-  for (const auto &[id, body] : bodies_) {
+  for (auto &[id, body] : bodies_) {
+    if (body.sieve < 0.0) {
+      body.sieve = body.shape.sieve_size();
+      body.dimensions = body.shape.principal_dimensions();
+    }
     crush::LedgerRow row;
     row.id = id;
     row.parent = body.parent;
@@ -646,11 +685,10 @@ void FixBreakageTavares::write_outputs() {
     row.mass = body.mass;
     row.volume = body.shape.volume();
     row.d_eq = body.size;
-    row.d_sieve = body.shape.sieve_size();
-    const Eigen::Vector3d abc = body.shape.principal_dimensions();
-    row.a = abc[0];
-    row.b = abc[1];
-    row.c = abc[2];
+    row.d_sieve = body.sieve;
+    row.a = body.dimensions[0];
+    row.b = body.dimensions[1];
+    row.c = body.dimensions[2];
     auto pose = poses.find(id);
     if (pose == poses.end()) pose = pending_poses.find(id);  // created at the next exchange
     if (pose != pending_poses.end()) {

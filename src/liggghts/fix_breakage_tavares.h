@@ -16,6 +16,8 @@
 //     run:       seed N, out DIR, ledger_every N (steps; 0: end of each run only),
 //                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header)
 //
+// Per atom (f_ID[1..3], for dumps): id, generation and size (m) of the body the sphere belongs to
+// (0 for atoms the fix does not track).
 // Global vector: 1 bodies, 2 breakage events, 3 damage events, 4 fines mass (kg),
 // 5 mass of bodies and fines (kg, constant), 6 largest relative change of linear momentum and
 // 7 largest relative gain of kinetic energy over the replacements so far (fragments + fines vs
@@ -40,6 +42,7 @@ namespace LAMMPS_NS {
 class FixBreakageTavares : public Fix {
  public:
   FixBreakageTavares(LAMMPS *lmp, int narg, char **arg);
+  ~FixBreakageTavares() override;
   void post_create() override;
   int setmask() override;
   void init() override;
@@ -47,6 +50,8 @@ class FixBreakageTavares : public Fix {
   void setup_pre_exchange() override;
   void pre_exchange() override;
   void end_of_step() override;
+  void grow_arrays(int nmax) override;
+  double memory_usage() override;
   void post_run() override;
   double compute_vector(int n) override;
   // The whole state of the fix (bodies, fines, events, pending replacements) travels in the
@@ -81,6 +86,8 @@ class FixBreakageTavares : public Fix {
     double size = 0.0;              // volume-equivalent diameter, m
     bool plain_sphere = false;      // a sphere atom of the deck, not a multisphere body
     bool loading = false;           // inside a loading cycle (e_c >= e_min)
+    double sieve = -1.0;            // sieve size, computed once when first written (m)
+    Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();  // a >= b >= c, with the sieve size
     double cycle_peak = 0.0;        // peak e_c of the current cycle, J/kg
   };
   // A body to create at the next exchange, placed relative to its parent (or, for a feed, in space).
@@ -131,6 +138,8 @@ class FixBreakageTavares : public Fix {
   class FixCrushContact *contact_ = nullptr;
   class FixMultisphere *multisphere_ = nullptr;
 
+  void fill_per_atom();
+  double **per_atom_ = nullptr;            // id, generation, size of each atom's body
   std::map<long long, BodyState> bodies_;  // replicated on every rank
   std::map<int, long long> id_of_tag_;     // multisphere body tag -> body id
   std::vector<Pending> pending_;
