@@ -32,14 +32,15 @@ foreach(nprocs 1 2)
 endforeach()
 
 # Registration of our styles survives `clear`; bad arguments give an error naming the style.
-add_test(NAME registry.banner_survives_clear
-         COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.banner_clear
-                 "fix crush/banner active" 2 0)
-add_test(NAME registry.banner_bad_args
-         COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.banner_bad_args
-                 "Illegal fix crush/banner command" 1 1)
+add_test(NAME registry.styles_survive_clear
+         COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.registry_clear
+                 "crush/contact: lightest body" 2 0)
+add_test(NAME registry.bad_args_after_clear
+         COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.registry_bad_args
+                 "fix crush/contact: unknown keyword loud" 1 1)
 add_test(NAME registry.help_lists_styles COMMAND ${CRUSH_EXE} -h)
-set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION "crush/banner")
+set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION
+                     "breakage/tavares.*crush/contact.*crush/feed.*hysteretic/linear")
 
 # Contact model hysteretic/linear + linear/coulomb (SPEC §2): head-on collisions against the
 # analytic restitution, contact time, peak force and residual overlap, for limestone and steel

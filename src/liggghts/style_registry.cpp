@@ -25,7 +25,6 @@
 #include "liggghts/command_crush_feed.h"
 #include "liggghts/contact_styles.h"
 #include "liggghts/fix_breakage_tavares.h"
-#include "liggghts/fix_crush_banner.h"
 #include "liggghts/fix_crush_contact.h"
 
 namespace crush::glue {
@@ -60,8 +59,6 @@ struct FixStyle {
 };
 
 const FixStyle kFixes[] = {
-    {"crush/banner", &create_fix<LAMMPS_NS::FixCrushBanner>,
-     "prints a banner at init (example style of the build foundation)"},
     {"breakage/tavares", &create_fix<LAMMPS_NS::FixBreakageTavares>,
      "Tavares breakage with cumulative damage; fragments as Voronoi-cell clumps"},
     {"crush/contact", &create_fix<LAMMPS_NS::FixCrushContact>,
