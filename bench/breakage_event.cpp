@@ -3,6 +3,8 @@
 // clump) for the plate deck's particle, set up as fix breakage/tavares sets it up (principal frame,
 // its own 8-sphere clump, strength from the body's quantile, impact at its lowest point in the
 // STL frame). Averaged over seeds; each seed's event is timed `--repeat` times (best and mean).
+// The very first call of the process is printed apart: it allocates split_detailed's pool of
+// voro++ cells (page faults), which a run pays once, at its first large breakage.
 // Prints the fragments per event (simulated bodies, unconfined pieces, fines) and ms per event.
 // Run by hand from the repository root:
 //   build-*/bench/breakage_event [--seeds 20] [--repeat 5] [--energy 1000] [--min-size 2e-3] ...
@@ -66,7 +68,7 @@ int run(int argc, char **argv) {
   app.add_option("--density", density, "kg/m^3")->check(CLI::PositiveNumber);
   app.add_option("--energy", energy,
                  "breakage energy e_c,b (J/kg); 0: the body's own strength E_{n-1}")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1.0e7));
   app.add_option("--min-size", min_size, "fragments below this are fines (m)")
       ->check(CLI::PositiveNumber);
   app.add_option("--b-prime", parameters.b_prime, "b' of t10 (SPEC 5: 0.033)")->check(CLI::PositiveNumber);
@@ -87,16 +89,18 @@ int run(int argc, char **argv) {
   BreakingBody body = fed_particle(stl, density, options.spheres);
   const double size = crush::tavares::volume_equivalent_size(body.shape.volume());
   const crush::tavares::StrengthDistribution strength(parameters, size);
+  char energy_text[64] = "= own strength";
+  if (energy > 0.0) std::snprintf(energy_text, sizeof energy_text, "%g J/kg", energy);
   std::printf("breakage_event: %s, %.4g g, d_eq %.3f mm, E50 %.1f J/kg; e_c,b %s; min_size %g mm, "
               "progeny %s, t10_norm %s, %d spheres; %d seeds x %d timings\n",
               stl.c_str(), 1e3 * body.mass, 1e3 * size, strength.e50(),
-              energy > 0.0 ? (std::to_string(energy) + " J/kg").c_str() : "= own strength",
+              energy_text,
               1e3 * min_size, progeny.c_str(), t10_norm.c_str(), options.spheres, seeds, repeat);
 
   double fragments = 0.0, unsimulated = 0.0, fines = 0.0, t10 = 0.0, spheres = 0.0;
-  double mean_time = 0.0, best_time = 0.0;
+  double mean_time = 0.0, best_time = 0.0, cold = -1.0;
   int fewest = 1 << 30, most = 0;
-  const std::clock_t cpu0 = std::clock();
+  std::clock_t cpu0 = std::clock();
   for (int seed = 1; seed <= seeds; ++seed) {
     body.fracture_energy = strength.sample(crush::body_quantile(seed, body.id, body.generation));
     body.breakage_energy = energy > 0.0 ? energy : body.fracture_energy;
@@ -107,9 +111,15 @@ int run(int argc, char **argv) {
       outcome = crush::tavares::break_body(parameters, options, body, seed);
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      if (cold < 0.0) {  // the first call of the process fills split_detailed's pool of cells
+        cold = seconds;
+        cpu0 = std::clock();
+        if (repeat > 1) continue;
+      }
       total += seconds;
       best = std::min(best, seconds);
     }
+    const int timed = seed == 1 && repeat > 1 ? repeat - 1 : repeat;
     const int n = static_cast<int>(outcome.fragments.size());
     double unresolved = outcome.fines.mass;
     for (const auto &f : outcome.unsimulated) unresolved += f.mass;
@@ -119,18 +129,19 @@ int run(int argc, char **argv) {
       std::printf("  seed %3d: E %.1f J/kg, t10 %.2f %%, %d fragments (%d spheres), %zu unconfined, "
                   "best %.3f ms, mean %.3f ms\n",
                   seed, body.fracture_energy, outcome.t10, n, n_spheres, outcome.unsimulated.size(),
-                  1e3 * best, 1e3 * total / repeat);
+                  1e3 * best, 1e3 * total / timed);
     fragments += n;
     spheres += n_spheres;
     unsimulated += outcome.unsimulated.size();
     fines += unresolved / body.mass;
     t10 += outcome.t10;
-    mean_time += total / repeat;
+    mean_time += total / timed;
     best_time += best;
     fewest = std::min(fewest, n);
     most = std::max(most, n);
   }
-  const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC / (double(seeds) * repeat);
+  const double calls = double(seeds) * repeat - (repeat > 1 ? 1.0 : 0.0);
+  const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC / std::max(calls, 1.0);
   std::printf("fragments per event: mean %.1f (min %d, max %d), %.0f spheres; + %.1f unconfined "
               "pieces to the fines; unresolved mass %.2f %%; t10 mean %.2f %%\n",
               fragments / seeds, fewest, most, spheres / seeds, unsimulated / seeds,
@@ -139,6 +150,8 @@ int run(int argc, char **argv) {
               "best %.3f ms per simulated fragment\n",
               repeat, 1e3 * best_time / seeds, 1e3 * mean_time / seeds, 1e3 * cpu,
               fragments > 0.0 ? 1e3 * best_time / fragments : 0.0);
+  std::printf("first event of the process (cold: voro++ cells allocated): %.3f ms%s\n", 1e3 * cold,
+              repeat > 1 ? ", not in the means" : "");
   return 0;
 }
 
