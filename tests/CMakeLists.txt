@@ -116,7 +116,8 @@ crush_contact_expect(dt_error
 # (end of the issue 3 contact checks)
 
 # Scene checks of issue 7 (meshes, rotary impact, impact plate and stream decks), short runs of the
-# decks in input/ from the repository root; outputs under the build tree.
+# decks in input/ from the repository root (SPEC 2 contact model; particle polyhedron unless said
+# otherwise); outputs under the build tree.
 set(SCENE_OUT ${CMAKE_CURRENT_BINARY_DIR}/scenes)
 foreach(seed 1 2)
   add_test(NAME scene.rotary_exit.seed${seed}
@@ -134,17 +135,16 @@ foreach(case "25.2;5" "10;1")
   add_test(NAME scene.impact_plate.speed${speed}.shape${shape}
            COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.${speed}.${shape} ${speed} ${shape})
 endforeach()
-# The clump path of the decks (particle multisphere) with a 3-sphere clump.
-add_test(NAME scene.impact_plate.multisphere
-         COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.multisphere 25.2 5
-                 -var particle multisphere -var shape_file ${SCENES}/in.clump3_multisphere
-                 -var p_nspheres 3 -var p_radius 0.005)
+# The unbreakable sphere of the decks (particle sphere): rebound ratio = e of limestone-steel.
+add_test(NAME scene.impact_plate.sphere
+         COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.sphere 25.2 5
+                 -var particle sphere)
 add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
 # (end of the issue 7 scene checks)
 
 # fix breakage/tavares + crush/feed (SPEC §3): damage, repeated damage until breakage, breakage
 # with conservation checks and serial = 2-rank ledgers, and errors for bad input.
-foreach(case damage repeat break sphere restart)
+foreach(case damage repeat break sphere pair restart)
   add_test(NAME breakage.plate.${case}
            COMMAND ${SCENES}/breakage/plate.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -1,34 +1,16 @@
-// The wall kernels of our contact model combinations (one compile unit: the kernels are large).
-#include "liggghts/contact_styles.h"
-
+// The wall kernels of our contact model combinations (fix wall/gran, primitive and mesh).
+// contact_models.h first: the kernel templates need the model declarations.
 #include "contact_models.h"
 #include "fix_wall_gran_base.h"
-#include "surface_model_default.h"
-#include "rolling_model_epsd2.h"
 
-#include "liggghts/normal_model_hysteretic_linear.h"
-#include "liggghts/tangential_model_linear_coulomb.h"
+#include "liggghts/contact_style_kernels.h"
 
 namespace crush::glue {
-namespace {
 
-using namespace LIGGGHTS::ContactModels;
-
-template <int Rolling>
-using Style = GranStyle<HYSTERETIC_LINEAR, LINEAR_COULOMB, COHESION_OFF, Rolling, SURFACE_DEFAULT>;
-
-template <int Rolling>
-LIGGGHTS::Walls::IGranularWall *create(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixWallGran *parent, int64_t hash) {
-  return new LIGGGHTS::Walls::Granular<ContactModel<Style<Rolling>>>(lmp, parent, hash);
+void register_wall_contact_styles() {
+  ContactKernels<LIGGGHTS::Walls::Factory, LIGGGHTS::Walls::Granular,
+                 LIGGGHTS::Walls::IGranularWall,
+                 LAMMPS_NS::FixWallGran>::add(RegisteredRollingModels{});
 }
-
-template <int... Rolling>
-void add_styles(std::integer_sequence<int, Rolling...>) {
-  (LIGGGHTS::Walls::Factory::instance().addStyle("gran", Style<Rolling>::HASHCODE, &create<Rolling>), ...);
-}
-
-}  // namespace
-
-void register_wall_contact_styles() { add_styles(RegisteredRollingModels{}); }
 
 }  // namespace crush::glue

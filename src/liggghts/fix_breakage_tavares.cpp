@@ -63,6 +63,22 @@ std::string read_file(const std::string &path) {
   return text.str();
 }
 
+// Every rank's `local` values, concatenated in rank order; offsets[r] is where rank r's start.
+template <typename T>
+std::vector<T> gather_everywhere(const std::vector<T> &local, MPI_Datatype type, MPI_Comm world,
+                                 std::vector<int> *offsets_out = nullptr) {
+  int nprocs = 1;
+  MPI_Comm_size(world, &nprocs);
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(nprocs), offsets(nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<T> all(offsets.back() + counts.back());
+  MPI_Allgatherv(local.data(), count, type, all.data(), counts.data(), offsets.data(), type, world);
+  if (offsets_out) *offsets_out = offsets;
+  return all;
+}
+
 Eigen::Matrix3d right_handed(Eigen::Matrix3d axes) {
   if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
   return axes;
@@ -239,6 +255,9 @@ long long FixBreakageTavares::register_body(long long parent, int generation,
   body.shape = shape;
   body.clump = clump;
   for (const Eigen::Vector3d &v : shape.vertices()) max_bound_ = std::max(max_bound_, v.norm());
+  for (const crush::Sphere &sphere : clump)
+    max_sphere_radius_ = std::max(max_sphere_radius_, sphere.radius);
+  if (generation == 0 && parent == 0) body.newborn = false;  // fed bodies inherit nothing
   body.size = crush::tavares::volume_equivalent_size(shape.volume());
   const crush::tavares::StrengthDistribution strength(parameters_, body.size);
   body.fracture_energy = strength.sample(crush::body_quantile(seed_, id, generation));
@@ -257,13 +276,7 @@ void FixBreakageTavares::refresh_tag_map() {
       local.push_back(std::llround(ids[i]));
     }
   }
-  int count = static_cast<int>(local.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<long long> all(offsets.back() + counts.back());
-  MPI_Allgatherv(local.data(), count, MPI_LONG_LONG, all.data(), counts.data(), offsets.data(),
-                 MPI_LONG_LONG, world);
+  const std::vector<long long> all = gather_everywhere(local, MPI_LONG_LONG, world);
   id_of_tag_.clear();
   for (size_t k = 0; k + 1 < all.size(); k += 2) id_of_tag_[static_cast<int>(all[k])] = all[k + 1];
 }
@@ -283,13 +296,7 @@ std::map<long long, FixBreakageTavares::ContactRecord> FixBreakageTavares::gathe
   std::vector<double> packed;
   for (const auto &[id, r] : local)
     packed.insert(packed.end(), {static_cast<double>(id), r.energy, r.force, r.x[0], r.x[1], r.x[2]});
-  int count = static_cast<int>(packed.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(offsets.back() + counts.back());
-  MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                 MPI_DOUBLE, world);
+  const std::vector<double> all = gather_everywhere(packed, MPI_DOUBLE, world);
   std::map<long long, ContactRecord> merged;
   for (size_t k = 0; k + 5 < all.size(); k += 6) {
     ContactRecord &r = merged[std::llround(all[k])];
@@ -334,13 +341,8 @@ std::map<long long, FixBreakageTavares::OwnedPose> FixBreakageTavares::gather_po
     pack(id, atom->type[i], pose);
   }
   constexpr int kRecord = 20;
-  int count = static_cast<int>(packed.size());
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(offsets.back() + counts.back());
-  MPI_Allgatherv(packed.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                 MPI_DOUBLE, world);
+  std::vector<int> offsets;
+  const std::vector<double> all = gather_everywhere(packed, MPI_DOUBLE, world, &offsets);
   std::map<long long, OwnedPose> poses;
   int rank = 0;
   for (size_t k = 0; k + kRecord - 1 < all.size(); k += kRecord) {
@@ -368,15 +370,8 @@ void FixBreakageTavares::register_plain_spheres() {
     if (ids[i] == 0.0 && (atom->mask[i] & groupbit) && multisphere_->belongs_to(i) < 0)
       local.insert(local.end(), {atom->x[i][0], atom->x[i][1], atom->x[i][2], atom->radius[i],
                                  atom->rmass[i], static_cast<double>(atom->tag[i])});
-  int count = static_cast<int>(local.size()), total = 0;
-  MPI_Allreduce(&count, &total, 1, MPI_INT, MPI_SUM, world);
-  if (total == 0) return;
-  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
-  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
-  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
-  std::vector<double> all(total);
-  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(),
-                 MPI_DOUBLE, world);
+  const std::vector<double> all = gather_everywhere(local, MPI_DOUBLE, world);
+  if (all.empty()) return;
   std::vector<const double *> spheres;
   for (size_t k = 0; k < all.size(); k += 6) spheres.push_back(&all[k]);
   std::sort(spheres.begin(), spheres.end(), [](const double *a, const double *b) {
@@ -504,6 +499,9 @@ void FixBreakageTavares::replace_bodies() {
   crush::glue::finalize_new_bodies(lmp, multisphere_, created);
   bigint nlocal = atom->nlocal;
   MPI_Allreduce(&nlocal, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  for (const Pending &p : pending_)
+    if (auto it = bodies_.find(p.id); it != bodies_.end())
+      it->second.birth_step = static_cast<double>(update->ntimestep);
   pending_.clear();
   doomed_.clear();
   refresh_tag_map();
@@ -511,8 +509,10 @@ void FixBreakageTavares::replace_bodies() {
 
 void FixBreakageTavares::end_of_step() {
   clock_ += update->dt;
-  if (neighbor->ago == 0) register_plain_spheres();  // new atoms appear at reneighbouring only
-  fill_per_atom();
+  if (neighbor->ago == 0) {  // atoms appear, vanish and move between ranks only then
+    register_plain_spheres();
+    fill_per_atom();
+  }
   if (!contact_ || bodies_.empty()) return;
   const std::map<long long, ContactRecord> records = gather_contacts();
   std::vector<std::pair<long long, ContactRecord>> breaking;
@@ -520,7 +520,15 @@ void FixBreakageTavares::end_of_step() {
     const auto it = bodies_.find(id);
     if (it == bodies_.end()) continue;
     BodyState &body = it->second;
-    const double e_c = record.energy / body.mass;
+    // A fragment born inside its parent's contacts holds, at its first step, elastic energy that
+    // the parent had already spent on breaking. That energy does not load it again: in its first
+    // loading cycle only what it gains above that counts.
+    if (body.newborn) {
+      if (body.birth_step == static_cast<double>(update->ntimestep))
+        body.inherited = record.energy / body.mass;
+      body.newborn = false;
+    }
+    const double e_c = record.energy / body.mass - body.inherited;
     if (breakage_ && e_c > body.fracture_energy) {
       breaking.emplace_back(id, record);
     } else if (e_c >= parameters_.e_min) {
@@ -531,7 +539,7 @@ void FixBreakageTavares::end_of_step() {
   for (auto &[id, body] : bodies_) {
     if (!body.loading) continue;
     const auto r = records.find(id);
-    const double e_c = r == records.end() ? 0.0 : r->second.energy / body.mass;
+    const double e_c = r == records.end() ? 0.0 : r->second.energy / body.mass - body.inherited;
     if (e_c < parameters_.e_min) damage_body(id, body);
   }
   if (!breaking.empty()) {
@@ -546,21 +554,29 @@ void FixBreakageTavares::end_of_step() {
   if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
 }
 
+// An event of this body now, at specific contact energy e_c, before the body changes.
+crush::BreakageEvent FixBreakageTavares::new_event(crush::EventKind kind, long long id,
+                                                   const BodyState &body, double e_c) const {
+  crush::BreakageEvent event;
+  event.time = current_time();
+  event.step = update->ntimestep;
+  event.kind = kind;
+  event.id = id;
+  event.generation = body.generation;
+  event.size = body.size;
+  event.e_c = e_c;
+  event.energy_before = body.fracture_energy;
+  return event;
+}
+
 // End of a sub-critical loading cycle: E_n = E_{n-1}(1 − D*) (SPEC §3.2).
 void FixBreakageTavares::damage_body(long long id, BodyState &body) {
   const double peak = body.cycle_peak;
   body.loading = false;
   body.cycle_peak = 0.0;
+  body.inherited = 0.0;
   if (peak < parameters_.e_min || peak >= body.fracture_energy) return;
-  crush::BreakageEvent event;
-  event.time = current_time();
-  event.step = update->ntimestep;
-  event.kind = crush::EventKind::damage;
-  event.id = id;
-  event.generation = body.generation;
-  event.size = body.size;
-  event.e_c = peak;
-  event.energy_before = body.fracture_energy;
+  crush::BreakageEvent event = new_event(crush::EventKind::damage, id, body, peak);
   event.damage = crush::tavares::solve_damage(peak / body.fracture_energy, parameters_.gamma);
   body.fracture_energy = crush::tavares::next_fracture_energy(body.fracture_energy, peak,
                                                               parameters_.gamma, parameters_.e_min);
@@ -623,15 +639,7 @@ void FixBreakageTavares::break_body(long long id, double energy, const double *i
     if (bins[k] > 0.0) add_fines(bins[k], outcome.fines.sizes[k], outcome.fines_offset);
   for (const crush::tavares::FragmentBody &f : outcome.unsimulated) add_fines(f.mass, f.size, f.offset);
 
-  crush::BreakageEvent event;
-  event.time = current_time();
-  event.step = update->ntimestep;
-  event.kind = crush::EventKind::breakage;
-  event.id = id;
-  event.generation = body.generation;
-  event.size = body.size;
-  event.e_c = energy;
-  event.energy_before = body.fracture_energy;
+  crush::BreakageEvent event = new_event(crush::EventKind::breakage, id, body, energy);
   event.t10 = outcome.t10;
   event.fragments = static_cast<int>(outcome.fragments.size());
   event.fines_mass = outcome.fines.mass;
@@ -689,12 +697,14 @@ void FixBreakageTavares::write_outputs() {
     row.a = body.dimensions[0];
     row.b = body.dimensions[1];
     row.c = body.dimensions[2];
-    auto pose = poses.find(id);
-    if (pose == poses.end()) pose = pending_poses.find(id);  // created at the next exchange
-    if (pose != pending_poses.end()) {
-      row.position = pose->second.centre;
-      row.velocity = pose->second.velocity;
-      row.orientation = Eigen::Quaterniond(pose->second.rotation).normalized();
+    const crush::glue::BodyPose *pose = nullptr;
+    if (const auto now = poses.find(id); now != poses.end()) pose = &now->second;
+    else if (const auto soon = pending_poses.find(id); soon != pending_poses.end())
+      pose = &soon->second;  // created at the next exchange
+    if (pose) {
+      row.position = pose->centre;
+      row.velocity = pose->velocity;
+      row.orientation = Eigen::Quaterniond(pose->rotation).normalized();
     }
     ledger.rows.push_back(row);
     shapes[id] = body.shape.vertices();
@@ -849,13 +859,14 @@ std::vector<double> FixBreakageTavares::pack_state() const {
   for (double x : {kStateVersion, static_cast<double>(next_id_), feed_mass_, feed_size_,
                    static_cast<double>(breakage_events_), static_cast<double>(damage_events_),
                    max_bound_, static_cast<double>(min_type_), static_cast<double>(max_type_),
-                   momentum_error_, energy_gain_, clock_})
+                   momentum_error_, energy_gain_, clock_, max_sphere_radius_})
     w.put(x);
   w.put(static_cast<double>(bodies_.size()));
   for (const auto &[id, b] : bodies_) {
     for (double x : {static_cast<double>(id), static_cast<double>(b.parent),
                      static_cast<double>(b.generation), b.fracture_energy, b.mass, b.size,
-                     b.plain_sphere ? 1.0 : 0.0, b.loading ? 1.0 : 0.0, b.cycle_peak})
+                     b.plain_sphere ? 1.0 : 0.0, b.loading ? 1.0 : 0.0, b.cycle_peak,
+                     b.newborn ? 1.0 : 0.0, b.birth_step, b.inherited})
       w.put(x);
     w.put(b.shape);
     w.put(b.clump);
@@ -909,6 +920,7 @@ void FixBreakageTavares::unpack_state(const double *data, size_t size) {
   momentum_error_ = r.get();
   energy_gain_ = r.get();
   clock_ = r.get();
+  max_sphere_radius_ = r.get();
   bodies_.clear();
   for (long long n = r.integer(); n > 0; --n) {
     const long long id = r.integer();
@@ -921,6 +933,9 @@ void FixBreakageTavares::unpack_state(const double *data, size_t size) {
     b.plain_sphere = r.get() != 0.0;
     b.loading = r.get() != 0.0;
     b.cycle_peak = r.get();
+    b.newborn = r.get() != 0.0;
+    b.birth_step = r.get();
+    b.inherited = r.get();
     b.shape = r.polyhedron();
     b.clump = r.spheres();
     bodies_.emplace(id, std::move(b));

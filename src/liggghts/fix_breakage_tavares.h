@@ -61,6 +61,8 @@ class FixBreakageTavares : public Fix {
   // Atom types of the bodies this fix creates (LIGGGHTS checks them before any atom exists).
   // Ghost atoms must reach across a whole body, or a body spanning two ranks loses atoms.
   double extend_cut_ghost() override { return 2.0 * max_bound_; }
+  // Largest sphere of the bodies it creates: LIGGGHTS sizes the pair cutoff before they exist.
+  double max_rad(int) override { return max_sphere_radius_; }
   int min_type() override { return min_type_; }
   int max_type() override { return max_type_; }
 
@@ -86,6 +88,9 @@ class FixBreakageTavares : public Fix {
     double size = 0.0;              // volume-equivalent diameter, m
     bool plain_sphere = false;      // a sphere atom of the deck, not a multisphere body
     bool loading = false;           // inside a loading cycle (e_c >= e_min)
+    bool newborn = true;            // created at birth_step, its first end of step still to come
+    double birth_step = -1.0;
+    double inherited = 0.0;         // e_c it had at its first contact step (J/kg), see end_of_step
     double sieve = -1.0;            // sieve size, computed once when first written (m)
     Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();  // a >= b >= c, with the sieve size
     double cycle_peak = 0.0;        // peak e_c of the current cycle, J/kg
@@ -120,6 +125,8 @@ class FixBreakageTavares : public Fix {
   void break_body(long long id, double energy, const double *impact_space,
                   const crush::glue::BodyPose &pose, int atom_type_of_parent);
   void damage_body(long long id, BodyState &body);
+  crush::BreakageEvent new_event(crush::EventKind kind, long long id, const BodyState &body,
+                                 double e_c) const;
   void replace_bodies();
   void refresh_tag_map();
   void write_outputs();
@@ -162,6 +169,7 @@ class FixBreakageTavares : public Fix {
   int breakage_events_ = 0, damage_events_ = 0;
   int min_type_ = 0, max_type_ = 0;
   double max_bound_ = 0.0;
+  double max_sphere_radius_ = 0.0;
   double clock_ = 0.0;  // simulated time since the fix was defined (restarts included), s  // largest distance of a vertex from its body's centre, m
 };
 

@@ -1,4 +1,5 @@
 #include "model/damage.h"
+#include "model/text.h"
 
 #include <boost/math/tools/toms748_solve.hpp>
 
@@ -10,12 +11,7 @@
 namespace crush::tavares {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
+std::string number(double value) { return number_text(value, 17); }
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "model/progeny.h"
+#include "model/text.h"
 
 #include <boost/math/special_functions/beta.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
@@ -12,12 +13,7 @@
 namespace crush::tavares {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+std::string number(double value) { return number_text(value, 12); }
 
 void require_positive(const std::string &what, double value, const std::string &unit) {
   if (!(value > 0.0) || !std::isfinite(value))

@@ -1,4 +1,5 @@
 #include "model/strength.h"
+#include "model/text.h"
 
 #include <boost/math/special_functions/erf.hpp>
 
@@ -9,12 +10,7 @@
 namespace crush::tavares {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(17);
-  out << value;
-  return out.str();
-}
+std::string number(double value) { return number_text(value, 17); }
 
 }  // namespace
 

@@ -1,4 +1,5 @@
 #include "model/tavares_parameters.h"
+#include "model/text.h"
 
 #include <cmath>
 #include <set>
@@ -8,12 +9,7 @@
 namespace crush::tavares {
 namespace {
 
-std::string number(double value) {
-  std::ostringstream out;
-  out.precision(12);
-  out << value;
-  return out.str();
-}
+std::string number(double value) { return number_text(value, 12); }
 
 [[noreturn]] void reject(const std::string &keyword, double value, const std::string &allowed) {
   throw std::invalid_argument("tavares: " + keyword + " = " + number(value) + " is not allowed; " +

@@ -8,6 +8,8 @@
 #            1e-12; momentum of every replacement conserved to 1e-9, no kinetic energy gained;
 #            serial and 2 ranks write the same ledger; crush-post reads it
 #   sphere   the same for a plain sphere atom (nve/sphere) instead of a fed polyhedron
+#   pair     two fed particles sent at each other rebound with restitution e = 0.5 (within 5 %):
+#            bodies that appear only at the first step still get pair neighbours
 #   restart  a restart written after the breakage, read on 1 and on 2 ranks, continues to the
 #            same ledger and event log as the uninterrupted run
 #   plate.sh EXE CRUSH_POST CASE
@@ -79,6 +81,12 @@ restart)
     done
     echo "restart read on $np ranks: same ledger and events as the uninterrupted run"
   done
+  ;;
+pair)
+  "$exe" -in tests/scenes/breakage/in.pair_feed -log none -echo none -var out "$work/pair" > "$work/log"
+  awk -F, 'NR > 2 && $1 == "body" { n++; if ($14 * $17 <= 0) bad = 1; v = ($17 < 0 ? -$17 : $17); if (v < 0.95 * 2.5 || v > 1.05 * 2.5) bad = 1
+             printf "body %s: z %.4g m, vz %.4g m/s\n", $2, $14, $17 }
+           END { exit (n != 2 || bad) }' "$work/pair/ledger.csv"
   ;;
 *) echo "unknown case $case"; exit 2 ;;
 esac
