@@ -1,12 +1,14 @@
 #!/bin/bash
 # Impact plate scene: the particle hits the plate at the requested speed (within 1 %), straight down,
-# and (a sphere) rebounds with the limestone-steel restitution coefficient of input/common/materials.in.
+# is one body until then, and moves up again afterwards (the centre of mass of its fragments, if it
+# broke); a sphere (-var particle sphere) rebounds with the limestone-steel restitution coefficient
+# of input/common/materials.in. The breakage itself is checked by tests/scenes/breakage/.
 #   scene_impact_plate.sh EXE OUT SPEED SHAPE [DECK ARGUMENTS...]
 source "$(dirname "$0")/scene_lib.sh"
 exe=$1 out=$2 speed=$3 shape=$4; shift 4
 run_deck "$exe" input/impact_plate/in.impact_plate "$out" -var speed "$speed" -var shape "$shape" \
   -var tend 0.0015 -var series_dt 2e-6 -var dump_dt 1 "$@"
-sphere=1; [[ " $* " == *" particle multisphere "* ]] && sphere=0
+sphere=0; [[ " $* " == *" particle sphere "* ]] && sphere=1
 e=$(awk '$1 == "variable" && $2 == "e_ls" { print $4 }' "$root/input/common/materials.in")
 awk -v speed="$speed" -v e="$e" -v sphere=$sphere '
   function abs(x) { return x < 0 ? -x : x }
@@ -17,7 +19,8 @@ awk -v speed="$speed" -v e="$e" -v sphere=$sphere '
     if (hit && !out && vz_sign > 0 && f < 1e-9 * f_peak) { out = 1 }
     if (hit && f > f_peak) f_peak = f
     if (out) v_out = v
-    if ($2 != 1) { print "FAIL: " $2 " bodies"; bad = 1; exit 1 }
+    if (!hit && $2 != 1) { print "FAIL: " $2 " bodies before the impact"; bad = 1; exit 1 }
+    if ($2 < 1) { print "FAIL: no body left"; bad = 1; exit 1 }
     last_v = v; last_z = $12 }
   END { if (bad) exit 1
         if (!out) v_out = v

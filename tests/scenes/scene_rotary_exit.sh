@@ -1,17 +1,22 @@
 #!/bin/bash
-# Rotary impact scene, short: the particle reaches the rotor, travels along a pipe, leaves the rim at
-# the speed of the friction-corrected estimate (within 15 %), hits an anvil, and never leaves the
-# chamber or passes through a mesh.
+# Rotary impact scene, short: the particle (the particle-7 polyhedron, breakage off: this is about
+# transport) reaches the rotor, travels along a pipe, leaves the rim at the speed of the
+# friction-corrected estimate (within 15 %), hits an anvil, and never leaves the chamber or passes
+# through a mesh (its centre stays inside the bore, at least half its size/2 from the bore walls:
+# its contact spheres lie inside the polyhedron). dt_fraction 0.25 keeps the test short.
 #   scene_rotary_exit.sh EXE OUT SEED
 # Estimate: a body sliding outwards along the trailing wall of a radial pipe turning at w, pressed on
-# it by the Coriolis force 2 m w v_r, with sliding friction mu (stock contact: mu_d = 0.01):
+# it by the Coriolis force 2 m w v_r, with sliding friction mu (SPEC 5 dynamic mu_d = 0.01 of
+# limestone-steel: the body slides along the pipe):
 #   r'' = w^2 r - 2 mu w r'  ->  v_r(R) = w sqrt(R^2 - r0^2) k,  k = sqrt(1 + mu^2) - mu
 # (exact for mu = 0, and for r0 << R); leaving the rim at v = w sqrt(R^2 + k^2 (R^2 - r0^2)).
 source "$(dirname "$0")/scene_lib.sh"
 exe=$1 out=$2 seed=$3
-rpm=1000 mu=0.01
-run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.24 \
-  -var offset 0.007 -var steps_per_contact 25 -var dump_dt 1 -var progress_dt 0.01 -var series_dt 2e-5
+rpm=1000
+mu=$(awk '$1 == "variable" && $2 == "mu_d_ls" { print $4 }' "$root/input/common/materials.in")
+[[ -n $mu ]] || fail "no mu_d_ls in input/common/materials.in"
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.22 \
+  -var offset 0.0055 -var breakage no -var dt_fraction 0.25 -var dump_dt 1 -var progress_dt 0.01 -var series_dt 2e-5
 
 R=$(tester rim_radius) r0=$(tester entry_radius) a=$(tester bore_radius) tip=$(tester anvil_tip_radius)
 root_r=$(tester anvil_root_radius) floor_z=$(tester chamber_floor_z) lid_z=$(tester chamber_lid_z)
@@ -28,7 +33,7 @@ awk -v rpm=$rpm -v mu=$mu -v R="$R" -v r0="$r0" -v a="$a" -v tip="$tip" -v root_
     if (!exit_v && r > r0 + rp && r < R - 0.005) {   # inside a pipe: in the bore of the nearest pipe
       d = atan2($11, $10) - w * tl; d -= (pi / 2) * int(d / (pi / 2)); if (d < 0) d += pi / 2; if (d > pi / 4) d -= pi / 2
       side = r * sin(d)
-      if (abs(side) > a - rp + 0.001 || z < rp - 0.001 || z > 2 * a - rp + 0.001) {
+      if (abs(side) > a - 0.5 * rp || z < 0.5 * rp || z > 2 * a - 0.5 * rp) {
         print "FAIL: outside the bore at t = " t " (r " r ", tangential " side ", z " z ")"; bad = 1; exit }
       in_pipe++ }
     if (!exit_v && r > R + 0.01) { exit_v = v; exit_t = t }
