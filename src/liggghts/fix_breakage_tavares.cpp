@@ -516,38 +516,28 @@ void FixBreakageTavares::end_of_step() {
   if (!contact_ || bodies_.empty()) return;
   const std::map<long long, ContactRecord> records = gather_contacts();
   std::vector<std::pair<long long, ContactRecord>> breaking;
-  for (const auto &[id, record] : records) {
-    const auto it = bodies_.find(id);
-    if (it == bodies_.end()) continue;
-    BodyState &body = it->second;
-    // A fragment born inside its parent's contacts holds, at its first step, elastic energy that
-    // the parent had already spent on breaking. That energy does not load it again: in its first
-    // loading cycle only what it gains above that counts.
-    if (body.newborn) {
-      if (body.birth_step == static_cast<double>(update->ntimestep))
-        body.inherited = record.energy / body.mass;
+  using Verdict = crush::tavares::LoadingCycle::Verdict;
+  for (auto &[id, body] : bodies_) {
+    const auto r = records.find(id);
+    if (r == records.end() && !body.cycle.loading()) continue;
+    const double e_c = r == records.end() ? 0.0 : r->second.energy / body.mass;
+    if (body.newborn) {  // fragments: see LoadingCycle::inherit
+      if (r != records.end() && body.birth_step == static_cast<double>(update->ntimestep))
+        body.cycle.inherit(e_c);
       body.newborn = false;
     }
-    const double e_c = record.energy / body.mass - body.inherited;
-    if (breakage_ && e_c > body.fracture_energy) {
-      breaking.emplace_back(id, record);
-    } else if (e_c >= parameters_.e_min) {
-      body.loading = true;
-      body.cycle_peak = std::max(body.cycle_peak, e_c);
+    switch (body.cycle.update(e_c, body.fracture_energy, parameters_.e_min, breakage_)) {
+      case Verdict::breaks: breaking.emplace_back(id, r->second); break;
+      case Verdict::ended: damage_body(id, body); break;
+      case Verdict::none: break;
     }
-  }
-  for (auto &[id, body] : bodies_) {
-    if (!body.loading) continue;
-    const auto r = records.find(id);
-    const double e_c = r == records.end() ? 0.0 : r->second.energy / body.mass - body.inherited;
-    if (e_c < parameters_.e_min) damage_body(id, body);
   }
   if (!breaking.empty()) {
     std::vector<long long> ids;
     for (const auto &b : breaking) ids.push_back(b.first);
     const auto poses = gather_poses(ids);
     for (const auto &[id, record] : breaking)
-      break_body(id, record.energy / bodies_.at(id).mass, record.x, poses.at(id).pose,
+      break_body(id, bodies_.at(id).cycle.energy(), record.x, poses.at(id).pose,
                  poses.at(id).type);
     next_reneighbor = update->ntimestep + 1;
   }
@@ -571,10 +561,8 @@ crush::BreakageEvent FixBreakageTavares::new_event(crush::EventKind kind, long l
 
 // End of a sub-critical loading cycle: E_n = E_{n-1}(1 − D*) (SPEC §3.2).
 void FixBreakageTavares::damage_body(long long id, BodyState &body) {
-  const double peak = body.cycle_peak;
-  body.loading = false;
-  body.cycle_peak = 0.0;
-  body.inherited = 0.0;
+  const double peak = body.cycle.peak();
+  body.cycle.reset();
   if (peak < parameters_.e_min || peak >= body.fracture_energy) return;
   crush::BreakageEvent event = new_event(crush::EventKind::damage, id, body, peak);
   event.damage = crush::tavares::solve_damage(peak / body.fracture_energy, parameters_.gamma);

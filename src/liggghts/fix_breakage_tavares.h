@@ -35,6 +35,7 @@
 
 #include "liggghts/body_builder.h"
 #include "model/breakage.h"
+#include "model/loading_cycle.h"
 #include "model/ledger.h"
 
 namespace LAMMPS_NS {
@@ -87,13 +88,11 @@ class FixBreakageTavares : public Fix {
     std::vector<crush::Sphere> clump;  // its spheres, body frame
     double size = 0.0;              // volume-equivalent diameter, m
     bool plain_sphere = false;      // a sphere atom of the deck, not a multisphere body
-    bool loading = false;           // inside a loading cycle (e_c >= e_min)
+    crush::tavares::LoadingCycle cycle;
     bool newborn = true;            // created at birth_step, its first end of step still to come
     double birth_step = -1.0;
-    double inherited = 0.0;         // e_c it had at its first contact step (J/kg), see end_of_step
     double sieve = -1.0;            // sieve size, computed once when first written (m)
     Eigen::Vector3d dimensions = Eigen::Vector3d::Zero();  // a >= b >= c, with the sieve size
-    double cycle_peak = 0.0;        // peak e_c of the current cycle, J/kg
   };
   // A body to create at the next exchange, placed relative to its parent (or, for a feed, in space).
   struct Pending {

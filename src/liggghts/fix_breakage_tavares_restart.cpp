@@ -156,8 +156,8 @@ std::vector<double> FixBreakageTavares::pack_state() const {
   for (const auto &[id, b] : bodies_) {
     for (double x : {static_cast<double>(id), static_cast<double>(b.parent),
                      static_cast<double>(b.generation), b.fracture_energy, b.mass, b.size,
-                     b.plain_sphere ? 1.0 : 0.0, b.loading ? 1.0 : 0.0, b.cycle_peak,
-                     b.newborn ? 1.0 : 0.0, b.birth_step, b.inherited})
+                     b.plain_sphere ? 1.0 : 0.0, b.cycle.loading() ? 1.0 : 0.0, b.cycle.peak(),
+                     b.newborn ? 1.0 : 0.0, b.birth_step, b.cycle.inherited()})
       w.put(x);
     w.put(b.shape);
     w.put(b.clump);
@@ -222,11 +222,11 @@ void FixBreakageTavares::unpack_state(const double *data, size_t size) {
     b.mass = r.get();
     b.size = r.get();
     b.plain_sphere = r.get() != 0.0;
-    b.loading = r.get() != 0.0;
-    b.cycle_peak = r.get();
+    const bool loading = r.get() != 0.0;
+    const double peak = r.get();
     b.newborn = r.get() != 0.0;
     b.birth_step = r.get();
-    b.inherited = r.get();
+    b.cycle.restore(loading, peak, r.get());
     b.shape = r.polyhedron();
     b.clump = r.spheres();
     bodies_.emplace(id, std::move(b));

@@ -1,0 +1,46 @@
+// Loading cycles of one body: start, peak, end, breakage during loading, inherited energy.
+#include "model/loading_cycle.h"
+
+#include <gtest/gtest.h>
+
+namespace crush::tavares {
+namespace {
+
+using Verdict = LoadingCycle::Verdict;
+
+TEST(LoadingCycle, PeakOfACycleIsReportedWhenItEnds) {
+  LoadingCycle c;
+  EXPECT_EQ(c.update(0.05, 100.0, 0.1, true), Verdict::none);  // below e_min: no cycle
+  EXPECT_FALSE(c.loading());
+  for (double e : {1.0, 20.0, 60.0, 35.0, 2.0}) EXPECT_EQ(c.update(e, 100.0, 0.1, true), Verdict::none);
+  EXPECT_TRUE(c.loading());
+  EXPECT_EQ(c.update(0.0, 100.0, 0.1, true), Verdict::ended);
+  EXPECT_DOUBLE_EQ(c.peak(), 60.0);
+  c.reset();
+  EXPECT_EQ(c.update(0.0, 100.0, 0.1, true), Verdict::none);
+}
+
+TEST(LoadingCycle, BreaksAsSoonAsTheEnergyExceedsTheStrength) {
+  LoadingCycle c;
+  EXPECT_EQ(c.update(50.0, 100.0, 0.1, true), Verdict::none);
+  EXPECT_EQ(c.update(100.5, 100.0, 0.1, true), Verdict::breaks);
+  EXPECT_DOUBLE_EQ(c.energy(), 100.5);
+  LoadingCycle unbreakable;
+  EXPECT_EQ(unbreakable.update(500.0, 100.0, 0.1, false), Verdict::none);
+  EXPECT_DOUBLE_EQ(unbreakable.peak(), 500.0);
+}
+
+TEST(LoadingCycle, InheritedEnergyDoesNotCountInTheFirstCycle) {
+  LoadingCycle c;
+  c.inherit(5000.0);
+  EXPECT_EQ(c.update(5000.0, 200.0, 0.1, true), Verdict::none);
+  EXPECT_EQ(c.update(5150.0, 200.0, 0.1, true), Verdict::none);  // gained 150 < 200
+  EXPECT_DOUBLE_EQ(c.peak(), 150.0);
+  EXPECT_EQ(c.update(5250.0, 200.0, 0.1, true), Verdict::breaks);  // gained 250 > 200
+  EXPECT_DOUBLE_EQ(c.energy(), 250.0);
+  c.reset();
+  EXPECT_EQ(c.update(300.0, 200.0, 0.1, true), Verdict::breaks);  // later cycles count in full
+}
+
+}  // namespace
+}  // namespace crush::tavares
