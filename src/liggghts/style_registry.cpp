@@ -26,6 +26,7 @@
 #include "liggghts/contact_styles.h"
 #include "liggghts/fix_breakage_tavares.h"
 #include "liggghts/fix_crush_contact.h"
+#include "liggghts/fix_crush_rotor.h"
 
 namespace crush::glue {
 namespace {
@@ -63,6 +64,8 @@ const FixStyle kFixes[] = {
      "Tavares breakage with cumulative damage; fragments as Voronoi-cell clumps"},
     {"crush/contact", &create_fix<LAMMPS_NS::FixCrushContact>,
      "per-sphere contact energy and largest normal force; contact timestep check"},
+    {"crush/rotor", &create_fix<LAMMPS_NS::FixCrushRotor>,
+     "turns a rotor mesh in jumps within a lag bound, exact wall velocity every step; holds while no body is near"},
 };
 
 struct CommandStyle {
