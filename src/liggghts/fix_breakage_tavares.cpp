@@ -18,6 +18,8 @@
 #include "error.h"
 #include "fix_multisphere.h"
 #include "fix_property_atom.h"
+#include "input.h"
+#include "variable.h"
 #include "memory.h"
 #include "modify.h"
 #include "multisphere.h"
@@ -28,6 +30,7 @@
 #include "model/body_random.h"
 #include "model/damage.h"
 #include "model/strength.h"
+#include "model/text.h"
 
 namespace LAMMPS_NS {
 
@@ -656,6 +659,15 @@ double FixBreakageTavares::current_time() const { return clock_; }
 void FixBreakageTavares::post_run() { write_outputs(); }
 
 void FixBreakageTavares::write_outputs() {
+  // Labels whose value is v_NAME carry that equal-style variable's value now (evaluated on every
+  // rank: variables may reduce over atoms).
+  std::vector<std::pair<std::string, std::string>> labels = labels_;
+  for (auto &[key, value] : labels) {
+    if (value.rfind("v_", 0) != 0) continue;
+    const int ivar = input->variable->find(const_cast<char *>(value.c_str() + 2));
+    if (ivar < 0) fail("label " + key + ": no variable " + value.substr(2));
+    value = crush::number_text(input->variable->compute_equal(ivar));
+  }
   const auto owned_poses = gather_poses({});
   if (comm->me != 0) return;
   std::map<long long, crush::glue::BodyPose> poses;
@@ -665,7 +677,7 @@ void FixBreakageTavares::write_outputs() {
   ledger.header.feed_size = feed_size_;
   ledger.header.seed = seed_;
   ledger.header.time = current_time();
-  for (const auto &[key, value] : labels_) ledger.header.set(key, value);
+  for (const auto &[key, value] : labels) ledger.header.set(key, value);
   crush::BodyShapes shapes;
   std::map<long long, crush::glue::BodyPose> pending_poses;
   for (const Pending &p : pending_) pending_poses[p.id] = p.in_space;

@@ -14,7 +14,8 @@
 //     fragments: spheres N (per clump), single_sphere_size S (m), impact_concentration C,
 //                fines_cells N
 //     run:       seed N, out DIR, ledger_every N (steps; 0: end of each run only),
-//                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header)
+//                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header;
+//                a VALUE v_NAME is the equal-style variable NAME, evaluated when the ledger is written)
 //
 // Per atom (f_ID[1..3], for dumps): id, generation and size (m) of the body the sphere belongs to
 // (0 for atoms the fix does not track).
