@@ -172,3 +172,11 @@ foreach(entry ${CRUSH_BAD_BREAKAGE})
   add_test(NAME breakage.input.${name}
            COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${deck} "${pattern}" 1 1)
 endforeach()
+
+# fix crush/rotor (issue 9) against the every-step fix move/mesh reference: exit speed and wall
+# force within 1 %, every 1 = reference, the lag rule's bound, the hold during a fall and its catch-up.
+foreach(case exit every1 lag drop)
+  add_test(NAME rotor.pipe.${case}
+           COMMAND ${SCENES}/rotor/rotor_pipe.sh ${CRUSH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/rotor/${case} ${case})
+endforeach()
+# (end of the issue 9 rotor checks)

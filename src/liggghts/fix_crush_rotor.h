@@ -9,9 +9,13 @@
 // mesh, the expensive part of LIGGGHTS's move/mesh) turn only in jumps (crush::RotorSchedule):
 //   every K  a jump every K steps, centred on the true angle: error <= (K-1)/2·|omega|·dt;
 //            every 1 is the plain every-step rotation of move/mesh ... rotate;
-//   lag F    (the default, F = 0.05) a jump whenever a node would be more than
-//            D = F·min(smallest sphere radius, skin/2) from its true place (smallest radius of the
-//            group's atoms, taken again at every reneighbour); the error stays within ±D.
+//   lag F    a jump whenever a node would be more than D = F·min(smallest sphere radius, skin/2)
+//            from its true place (smallest radius of the group's atoms, taken again at every
+//            reneighbour); the error stays within ±D. The default is lag 0: the exact rotation every
+//            step while a body can reach the mesh. Any lag changes the contacts of a body pressed on
+//            a pipe wall (the wall stands still along its normal between jumps, so the contact
+//            becomes a train of small impacts): tests/scenes/rotor measured exit speeds 3-14 % off
+//            already with every 2 or lag 0.01; use them only to explore.
 // pause yes (default): while no atom of the group is within reach + its radius + margin of the axis
 // and within the mesh's axial extent ± (radius + margin), the mesh does not move at all; it catches
 // up by the whole accumulated angle the first step one is. margin: m, default the neighbour skin.
@@ -67,7 +71,7 @@ class FixCrushRotor : public Fix {
   std::string omega_variable_;   // empty: constant omega_
   int omega_ivar_ = -1;
   int every_ = 0;                // 0: the lag rule
-  double lag_fraction_ = 0.05;
+  double lag_fraction_ = 0.0;
   bool pause_ = true;
   double margin_ = -1.0;         // < 0: the neighbour skin
   bool axisymmetric_ = false;

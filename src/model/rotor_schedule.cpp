@@ -31,6 +31,7 @@ double RotorSchedule::lag() const { return reach_ * std::abs(mesh_angle_ - true_
 
 double RotorSchedule::advance(double omega, double dt, bool held) {
   const double step_angle = omega * dt;
+  const bool in_step = mesh_angle_ == true_angle_;  // the mesh was where the rotor is
   true_angle_ += step_angle;
   ++steps_;
   if (held) {
@@ -50,6 +51,10 @@ double RotorSchedule::advance(double omega, double dt, bool held) {
     }
   }
   caught_up_ = true;
+  if (in_step && target == true_angle_) {  // the plain every-step rotation, turned by omega*dt exactly
+    mesh_angle_ = target;
+    return step_angle;
+  }
   const double turn = target - mesh_angle_;
   mesh_angle_ = target;
   return turn;

@@ -22,7 +22,7 @@ TEST(RotorSchedule, EveryStepFollowsTheTrueAngle) {
   double turned = 0.0;
   for (int i = 0; i < 1000; ++i) {
     const double turn = s.advance(kOmega, kDt, false);
-    EXPECT_NEAR(turn, kOmega * kDt, 1e-18);
+    EXPECT_EQ(turn, kOmega * kDt);  // as move/mesh turns it
     turned += turn;
   }
   EXPECT_NEAR(s.true_angle(), 1000 * kOmega * kDt, 1e-14);
