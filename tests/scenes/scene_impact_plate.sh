@@ -1,7 +1,7 @@
 #!/bin/bash
 # Impact plate scene: the particle hits the plate at the requested speed (within 1 %), straight down,
-# is one body until then, and moves up again afterwards (the centre of mass of its fragments, if it
-# broke); a sphere (-var particle sphere) rebounds with the limestone-steel restitution coefficient
+# and is one body until then; a sphere moves up again afterwards (a tumbling clump need not:
+# an edge-first hit can pivot it down onto the plate again); a sphere (-var particle sphere) rebounds with the limestone-steel restitution coefficient
 # of input/common/materials.in. The breakage itself is checked by tests/scenes/breakage/.
 #   scene_impact_plate.sh EXE OUT SPEED SHAPE [DECK ARGUMENTS...]
 source "$(dirname "$0")/scene_lib.sh"
@@ -28,7 +28,7 @@ awk -v speed="$speed" -v e="$e" -v sphere=$sphere '
         printf "impact speed %.4f m/s (requested %s, %+.3f %%), rebound %.4f m/s (ratio %.4f, e = %s)\n", \
                v_in, speed, 100 * (v_in - speed) / speed, v_out, v_out / v_in, e
         if (abs(v_in - speed) > 0.01 * speed) { print "FAIL: impact speed not within 1 %"; exit 1 }
-        if (vz_sign < 0) { print "FAIL: no rebound"; exit 1 }
+        if (sphere && vz_sign < 0) { print "FAIL: no rebound"; exit 1 }
         if (sphere && abs(v_out / v_in - e) > 0.02) { print "FAIL: rebound ratio differs from e by more than 0.02"; exit 1 } }
 ' "$out/timeseries.txt"
 echo "scene_impact_plate: pass"

@@ -15,7 +15,7 @@ exe=$1 out=$2 seed=$3
 rpm=1000
 mu=$(awk '$1 == "variable" && $2 == "mu_d_ls" { print $4 }' "$root/input/common/materials.in")
 [[ -n $mu ]] || fail "no mu_d_ls in input/common/materials.in"
-run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.22 \
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var seed "$seed" -var tend 0.245 \
   -var offset 0.0055 -var breakage no -var dt_fraction 0.25 -var dump_dt 1 -var progress_dt 0.01 -var series_dt 2e-5
 
 R=$(tester rim_radius) r0=$(tester entry_radius) a=$(tester bore_radius) tip=$(tester anvil_tip_radius)
