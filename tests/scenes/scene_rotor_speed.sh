@@ -7,7 +7,7 @@
 source "$(dirname "$0")/scene_lib.sh"
 exe=$1 out=$2 rpm=$3 ramp=$4
 # The deck starts its clock at the end of the analytic fall (about 0.1 s); 12 ms of rotation.
-run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm "$rpm" -var ramp "$ramp" -var tend 0.112 \
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rotor reference -var rpm "$rpm" -var ramp "$ramp" -var tend 0.112 \
   -var dump_dt 0.001 -var progress_dt 0.004
 log=$out/log.liggghts
 dt=$(logged "$log" "^rotary_impact: timestep")
