@@ -119,6 +119,26 @@ void check_header_token(const std::string &text, const std::string &what) {
                              "' must be non-empty without spaces, '=' or ','");
 }
 
+// Reads the data rows after the column row: calls row(place, fields) for every non-empty line,
+// after checking that it has one field per column.
+template <typename Row>
+void for_each_row(std::ifstream &in, const std::string &path,
+                  const std::vector<std::string> &columns, Row row) {
+  std::string line;
+  int line_number = 2;
+  while (std::getline(in, line)) {
+    ++line_number;
+    line = strip_cr(line);
+    if (line.empty()) continue;
+    const Place at{path, line_number};
+    const std::vector<std::string> f = split_csv(line);
+    if (f.size() != columns.size())
+      fail(at, "row has " + std::to_string(f.size()) + " fields, expected " +
+                   std::to_string(columns.size()) + " (" + join(columns) + ")");
+    row(at, f);
+  }
+}
+
 }  // namespace
 
 std::optional<std::string> LedgerHeader::find(const std::string &key) const {
@@ -235,18 +255,8 @@ Ledger read_ledger(const std::string &path) {
 
   expect_columns(in, Place{path, 2}, ledger_columns());
   const std::vector<std::string> &columns = ledger_columns();
-  std::string line;
-  int line_number = 2;
   double total = 0.0;
-  while (std::getline(in, line)) {
-    ++line_number;
-    line = strip_cr(line);
-    if (line.empty()) continue;
-    const Place at{path, line_number};
-    const std::vector<std::string> f = split_csv(line);
-    if (f.size() != columns.size())
-      fail(at, "row has " + std::to_string(f.size()) + " fields, expected " +
-                   std::to_string(columns.size()) + " (" + join(columns) + ")");
+  for_each_row(in, path, columns, [&](const Place &at, const std::vector<std::string> &f) {
     LedgerRow r;
     if (f[0] == "body") r.kind = LedgerKind::body;
     else if (f[0] == "fines") r.kind = LedgerKind::fines;
@@ -284,7 +294,7 @@ Ledger read_ledger(const std::string &path) {
     r.orientation = q.normalized();
     total += r.mass;
     ledger.rows.push_back(r);
-  }
+  });
   if (!(std::abs(total - h.feed_mass) <= kLedgerMassTolerance * h.feed_mass))
     fail(first, "feed_mass = " + format_double(h.feed_mass) + " kg but the rows' masses add up to " +
                     format_double(total) + " kg (relative difference " +
@@ -308,19 +318,11 @@ BodyShapes read_shapes(const std::string &path) {
   const std::vector<std::string> columns = {"id", "x", "y", "z"};
   expect_columns(in, Place{path, 2}, columns);
   BodyShapes shapes;
-  std::string line;
-  int line_number = 2;
-  while (std::getline(in, line)) {
-    ++line_number;
-    line = strip_cr(line);
-    if (line.empty()) continue;
-    const Place at{path, line_number};
-    const std::vector<std::string> f = split_csv(line);
-    if (f.size() != 4) fail(at, "row has " + std::to_string(f.size()) + " fields, expected 4 (id,x,y,z)");
+  for_each_row(in, path, columns, [&](const Place &at, const std::vector<std::string> &f) {
     const long long id = parse_integer(f[0], at, "id");
     shapes[id].emplace_back(parse_double(f[1], at, "x"), parse_double(f[2], at, "y"),
                             parse_double(f[3], at, "z"));
-  }
+  });
   return shapes;
 }
 
@@ -350,17 +352,7 @@ std::vector<BreakageEvent> read_events(const std::string &path) {
   const std::vector<std::string> &columns = event_columns();
   expect_columns(in, Place{path, 2}, columns);
   std::vector<BreakageEvent> events;
-  std::string line;
-  int line_number = 2;
-  while (std::getline(in, line)) {
-    ++line_number;
-    line = strip_cr(line);
-    if (line.empty()) continue;
-    const Place at{path, line_number};
-    const std::vector<std::string> f = split_csv(line);
-    if (f.size() != columns.size())
-      fail(at, "row has " + std::to_string(f.size()) + " fields, expected " +
-                   std::to_string(columns.size()) + " (" + join(columns) + ")");
+  for_each_row(in, path, columns, [&](const Place &at, const std::vector<std::string> &f) {
     BreakageEvent e;
     e.time = parse_double(f[0], at, "time");
     e.step = parse_integer(f[1], at, "step");
@@ -385,7 +377,7 @@ std::vector<BreakageEvent> read_events(const std::string &path) {
     if (e.fines_mass < 0.0) fail(at, "fines_mass = " + f[12] + " must be >= 0");
     if (e.damage < 0.0 || e.damage >= 1.0) fail(at, "damage = " + f[9] + " must be in [0, 1)");
     events.push_back(e);
-  }
+  });
   return events;
 }
 
