@@ -69,13 +69,13 @@ int FixCrushContact::setmask() { return FixConst::PRE_FORCE | FixConst::END_OF_S
 void FixCrushContact::init() {
   if (!atom->rmass_flag || !atom->density_flag)
     error->all(FLERR, "fix crush/contact needs per-atom mass and density (atom_style sphere or granular)");
-  lightest_mass_ = -1.0;
   if (update->dt != adapted_dt_) deck_dt_ = update->dt;  // a timestep command since we last set it
+  if (update->dt != judged_dt_) lightest_mass_ = -1.0;    // judge the new timestep at setup
 }
 
 void FixCrushContact::setup_pre_force(int) {
   for (int i = 0; i < atom->nlocal; ++i) contact_[i][0] = contact_[i][1] = 0.0;
-  check_timestep(true);
+  check_timestep(false);  // reports at the first run, after a timestep command, or a new lightest body
 }
 
 void FixCrushContact::pre_force(int) {
@@ -147,6 +147,7 @@ void FixCrushContact::judge_timestep(double mass, double density, int type, bool
     else if (dt != update->dt) pending_dt_ = dt;
   }
   const double ratio = dt / critical_time_;
+  judged_dt_ = dt;
 
   if (comm->me == 0) {
     char line[512];

@@ -62,6 +62,7 @@ class FixCrushContact : public Fix {
   double deck_dt_ = 0.0;      // the deck's timestep: adapt never goes above it
   double adapted_dt_ = -1.0;  // the last timestep this fix set
   double pending_dt_ = -1.0;  // to set at the end of this step
+  double judged_dt_ = -1.0;   // the timestep of the last report
 };
 
 }  // namespace LAMMPS_NS
