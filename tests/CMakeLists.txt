@@ -186,5 +186,5 @@ add_test(NAME scripts.sweep
          COMMAND ${CMAKE_SOURCE_DIR}/scripts/sweep --rpm 1000 --seeds "1 2" --jobs 2
                  --out ${CMAKE_CURRENT_BINARY_DIR}/sweep -- -var tend 0.11 -var breakage no
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(scripts.sweep PROPERTIES PROCESSORS 2
+set_tests_properties(scripts.sweep PROPERTIES PROCESSORS 2 ENVIRONMENT CRUSH_BUILD=${CMAKE_BINARY_DIR}
                      PASS_REGULAR_EXPRESSION "batch tables and plots in .* \\(0 failed runs\\)")
