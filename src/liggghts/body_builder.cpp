@@ -14,7 +14,7 @@
 
 namespace crush::glue {
 
-int create_body(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *, const BodySpec &spec) {
+int create_body(LAMMPS_NS::LAMMPS *lmp, const BodySpec &spec) {
   const int n = static_cast<int>(spec.spheres.size());
   if (n < 1) throw std::invalid_argument("create_body: a body needs at least one sphere");
   LAMMPS_NS::ParticleToInsertMultisphere pti(lmp, n);

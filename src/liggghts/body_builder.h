@@ -39,7 +39,7 @@ struct BodySpec {
 // Creates the body's atoms and rigid body on this rank (call on one rank only). Returns the local
 // index of its first atom; its atoms are the next spheres.size() local atoms. Call
 // finalize_new_bodies() on all ranks once every body of this step is created.
-int create_body(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *ms, const BodySpec &spec);
+int create_body(LAMMPS_NS::LAMMPS *lmp, const BodySpec &spec);
 
 // Collective: atom tags, atom map and body ids of the bodies created since the last call.
 void finalize_new_bodies(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *ms, int created_atoms);

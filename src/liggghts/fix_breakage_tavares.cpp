@@ -249,7 +249,7 @@ void FixBreakageTavares::add_feed(const Feed &feed) {
 
 long long FixBreakageTavares::register_body(long long parent, int generation,
                                             const crush::ConvexPolyhedron &shape, double mass,
-                                            const std::vector<crush::Sphere> &clump) {
+                                            const std::vector<crush::Sphere> &clump, double size) {
   const long long id = next_id_++;
   BodyState body;
   body.parent = parent;
@@ -261,7 +261,7 @@ long long FixBreakageTavares::register_body(long long parent, int generation,
   for (const crush::Sphere &sphere : clump)
     max_sphere_radius_ = std::max(max_sphere_radius_, sphere.radius);
   if (generation == 0 && parent == 0) body.newborn = false;  // fed bodies inherit nothing
-  body.size = crush::tavares::volume_equivalent_size(shape.volume());
+  body.size = size > 0.0 ? size : crush::tavares::volume_equivalent_size(shape.volume());
   const crush::tavares::StrengthDistribution strength(parameters_, body.size);
   body.fracture_energy = strength.sample(crush::body_quantile(seed_, id, generation));
   bodies_.emplace(id, body);
@@ -383,12 +383,10 @@ void FixBreakageTavares::register_plain_spheres() {
   for (const double *s : spheres) {
     const double radius = s[3], mass = s[4];
     const crush::ConvexPolyhedron shape = crush::tavares::inscribed_polyhedron(radius);
-    const long long id = register_body(0, 0, shape, mass, {{Eigen::Vector3d::Zero(), radius}});
+    const long long id =
+        register_body(0, 0, shape, mass, {{Eigen::Vector3d::Zero(), radius}}, 2.0 * radius);
     BodyState &body = bodies_.at(id);
     body.plain_sphere = true;
-    body.size = 2.0 * radius;
-    body.fracture_energy = crush::tavares::StrengthDistribution(parameters_, body.size)
-                               .sample(crush::body_quantile(seed_, id, 0));
     feed_mass_ += mass;
     feed_size_ = std::max(feed_size_, body.size);
     const int local_index = atom->map(static_cast<int>(std::llround(s[5])));
@@ -479,7 +477,7 @@ void FixBreakageTavares::replace_bodies() {
       mine = domain->is_in_subdomain(const_cast<double *>(c));
     }
     if (!mine) continue;
-    const int first = crush::glue::create_body(lmp, multisphere_, spec);
+    const int first = crush::glue::create_body(lmp, spec);
     const int n = static_cast<int>(spec.spheres.size());
     ids = body_id_->vector_atom;
     for (int k = first; k < first + n; ++k) ids[k] = static_cast<double>(p.id);

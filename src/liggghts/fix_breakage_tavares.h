@@ -110,8 +110,9 @@ class FixBreakageTavares : public Fix {
   void parse(int narg, char **arg);
   std::vector<double> pack_state() const;
   void unpack_state(const double *data, size_t size);
+  // size: the body's size L (m); 0 takes the volume-equivalent diameter of the shape.
   long long register_body(long long parent, int generation, const crush::ConvexPolyhedron &shape,
-                          double mass, const std::vector<crush::Sphere> &clump);
+                          double mass, const std::vector<crush::Sphere> &clump, double size = 0.0);
   std::map<long long, ContactRecord> gather_contacts();
   // Where a tracked body is, which rank owns it (holds the multisphere body or, for a plain
   // sphere, the atom) and its atom type.
