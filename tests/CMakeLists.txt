@@ -75,6 +75,10 @@ add_test(NAME contact.slide_to_roll
          COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} slide WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME contact.rolling_friction_epsd2
          COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} epsd2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Work of moving mesh walls summed in the contacts (fix crush/contact f_ID[5]): a lifting plate, a
+# conveyor plate, a static plate.
+add_test(NAME contact.wall_work
+         COMMAND ${SCENES}/contact/wall_work.sh ${CRUSH_EXE} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Flat multisphere block on an incline (tilted gravity): sticks below mu_s, slides at g(sin - mu_d cos).
 foreach(mode stick slide)
   add_test(NAME contact.incline_block.${mode}

@@ -51,7 +51,7 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   size_peratom_cols = 2;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = 4;
+  size_vector = 5;
   global_freq = 1;
   extvector = 0;
   grow_arrays(atom->nmax);
@@ -192,9 +192,10 @@ void FixCrushContact::apply_timestep(double dt) {
 double FixCrushContact::compute_vector(int n) {
   if (n == 2) return critical_time_;
   if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;
-  double local = 0.0;
-  for (int i = 0; i < atom->nlocal; ++i)
-    local = n == 0 ? std::max(local, contact_[i][1]) : local + contact_[i][0];
+  double local = n == 4 ? wall_work_ : 0.0;
+  if (n < 2)
+    for (int i = 0; i < atom->nlocal; ++i)
+      local = n == 0 ? std::max(local, contact_[i][1]) : local + contact_[i][0];
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, n == 0 ? MPI_MAX : MPI_SUM, world);
   return global;

@@ -6,8 +6,12 @@
 // Per atom (f_ID[1], f_ID[2]): the elastic contact energy ½(F_n² + |F_t|²)/K_i' summed over the
 // sphere's contacts (J, SPEC §2.3) and its largest normal contact force (N). Zeroed before the
 // forces of every step; pairs add to their owned atoms only, so a pair with a ghost partner counts
-// once. Global vector (f_ID[1..4]): largest normal contact force, total contact energy, critical
-// time t_c = 2·√(m/K_nu) of the lightest body against a rigid partner, and dt/t_c. t_c is computed
+// once. Global vector (f_ID[1..5]): largest normal contact force, total contact energy, critical
+// time t_c = 2·√(m/K_nu) of the lightest body against a rigid partner, dt/t_c, and the work the
+// walls have done on the atoms since the fix was defined, Σ dt·F·v_wall over the wall contacts of
+// every step (J; F the contact force on the sphere, v_wall the wall's velocity at the contact: a
+// moving mesh's node velocity or its surface velocity; static walls do none; not kept in restarts).
+// t_c is computed
 // at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns (or stops).
 // dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
 // fix breakage/tavares announces a lighter fragment (before it exists) and at the end of the step
@@ -40,6 +44,8 @@ class FixCrushContact : public Fix {
     contact_[i][0] += energy;
     contact_[i][1] = std::max(contact_[i][1], normal_force);
   }
+  // Called by the contact models for a wall contact of a time step (not at setup): F·v_wall·dt.
+  void add_wall_work(double work) { wall_work_ += work; }
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }
 
@@ -55,6 +61,7 @@ class FixCrushContact : public Fix {
   double lightest_body(double &density, int &type) const;
 
   double **contact_ = nullptr;
+  double wall_work_ = 0.0;  // this rank's share
   double dt_fraction_ = 0.1;
   DtAction dt_action_ = DtAction::warn;
   double lightest_mass_ = -1.0;

@@ -2,7 +2,7 @@
 // hysteretic/linear: a linear spring K_t = r_K·K_nl on the tangential displacement, rotated into
 // the current tangent plane every step, capped at μ·F_n with μ = μ_s while the contact sticks and
 // μ = μ_d once it slides. It also hands each body its share of the contact's elastic energy
-// (SPEC §2.3) to fix crush/contact when the deck has one.
+// (SPEC §2.3), and the work of a wall contact, to fix crush/contact when the deck has one.
 //
 // Properties (fix property/global): coefficientFriction peratomtypepair (μ_s), optional
 // coefficientFrictionDynamic peratomtypepair (0 ≤ μ_d ≤ μ_s; default μ_s) and
@@ -97,6 +97,12 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
         j_forces.delta_F[k] -= f[k];
         j_forces.delta_torque[k] -= sidata.crj * torque[k];
       }
+    }
+    // The whole contact force is in i_forces now (the normal model ran first); the wall's work
+    // counts in time steps only (shearupdate is off in the setup force pass).
+    if (energy_fix_ && sidata.is_wall && sidata.computeflag && sidata.shearupdate && sidata.v_j) {
+      const double *v = sidata.v_j, *force = i_forces.delta_F;
+      energy_fix_->add_wall_work(update->dt * (force[0] * v[0] + force[1] * v[1] + force[2] * v[2]));
     }
     if (energy_fix_ && sidata.computeflag) {
       const double tangential = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);

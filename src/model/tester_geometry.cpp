@@ -58,7 +58,11 @@ TriangleMesh prism(const std::vector<V2> &polygon, double z0, double z1) {
 // Closed solid of revolution about z of a closed profile (r, z), counter-clockwise in the (r, z)
 // half-plane; profile edges on the axis are skipped, profile points on the axis become apexes.
 // Edges away from the axis are split at radii growing by 1 + aspect * (2 pi / segments), so that the
-// triangles are about `aspect` times as long as they are wide.
+// triangles are about `aspect` times as long as they are wide; aspect 0 (kOneRing) splits nothing.
+// Every triangle of a mesh costs in every step (the wall loop, the stress sums, a move/mesh turn), so
+// flat faces get long triangles; LIGGGHTS refuses slivers below ~0.3 deg (the lid in one ring).
+constexpr double kOneRing = 0.0;
+constexpr double kFlatAnnulus = 20.0;
 TriangleMesh revolve(const std::vector<V2> &profile, int segments, double aspect = 2.0) {
   const double step = 2.0 * pi / segments;
   std::vector<V2> points;
@@ -66,7 +70,7 @@ TriangleMesh revolve(const std::vector<V2> &profile, int segments, double aspect
     const V2 &p = profile[k], &q = profile[(k + 1) % profile.size()];
     points.push_back(p);
     const double r_lo = std::min(p.x(), q.x()), r_hi = std::max(p.x(), q.x());
-    if (r_lo <= 0.0) continue;
+    if (r_lo <= 0.0 || aspect == kOneRing) continue;
     const int pieces = std::max(1, int(std::lround(std::log(r_hi / r_lo) / std::log(1.0 + aspect * step))));
     for (int i = 1; i < pieces; ++i) {
       const double r = p.x() * std::pow(q.x() / p.x(), double(i) / pieces);
@@ -266,14 +270,13 @@ std::vector<MeshPart> rotor_body(const TesterParameters &p) {
   validate(p);
   const TesterLayout l = layout(p);
   const double R = l.rim_radius, inlet = p.inlet_diameter / 2;
-  // Coarse rings: with a speed ramp the body turns with move/mesh, whose cost grows with its triangles.
-  const double coarse = 8.0;
+  // The flat annuli of the top plate in one ring of triangles (see revolve).
   return {{"disc", revolve({{0, l.disc_bottom_z}, {R, l.disc_bottom_z}, {R, l.disc_top_z}, {0, l.disc_top_z}},
                            p.segments)},
           {"cone", revolve({{0, 0}, {inlet, 0}, {0, p.cone_height}}, p.segments)},
           {"top_plate", revolve({{inlet, l.top_plate_bottom_z}, {R, l.top_plate_bottom_z},
                                  {R, l.top_plate_top_z}, {inlet, l.top_plate_top_z}},
-                                p.segments, coarse)}};
+                                p.segments, kOneRing)}};
 }
 
 std::vector<MeshPart> chamber(const TesterParameters &p) {
@@ -285,7 +288,7 @@ std::vector<MeshPart> chamber(const TesterParameters &p) {
   const double floor = p.chamber_floor, lid = p.chamber_lid, slab = p.slab_thickness;
   return {{"anvil_ring", ring_extrusion(inner, outer, floor, lid)},
           {"floor", revolve({{0, floor - slab}, {Rc, floor - slab}, {Rc, floor}, {0, floor}}, p.segments)},
-          {"lid", revolve({{hole, lid}, {Rc, lid}, {Rc, lid + slab}, {hole, lid + slab}}, p.segments)}};
+          {"lid", revolve({{hole, lid}, {Rc, lid}, {Rc, lid + slab}, {hole, lid + slab}}, p.segments, kFlatAnnulus)}};
 }
 
 std::vector<MeshPart> feed_tube(const TesterParameters &p) {
