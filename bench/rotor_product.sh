@@ -1,0 +1,48 @@
+#!/bin/bash
+# Does the fast rotor change the product? (issue 9) The rotary scene with -var rotor fast and with
+# -var rotor reference (body and pipes turned by fix move/mesh every step), the same seeds, through
+# scripts/sweep; then per measure (eta, t10 and % passing at each standard sieve of crush-post) the
+# mean and 95 % confidence interval over the seeds (Student t) of each, and whether each mean lies in
+# the other's interval.
+#   bench/rotor_product.sh [--compare-only] [SEEDS] [OUT] [-- DECK VARIABLES]
+#     SEEDS "1 2 3 4 5", OUT /tmp/rotor_product (runs in OUT/fast and OUT/reference, as scripts/sweep
+#     writes them); e.g. -- -var fast 1 for the quick preset. --compare-only: only the comparison.
+set -euo pipefail
+root=$(cd "$(dirname "$0")/.." && pwd)
+compare_only=0
+[[ ${1:-} == --compare-only ]] && { compare_only=1; shift; }
+seeds=${1:-1 2 3 4 5} out=${2:-/tmp/rotor_product}
+shift $(( $# < 2 ? $# : 2 )) || true
+[[ ${1:-} == -- ]] && shift
+post=$root/${CRUSH_BUILD:-build}/crush-post
+for rotor in fast reference; do
+  if ((!compare_only)); then
+    "$root/scripts/sweep" --seeds "$seeds" --out "$out/$rotor" -- "$@" -var rotor $rotor > "$out.$rotor.txt" 2>&1 ||
+      { tail -5 "$out.$rotor.txt"; echo "rotor_product: the $rotor sweep failed"; exit 1; }
+  fi
+  for d in "$out/$rotor"/rpm*_seed*; do
+    "$post" product "$d/ledger.csv" --out "$d/product" > /dev/null
+    awk -F, -v r=$rotor 'NR > 2 { print r, "passing_" $1 "mm", $2 }' "$d/product/sieves.csv"
+    grep -o '"\(eta\|t10_percent\)": [-0-9.e+]*' "$d/product/product.json" | tr -d '":' | awk -v r=$rotor '{ print r, $1, $2 }'
+  done
+done | awk '
+  # Student t quantiles (0.975) for 1..10 degrees of freedom
+  BEGIN { split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228", t, " ") }
+  { key = $2; if (!(key in seen)) { seen[key] = 1; order[++m] = key }
+    n[$1, key]++; s[$1, key] += $3; q[$1, key] += $3 * $3 }
+  END {
+    printf "%-16s %-26s %-26s %s\n", "measure", "fast: mean +- 95 % CI", "reference: mean +- 95 % CI", "each mean in the other CI"
+    bad = 0
+    for (i = 1; i <= m; i++) {
+      k = order[i]
+      for (r = 0; r < 2; r++) {
+        name = r ? "reference" : "fast"; c = n[name, k]; mean[r] = s[name, k] / c
+        var = c > 1 ? (q[name, k] - c * mean[r]^2) / (c - 1) : 0; if (var < 0) var = 0
+        half[r] = c > 1 ? t[c - 1] * sqrt(var / c) : 0
+      }
+      ok = (mean[0] >= mean[1] - half[1] && mean[0] <= mean[1] + half[1] && mean[1] >= mean[0] - half[0] && mean[1] <= mean[0] + half[0])
+      if (!ok) bad++
+      printf "%-16s %10.4g +- %-12.3g %10.4g +- %-12.3g %s\n", k, mean[0], half[0], mean[1], half[1], ok ? "yes" : "NO"
+    }
+    printf "%d of %d measures outside\n", bad, m }'
+echo "runs under $out"
