@@ -144,6 +144,13 @@ add_test(NAME scene.impact_plate.sphere
          COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.sphere 25.2 5
                  -var particle sphere)
 add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
+# The rotary deck names a bad -var rotor and what is allowed (before it builds anything).
+add_test(NAME scene.rotary_bad_rotor
+         COMMAND ${CRUSH_EXE} -in input/rotary_impact/in.rotary_impact -var rotor spinning -log none
+                 -var out ${SCENE_OUT}/rotary_bad_rotor
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
+                     "ERROR: rotary_impact: rotor = spinning is not allowed: use fast, reference or static")
 # (end of the issue 7 scene checks)
 
 # fix breakage/tavares + crush/feed (SPEC §3): damage, repeated damage until breakage, breakage
