@@ -144,6 +144,10 @@ add_test(NAME scene.impact_plate.sphere
          COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.sphere 25.2 5
                  -var particle sphere)
 add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
+# The rotary scene with breakage (quick preset): rotor work into the particle, dissipation at the
+# anvils, breakage, ledger mass balance.
+add_test(NAME scene.rotary_breakage
+         COMMAND ${SCENES}/scene_rotary_breakage.sh ${CRUSH_EXE} ${SCENE_OUT}/rotary_breakage)
 # The rotary deck names a bad -var rotor and what is allowed (before it builds anything).
 add_test(NAME scene.rotary_bad_rotor
          COMMAND ${CRUSH_EXE} -in input/rotary_impact/in.rotary_impact -var rotor spinning -log none

@@ -1,0 +1,37 @@
+#!/bin/bash
+# Rotary impact scene with breakage (the deck's quick preset, -var fast 1): the particle is flung by
+# the rotor and breaks on the anvils. Checks, from the time series and the ledger:
+#   - the rotor's work (fix crush/contact f_ID[5], summed in the contacts) goes into the particle:
+#     at its most, before the first breakage (in flight to the anvils), the mechanical energy has
+#     gained more than 300 J/kg (frictionless exit at the rim, 29.4 m/s: 433; the pipe pushes the
+#     body until its trailing side leaves the rim, so about 470 come) and the dissipated energy is
+#     below 10 % of that gain (friction on the cone and in the pipe only);
+#   - the anvil impact dissipates most of it: at the end e_dissipated is at least half the gain and
+#     at most all the energy there was;
+#   - it broke (events > 0, more than one body at the end) and the ledger's rows add up to the feed
+#     mass (1e-9).
+#   scene_rotary_breakage.sh EXE OUT
+source "$(dirname "$0")/scene_lib.sh"
+exe=$1 out=$2
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var fast 1 -var seed 1 -var tend 0.22 \
+  -var dump_dt 1 -var progress_dt 0.01
+awk '
+  /^#/ { next }
+  { n++; if (n == 1) e0 = $4
+    if ($16 == 0 && $4 > e_before) { e_before = $4; d_before = $5 }  # the flight to the anvils
+    d_end = $5; bodies = $2; events = $16 }
+  END {
+    gain = e_before - e0; bad = 0
+    printf "in flight to the anvils: mechanical energy gained %.1f J/kg, dissipated %.2f J/kg\n", gain, d_before
+    printf "at the end: %d bodies after %d breakage events, dissipated %.1f J/kg\n", bodies, events, d_end
+    if (!(gain > 300)) { print "FAIL: the rotor gave the particle too little energy"; bad = 1 }
+    if (!(d_before >= 0 && d_before < 0.1 * gain)) { print "FAIL: dissipation before the anvils out of range"; bad = 1 }
+    if (!(d_end >= 0.5 * gain && d_end <= e0 + gain + d_before + 2)) { print "FAIL: dissipation at the end out of range"; bad = 1 }
+    if (!(events > 0 && bodies > 1)) { print "FAIL: the particle did not break"; bad = 1 }
+    exit bad }' "$out/timeseries.txt"
+awk -F, '
+  NR == 1 { k = split($0, w, " "); for (i = 1; i <= k; i++) if (w[i] ~ /^feed_mass=/) { split(w[i], kv, "="); feed = kv[2] }; next }
+  NR == 2 { for (i = 1; i <= NF; i++) if ($i == "mass") col = i; next }
+  { total += $col; rows++ }
+  END { rel = (total - feed) / feed; printf "ledger: %d rows, mass %.12g of feed %.12g kg (%.2g)\n", rows, total, feed, rel
+        exit !(feed > 0 && rel < 1e-9 && rel > -1e-9) }' "$out/ledger.csv"
