@@ -2,8 +2,9 @@
 # Does the fast rotor change the product? (issue 9) The rotary scene with -var rotor fast and with
 # -var rotor reference (body and pipes turned by fix move/mesh every step), the same seeds, through
 # scripts/sweep; then per measure (eta, t10 and % passing at each standard sieve of crush-post) the
-# mean and 95 % confidence interval over the seeds (Student t) of each, and whether each mean lies in
-# the other's interval.
+# mean and 95 % confidence interval over the seeds (Student t) of each, whether each mean lies in the
+# other's interval, and Welch's two-sample t of the difference of the means against its 95 % critical
+# value (Welch-Satterthwaite degrees of freedom).
 #   bench/rotor_product.sh [--compare-only] [SEEDS] [OUT] [-- DECK VARIABLES]
 #     SEEDS "1 2 3 4 5", OUT /tmp/rotor_product (runs in OUT/fast and OUT/reference, as scripts/sweep
 #     writes them); e.g. -- -var fast 1 for the quick preset. --compare-only: only the comparison.
@@ -27,22 +28,29 @@ for rotor in fast reference; do
   done
 done | awk '
   # Student t quantiles (0.975) for 1..10 degrees of freedom
-  BEGIN { split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228", t, " ") }
+  BEGIN { split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228 2.201 2.179 2.160 2.145 2.131 2.120 2.110 2.101 2.093 2.086", t, " ") }
+  function tcrit(df) { df = int(df); if (df < 1) df = 1; return df <= 20 ? t[df] : 1.96 }
   { key = $2; if (!(key in seen)) { seen[key] = 1; order[++m] = key }
     n[$1, key]++; s[$1, key] += $3; q[$1, key] += $3 * $3 }
   END {
-    printf "%-16s %-26s %-26s %s\n", "measure", "fast: mean +- 95 % CI", "reference: mean +- 95 % CI", "each mean in the other CI"
+    printf "%-16s %-26s %-26s %s\n", "measure", "fast: mean +- 95 % CI", "reference: mean +- 95 % CI", "in CI  Welch t"
     bad = 0
     for (i = 1; i <= m; i++) {
       k = order[i]
       for (r = 0; r < 2; r++) {
         name = r ? "reference" : "fast"; c = n[name, k]; mean[r] = s[name, k] / c
         var = c > 1 ? (q[name, k] - c * mean[r]^2) / (c - 1) : 0; if (var < 0) var = 0
-        half[r] = c > 1 ? t[c - 1] * sqrt(var / c) : 0
+        half[r] = c > 1 ? tcrit(c - 1) * sqrt(var / c) : 0
+        se2[r] = c > 1 ? var / c : 0; dof[r] = c - 1
       }
       ok = (mean[0] >= mean[1] - half[1] && mean[0] <= mean[1] + half[1] && mean[1] >= mean[0] - half[0] && mean[1] <= mean[0] + half[0])
       if (!ok) bad++
-      printf "%-16s %10.4g +- %-12.3g %10.4g +- %-12.3g %s\n", k, mean[0], half[0], mean[1], half[1], ok ? "yes" : "NO"
+      se = sqrt(se2[0] + se2[1]); welch = se > 0 ? (mean[0] - mean[1]) / se : 0
+      df = (se2[0] + se2[1])^2 / ((dof[0] ? se2[0]^2 / dof[0] : 0) + (dof[1] ? se2[1]^2 / dof[1] : 0) + 1e-300)
+      significant = (welch < 0 ? -welch : welch) > tcrit(df)
+      if (significant) differ++
+      printf "%-16s %10.4g +- %-12.3g %10.4g +- %-12.3g %-5s  t %+5.2f (crit %.2f)%s\n", k, mean[0], half[0], mean[1], half[1],
+        ok ? "yes" : "NO", welch, tcrit(df), significant ? " DIFFERENT" : ""
     }
-    printf "%d of %d measures outside\n", bad, m }'
+    printf "%d of %d measures: a mean outside the other interval; %d: a significant difference (Welch, 95 %%)\n", bad, m, differ + 0 }'
 echo "runs under $out"
