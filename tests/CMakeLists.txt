@@ -148,6 +148,10 @@ add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCEN
 # anvils, breakage, ledger mass balance.
 add_test(NAME scene.rotary_breakage
          COMMAND ${SCENES}/scene_rotary_breakage.sh ${CRUSH_EXE} ${SCENE_OUT}/rotary_breakage)
+# The rotary scene serially and on 2 ranks: the same energies and rotor work.
+add_test(NAME scene.rotary_serial_vs_mpi
+         COMMAND ${SCENES}/scene_rotary_mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/rotary_mpi)
+set_tests_properties(scene.rotary_serial_vs_mpi PROPERTIES PROCESSORS 2)
 # The rotary deck names a bad -var rotor and what is allowed (before it builds anything).
 add_test(NAME scene.rotary_bad_rotor
          COMMAND ${CRUSH_EXE} -in input/rotary_impact/in.rotary_impact -var rotor spinning -log none

@@ -8,9 +8,10 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 fail() { echo "FAIL: $*"; exit 1; }
 
 run_deck() {
-  local exe=$1 deck=$2 out=$3; shift 3
+  local exe=$1 deck=$2 out=$3 cmd; shift 3
+  read -ra cmd <<<"$exe"  # EXE may be a command line: "MPIRUN -np 2 EXE"
   rm -rf "$out" && mkdir -p "$out"
-  if ! (cd "$root" && "$exe" -in "$deck" -var out "$out" "$@" -log "$out/log.liggghts" -screen "$out/screen.txt"); then
+  if ! (cd "$root" && "${cmd[@]}" -in "$deck" -var out "$out" "$@" -log "$out/log.liggghts" -screen "$out/screen.txt"); then
     tail -20 "$out/log.liggghts"; fail "$deck did not run"
   fi
   grep -q "^finish: wrote" "$out/log.liggghts" || { tail -20 "$out/log.liggghts"; fail "$deck did not finish"; }
