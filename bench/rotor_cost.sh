@@ -8,7 +8,7 @@
 #   bench/rotor_cost.sh [EXE] [TEND] [SEED] [ROTORS] [-- DECK VARIABLES]
 #     EXE build/liggghts-crush, TEND 0.2 (the deck's clock starts with the fall, ~0.1 s), SEED 1,
 #     ROTORS "static reference fast". TEND 0.5 is the whole main scene (it stops once every body is at
-#     rest). Arguments after -- go to every run (e.g. -- -var fast 1 for the demo preset).
+#     rest). Arguments after -- go to every run (e.g. -- -var fast 1 for the quick preset).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 exe=$(realpath "${1:-$root/build/liggghts-crush}") tend=${2:-0.2} seed=${3:-1} rotors=${4:-static reference fast}

@@ -11,8 +11,8 @@
 // walls have done on the atoms since the fix was defined, Σ dt·F·v_wall over the wall contacts of
 // every step (J; F the contact force on the sphere, v_wall the wall's velocity at the contact: a
 // moving mesh's node velocity or its surface velocity; static walls do none; not kept in restarts).
-// t_c is computed
-// at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns (or stops).
+// t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
+// (or stops).
 // dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
 // fix breakage/tavares announces a lighter fragment (before it exists) and at the end of the step
 // otherwise (pair, fixes and fix multisphere take the new timestep).

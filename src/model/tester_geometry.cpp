@@ -59,7 +59,7 @@ TriangleMesh prism(const std::vector<V2> &polygon, double z0, double z1) {
 // half-plane; profile edges on the axis are skipped, profile points on the axis become apexes.
 // Edges away from the axis are split at radii growing by 1 + aspect * (2 pi / segments), so that the
 // triangles are about `aspect` times as long as they are wide; aspect 0 (kOneRing) splits nothing.
-// Every triangle of a mesh costs in every step (the wall loop, the stress sums, a move/mesh turn), so
+// Every triangle of a mesh costs in every step (LIGGGHTS's wall loop, a move/mesh turn), so
 // flat faces get long triangles; LIGGGHTS refuses slivers below ~0.3 deg (the lid in one ring).
 constexpr double kOneRing = 0.0;
 constexpr double kFlatAnnulus = 20.0;
