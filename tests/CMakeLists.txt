@@ -207,3 +207,11 @@ add_test(NAME scripts.sweep
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(scripts.sweep PROPERTIES PROCESSORS 2 ENVIRONMENT CRUSH_BUILD=${CMAKE_BINARY_DIR}
                      PASS_REGULAR_EXPRESSION "batch tables and plots in .* \\(0 failed runs\\)")
+# Its options: --help prints the usage of the header; an unknown option is named, with the allowed
+# ones (no semicolon in a regular expression: CMake would split it into a list of alternatives).
+add_test(NAME scripts.sweep_help COMMAND ${CMAKE_SOURCE_DIR}/scripts/sweep --help)
+set_tests_properties(scripts.sweep_help PROPERTIES PASS_REGULAR_EXPRESSION "^Batch sweep .*scripts/sweep \\[--rpm")
+add_test(NAME scripts.sweep_bad_option
+         COMMAND bash -c "msg=$(\"$0\" --speed 1000 2>&1); echo \"exit $? $msg\"" ${CMAKE_SOURCE_DIR}/scripts/sweep)
+set_tests_properties(scripts.sweep_bad_option PROPERTIES
+                     PASS_REGULAR_EXPRESSION "^exit 2 sweep: unknown option '--speed'. allowed: --rpm")
