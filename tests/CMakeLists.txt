@@ -76,9 +76,11 @@ add_test(NAME contact.slide_to_roll
 add_test(NAME contact.rolling_friction_epsd2
          COMMAND ${SCENES}/contact/rolling.sh ${CRUSH_EXE} epsd2 WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 # Work of moving mesh walls summed in the contacts (fix crush/contact f_ID[5]): a lifting plate, a
-# conveyor plate, a static plate.
+# conveyor plate, a static plate; the sum kept in a restart file, read on 1 and 2 ranks.
 add_test(NAME contact.wall_work
-         COMMAND ${SCENES}/contact/wall_work.sh ${CRUSH_EXE} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+         COMMAND ${SCENES}/contact/wall_work.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(contact.wall_work PROPERTIES PROCESSORS 2)
 # Flat multisphere block on an incline (tilted gravity): sticks below mu_s, slides at g(sin - mu_d cos).
 foreach(mode stick slide)
   add_test(NAME contact.incline_block.${mode}

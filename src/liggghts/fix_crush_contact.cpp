@@ -54,6 +54,7 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   size_vector = 5;
   global_freq = 1;
   extvector = 0;
+  restart_global = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
   for (int i = 0; i < atom->nmax; ++i) contact_[i][0] = contact_[i][1] = 0.0;
@@ -209,6 +210,23 @@ void FixCrushContact::grow_arrays(int nmax) {
 void FixCrushContact::copy_arrays(int i, int j, int) {
   contact_[j][0] = contact_[i][0];
   contact_[j][1] = contact_[i][1];
+}
+
+// Restart record: the wall work summed over the ranks, written by rank 0; read back by rank 0 alone,
+// so that the sum over the ranks of any run that reads it is the same.
+void FixCrushContact::write_restart(FILE *fp) {
+  double total = 0.0;
+  MPI_Allreduce(&wall_work_, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  if (comm->me != 0) return;
+  const int bytes = sizeof(double);
+  fwrite(&bytes, sizeof(int), 1, fp);
+  fwrite(&total, sizeof(double), 1, fp);
+}
+
+void FixCrushContact::restart(char *buf) {
+  double total = 0.0;
+  std::memcpy(&total, buf, sizeof(double));
+  wall_work_ = comm->me == 0 ? total : 0.0;
 }
 
 double FixCrushContact::memory_usage() { return 2.0 * atom->nmax * sizeof(double); }

@@ -10,7 +10,8 @@
 // time t_c = 2·√(m/K_nu) of the lightest body against a rigid partner, dt/t_c, and the work the
 // walls have done on the atoms since the fix was defined, Σ dt·F·v_wall over the wall contacts of
 // every step (J; F the contact force on the sphere, v_wall the wall's velocity at the contact: a
-// moving mesh's node velocity or its surface velocity; static walls do none; not kept in restarts).
+// moving mesh's node velocity or its surface velocity; static walls do none; kept in restart files:
+// a fix of the same ID read after read_restart goes on from the sum).
 // t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
 // (or stops).
 // dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
@@ -38,6 +39,8 @@ class FixCrushContact : public Fix {
   void grow_arrays(int nmax) override;
   void copy_arrays(int i, int j, int delflag) override;
   double memory_usage() override;
+  void write_restart(FILE *fp) override;
+  void restart(char *buf) override;
 
   // Called by the contact models for an owned atom i in contact.
   void tally(int i, double energy, double normal_force) {
