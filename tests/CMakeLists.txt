@@ -154,6 +154,14 @@ add_test(NAME scene.rotary_breakage
 add_test(NAME scene.rotary_serial_vs_mpi
          COMMAND ${SCENES}/scene_rotary_mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/rotary_mpi)
 set_tests_properties(scene.rotary_serial_vs_mpi PROPERTIES PROCESSORS 2)
+# The settle stop of the decks (-var settle S): where it stops, and the product unchanged.
+add_test(NAME scene.settle COMMAND ${SCENES}/scene_settle.sh ${CRUSH_EXE} ${SCENE_OUT}/settle)
+add_test(NAME scene.settle_bad_value
+         COMMAND ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -var settle -1 -log none
+                 -var out ${SCENE_OUT}/settle_bad_value
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(scene.settle_bad_value PROPERTIES PASS_REGULAR_EXPRESSION
+                     "ERROR: run_until_rest: settle = -1 is not allowed: use 0 \\(off\\) or a time > 0 \\(s\\)")
 # The rotary deck names a bad -var rotor and what is allowed (before it builds anything).
 add_test(NAME scene.rotary_bad_rotor
          COMMAND ${CRUSH_EXE} -in input/rotary_impact/in.rotary_impact -var rotor spinning -log none

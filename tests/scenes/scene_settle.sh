@@ -1,0 +1,25 @@
+#!/bin/bash
+# The settle stop of input/common/run_until_rest.in on the impact plate deck (the particle breaks at
+# 25.2 m/s, the fragments fly up and are left alone): with -var settle S the run ends at the first
+# chunk end at least S after the chunk of the last breakage or damage event, and its product (the
+# ledger's kind, id, parent, generation, mass, volume, sizes) is that of the same run to tend
+# without the stop, which has no event after that chunk.
+#   scene_settle.sh EXE OUT
+source "$(dirname "$0")/scene_lib.sh"
+exe=$1 out=$2
+settle=0.0006 chunk=0.0002 tend=0.004  # chunk: the deck's progress_dt
+run_deck "$exe" input/impact_plate/in.impact_plate "$out/settle" -var tend $tend -var settle $settle -var dump_dt 1
+run_deck "$exe" input/impact_plate/in.impact_plate "$out/full" -var tend $tend -var dump_dt 1
+line=$(grep -a "^progress: settled: no breakage or damage event since t = " "$out/settle/log.liggghts") ||
+  fail "the run did not stop on settle"
+t_last=$(grep -o -E "since t = [-0-9.eE+]+" <<<"$line" | grep -o -E "[-0-9.eE+]+$")
+t_stop=$(head -1 "$out/settle/ledger.csv" | grep -o -E " time=[-0-9.eE+]+" | cut -d= -f2)
+t_event=$(awk -F, 'NR > 2 { t = $1 } END { print t }' "$out/full/events.csv")
+echo "last event at $t_event s (its chunk ends at $t_last s), stopped at $t_stop s (settle $settle s)"
+awk -v s=$settle -v c=$chunk -v a="$t_last" -v b="$t_stop" -v e="$t_event" -v tend=$tend 'BEGIN {
+  if (!(e <= a && a < e + c + 1e-12)) { print "FAIL: the last event is not in the chunk that ends at " a; exit 1 }
+  if (!(b - a >= s - 1e-12 && b - a < s + c + 1e-12)) { print "FAIL: stopped " b - a " s after it, want [settle, settle + chunk)"; exit 1 }
+  if (!(b < tend - c)) { print "FAIL: the settle stop came only at tend"; exit 1 } }' || exit 1
+diff <(cut -d, -f1-8 "$out/settle/ledger.csv" | tail -n +2) <(cut -d, -f1-8 "$out/full/ledger.csv" | tail -n +2) ||
+  fail "the settled product differs from the product at tend"
+echo "product at the settle stop = product at tend ($(($(wc -l < "$out/full/ledger.csv") - 2)) ledger rows)"
