@@ -1,6 +1,6 @@
 #!/bin/bash
 # Would -var settle S have changed the product of these runs? For each run folder (events.csv and
-# the progress lines of log.liggghts or screen.txt, as scripts/sweep writes them) of a run made
+# the progress lines of log.liggghts, screen.txt or progress.txt; scripts/sweep writes the first two) of a run made
 # without the settle stop or beyond it: where the stop of input/common/run_until_rest.in would have
 # ended it (the first chunk end at least S after the chunk of the last breakage event so far), and
 # how many events, and breakage events, came after that. No breakage event after it: the product
@@ -9,7 +9,8 @@
 set -euo pipefail
 settle=$1; shift
 for d in "$@"; do
-  log=$d/log.liggghts; [[ -f $log ]] || log=$d/screen.txt
+  log=$d/progress.txt
+  for f in log.liggghts screen.txt; do [[ -f $d/$f ]] && log=$d/$f; done
   awk -v s="$settle" -v name="$d" '
     FNR == 1 { file++ }
     file == 1 && FNR > 2 { split($0, f, ","); step[++ne] = f[2]; kind[ne] = f[3] }
