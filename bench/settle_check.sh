@@ -21,7 +21,7 @@ for d in "$@"; do
       j = 1; broken = 0; stop = 0
       for (c = 1; c <= nc && !stop; c++) {
         while (j <= ne && step[j] <= chunk_step[c]) { if (kind[j] == "breakage") { broken++; t_last = chunk_t[c] } j++ }
-        if (broken && chunk_t[c] - t_last >= s) stop = c
+        if (broken && chunk_t[c] - t_last >= s - 5e-7) stop = c  # times printed to 1e-6 s
       }
       after = 0; broken_after = 0
       if (stop) for (k = 1; k <= ne; k++) if (step[k] > chunk_step[stop]) { after++; if (kind[k] == "breakage") broken_after++ }
