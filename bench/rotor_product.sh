@@ -33,7 +33,7 @@ done | awk '
   { key = $2; if (!(key in seen)) { seen[key] = 1; order[++m] = key }
     n[$1, key]++; s[$1, key] += $3; q[$1, key] += $3 * $3 }
   END {
-    printf "%-16s %-26s %-26s %s\n", "measure", "fast: mean +- 95 % CI", "reference: mean +- 95 % CI", "in CI  Welch t"
+    printf "%-16s %-26s %-26s %s\n", "measure", "fast: mean +- 95 % CI", "reference: mean +- 95 % CI", "fast in ref CI, ref in fast CI, Welch t"
     bad = 0
     for (i = 1; i <= m; i++) {
       k = order[i]
@@ -43,14 +43,16 @@ done | awk '
         half[r] = c > 1 ? tcrit(c - 1) * sqrt(var / c) : 0
         se2[r] = c > 1 ? var / c : 0; dof[r] = c - 1
       }
-      ok = (mean[0] >= mean[1] - half[1] && mean[0] <= mean[1] + half[1] && mean[1] >= mean[0] - half[0] && mean[1] <= mean[0] + half[0])
-      if (!ok) bad++
+      fast_in = (mean[0] >= mean[1] - half[1] && mean[0] <= mean[1] + half[1])
+      ref_in = (mean[1] >= mean[0] - half[0] && mean[1] <= mean[0] + half[0])
+      if (!fast_in) fast_out++
+      if (!ref_in) ref_out++
       se = sqrt(se2[0] + se2[1]); welch = se > 0 ? (mean[0] - mean[1]) / se : 0
       df = (se2[0] + se2[1])^2 / ((dof[0] ? se2[0]^2 / dof[0] : 0) + (dof[1] ? se2[1]^2 / dof[1] : 0) + 1e-300)
       significant = (welch < 0 ? -welch : welch) > tcrit(df)
       if (significant) differ++
-      printf "%-16s %10.4g +- %-12.3g %10.4g +- %-12.3g %-5s  t %+5.2f (crit %.2f)%s\n", k, mean[0], half[0], mean[1], half[1],
-        ok ? "yes" : "NO", welch, tcrit(df), significant ? " DIFFERENT" : ""
+      printf "%-16s %10.4g +- %-12.3g %10.4g +- %-12.3g %-4s %-4s t %+5.2f (crit %.2f)%s\n", k, mean[0], half[0], mean[1], half[1],
+        fast_in ? "yes" : "NO", ref_in ? "yes" : "NO", welch, tcrit(df), significant ? " DIFFERENT" : ""
     }
-    printf "%d of %d measures: a mean outside the other interval; %d: a significant difference (Welch, 95 %%)\n", bad, m, differ + 0 }'
+    printf "of %d measures: the fast mean outside the reference interval %d, the reference mean outside the fast interval %d; a significant difference (Welch, 95 %%) %d\n", m, fast_out + 0, ref_out + 0, differ + 0 }'
 echo "runs under $out"
