@@ -34,7 +34,6 @@ done | awk '
     n[$1, key]++; s[$1, key] += $3; q[$1, key] += $3 * $3 }
   END {
     printf "%-16s %-26s %-26s %s\n", "measure", "fast: mean +- 95 % CI", "reference: mean +- 95 % CI", "fast in ref CI, ref in fast CI, Welch t"
-    bad = 0
     for (i = 1; i <= m; i++) {
       k = order[i]
       for (r = 0; r < 2; r++) {

@@ -1,8 +1,8 @@
 #!/bin/bash
 # Would -var settle S have changed the product of these runs? For each run folder (events.csv and
-# the progress lines of log.liggghts, screen.txt or progress.txt; scripts/sweep writes the first two) of a run made
-# without the settle stop or beyond it: where the stop of input/common/run_until_rest.in would have
-# ended it (the first chunk end at least S after the chunk of the last breakage event so far), and
+# the progress lines of screen.txt, log.liggghts or progress.txt; scripts/sweep writes the first
+# two) of a run made without the settle stop or beyond it: where the stop of
+# input/common/run_until_rest.in would have ended it (the first chunk end at least S after the chunk of the last breakage event so far), and
 # how many events, and breakage events, came after that. No breakage event after it: the product
 # at the stop is the product of the run.
 #   bench/settle_check.sh S DIR...

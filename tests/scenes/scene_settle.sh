@@ -10,9 +10,8 @@ exe=$1 out=$2
 settle=0.0006 chunk=0.0002 tend=0.004  # chunk: the deck's progress_dt
 run_deck "$exe" input/impact_plate/in.impact_plate "$out/settle" -var tend $tend -var settle $settle -var dump_dt 1
 run_deck "$exe" input/impact_plate/in.impact_plate "$out/full" -var tend $tend -var dump_dt 1
-line=$(grep -a "^progress: settled: no breakage event since t = " "$out/settle/log.liggghts") ||
+t_last=$(logged "$out/settle/log.liggghts" "^progress: settled: no breakage event since t =") ||
   fail "the run did not stop on settle"
-t_last=$(grep -o -E "since t = [-0-9.eE+]+" <<<"$line" | grep -o -E "[-0-9.eE+]+$")
 t_stop=$(head -1 "$out/settle/ledger.csv" | grep -o -E " time=[-0-9.eE+]+" | cut -d= -f2)
 t_event=$(awk -F, 'NR > 2 && $3 == "breakage" { t = $1 } END { print t }' "$out/full/events.csv")
 damage_after=$(awk -F, -v t="$t_stop" 'NR > 2 && $3 == "damage" && $1 > t { n++ } END { print n + 0 }' "$out/full/events.csv")

@@ -22,14 +22,16 @@ check() {  # check NAME GOT WANT TOLERANCE(relative; 0: exact)
 }
 bad=0
 for e in 0.5 1; do
-  read -r W m vx vz < <(run lift 0.5 $e 4000 -var save 1 -var restart_to "$tmp/lift_$e.restart")
+  save=(); [[ $e == 1 ]] && save=(-var save 1 -var restart_to "$tmp/lift.restart")
+  read -r W m vx vz < <(run lift 0.5 $e 4000 "${save[@]}")
+  [[ $e == 1 ]] && W_saved=$W
   check "lift e=$e: work (J)" "$W" "$(awk -v m="$m" -v e=$e 'BEGIN { printf "%.12g", m * (1 + e) * 0.25 }')" 1e-5 || bad=1
   check "lift e=$e: vz (m/s)" "$vz" "$(awk -v e=$e 'BEGIN { printf "%.12g", (1 + e) * 0.5 }')" 1e-5 || bad=1
 done
 for np in 1 2; do
-  read_back=$("$mpirun" -np $np "$exe" -in tests/scenes/contact/in.wall_work_read -var file "$tmp/lift_1.restart" \
+  read_back=$("$mpirun" -np $np "$exe" -in tests/scenes/contact/in.wall_work_read -var file "$tmp/lift.restart" \
     -log none -echo none | awk '/^wall_work_read:/ { print $2 }')
-  check "lift e=1 restart, $np ranks (J)" "$read_back" "$W" 0 || bad=1
+  check "lift e=1 restart, $np ranks (J)" "$read_back" "$W_saved" 0 || bad=1
 done
 read -r W m vx vz < <(run belt 0.1 0.5 25000)
 check "belt: vx (m/s)" "$vx" "$(awk 'BEGIN { printf "%.12g", 2 / 7 * 0.1 }')" 1e-2 || bad=1
