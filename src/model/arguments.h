@@ -1,0 +1,75 @@
+// Arguments of our LIGGGHTS styles: strict conversion of one keyword's value text to a typed value
+// with its allowed range, and a walker over `keyword value...` lists. Every refusal throws
+// std::invalid_argument with a message naming the keyword, the value as given and what is allowed,
+// e.g. "keyword min_size: 0 is not allowed; allowed is > 0 m"; the style prefixes its own name.
+#ifndef CRUSH_MODEL_ARGUMENTS_H
+#define CRUSH_MODEL_ARGUMENTS_H
+
+#include <climits>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace crush::args {
+
+// The numbers a real-valued keyword allows: lo..hi, each end open or closed; an infinite end is
+// no bound.
+struct Range {
+  double lo, hi;
+  bool lo_open, hi_open;
+
+  static Range at_least(double x);               // [x, ∞)
+  static Range above(double x);                  // (x, ∞)
+  static Range between(double lo, double hi);    // [lo, hi]
+  static Range open(double lo, double hi);       // (lo, hi)
+  static Range any();                            // every finite number
+
+  bool contains(double x) const;
+  // What is allowed, in words: "> 0 m", ">= 1", "0 to 1", "in (0, 1]", "any number".
+  std::string text(const std::string &unit = "") const;
+};
+
+// The whole text is a finite number inside `allowed` ("0.5abc", "", "nan", "inf" are refused).
+double real(const std::string &keyword, const std::string &text, const Range &allowed,
+            const std::string &unit = "");
+
+// The whole text is a decimal integer in lo..hi.
+long long integer(const std::string &keyword, const std::string &text, long long lo,
+                  long long hi = LLONG_MAX);
+
+// "yes" → true, "no" → false.
+bool yes_no(const std::string &keyword, const std::string &text);
+
+// text, if it is one of `allowed`.
+std::string choice(const std::string &keyword, const std::string &text,
+                   const std::vector<std::string> &allowed);
+
+// "unknown keyword K; allowed are a, b, c"
+std::string unknown_keyword(const std::string &keyword, const std::vector<std::string> &allowed);
+
+// Walks a list `keyword value... keyword value...`:
+//   for (KeywordArgs a(words); !a.done();) {
+//     if (a.keyword() == "dt_fraction") { x = real(a.keyword(), a.value(), ...); a.next(1); } ...
+//   }
+class KeywordArgs {
+ public:
+  explicit KeywordArgs(std::vector<std::string> words);
+
+  bool done() const;
+  // The keyword at the current position.
+  const std::string &keyword() const;
+  // Its k-th value (from 0); throws "keyword K needs N value(s)" (N = k + 1) when it is missing.
+  const std::string &value(int k = 0) const;
+  // Throws "keyword K needs N value(s)" unless the keyword has N values after it.
+  void need(int nvalues) const;
+  // On to the next keyword, past this one and its nvalues values (checked, as need()).
+  void next(int nvalues);
+
+ private:
+  std::vector<std::string> words_;
+  std::size_t at_ = 0;
+};
+
+}  // namespace crush::args
+
+#endif
