@@ -11,8 +11,8 @@ namespace crush {
 
 // What a body's random numbers are for; each purpose has its own independent sequence.
 enum class RandomStream : std::uint64_t {
-  strength = 0,   // the strength quantile u of SPEC §3.1
-  fragments = 1,  // fragment mass sampling when the body breaks (SPEC §3.5)
+  strength = 0,   // the strength quantile u of docs/model.md §3.2
+  fragments = 1,  // fragment mass sampling when the body breaks (docs/model.md §3.6)
   geometry = 2,   // Voronoi seeds and other geometry of the breakage
 };
 
@@ -46,7 +46,8 @@ class BodyRng {
   std::uint64_t state_;
 };
 
-// The strength quantile u ∈ (0, 1) of a body (SPEC §3.1): the first draw of its strength stream.
+// The strength quantile u ∈ (0, 1) of a body (docs/model.md §3.2): the first draw of its strength
+// stream.
 double body_quantile(std::uint64_t seed, std::uint64_t body_id, std::uint64_t generation);
 
 }  // namespace crush

@@ -1,6 +1,7 @@
-// Clump filling (SPEC §3.5): N spheres inside a convex cell, none protruding, chosen to cover the
-// cell's volume, and the quality of that cover. The clump is only the contact shape: a fragment's
-// mass and inertia come from its cell (ConvexPolyhedron::mass_properties), never from the spheres.
+// Clump filling (docs/model.md §3.6): N spheres inside a convex cell, none protruding, chosen to
+// cover the cell's volume, and the quality of that cover. The clump is only the contact shape: a
+// fragment's mass and inertia come from its cell (ConvexPolyhedron::mass_properties), never from
+// the spheres.
 #ifndef CRUSH_MODEL_CLUMP_H
 #define CRUSH_MODEL_CLUMP_H
 

@@ -1,7 +1,7 @@
-// The contact laws of SPEC §2: hysteretic linear spring normal force (Walton–Braun type, no viscous
-// term), linear spring tangential force with a static/dynamic Coulomb limit, body stiffness from
-// Young's modulus and body size, and the elastic energy a contact delivers to each body.
-// Header-only: these run once per contact per step inside LIGGGHTS's force loop.
+// The contact laws of docs/model.md §2: hysteretic linear spring normal force (Walton–Braun type,
+// no viscous term), linear spring tangential force with a static/dynamic Coulomb limit, body
+// stiffness from Young's modulus and body size, and the elastic energy a contact delivers to each
+// body. Header-only: these run once per contact per step inside LIGGGHTS's force loop.
 #ifndef CRUSH_MODEL_CONTACT_LAW_H
 #define CRUSH_MODEL_CONTACT_LAW_H
 
@@ -10,7 +10,7 @@
 
 namespace crush::contact {
 
-// Volume-equivalent diameter of a body of mass m and density rho: the size L of SPEC §2.1.
+// Volume-equivalent diameter of a body of mass m and density rho: the size L of docs/model.md §2.2.
 inline double body_size(double mass, double density) {
   return std::cbrt(6.0 * mass / (M_PI * density));
 }
@@ -33,7 +33,7 @@ inline double body_stiffness(double youngs_modulus, double size, double softenin
 // Two springs in series: 1/K = 1/K_a + 1/K_b.
 inline double series_stiffness(double ka, double kb) { return ka * kb / (ka + kb); }
 
-// Loading and unloading stiffness of one contact and the residual factor λ (SPEC §2.1).
+// Loading and unloading stiffness of one contact and the residual factor λ (docs/model.md §2.1).
 struct NormalLaw {
   double loading_stiffness;    // K_nl
   double unloading_stiffness;  // K_nu = K_nl / e²
@@ -57,7 +57,7 @@ inline double hysteretic_normal_force(const NormalLaw &law, double overlap, doub
   return std::max(force, 0.0);
 }
 
-// Friction of one contact: μ_s while it sticks, μ_d once it slides (SPEC §2.2).
+// Friction of one contact: μ_s while it sticks, μ_d once it slides (docs/model.md §2.3).
 struct Friction {
   double static_coefficient;
   double dynamic_coefficient;
@@ -69,12 +69,13 @@ struct TangentialState {
   bool sliding;
 };
 
-// One step of the tangential spring (SPEC §2.2): rotate the previous force into the current
-// tangent plane (unit normal n, magnitude kept), add −K_t·v_t·Δt, then cap at μ·F_n. A sticking
-// contact starts sliding when the trial force exceeds μ_s·F_n. A sliding one goes on sliding while
-// the slip still drives the spring outwards past μ_d·F_n; it sticks again (and holds up to μ_s·F_n)
-// once the trial force falls back inside μ_d·F_n or the slip stops or reverses — so a contact at
-// rest whose force sits at the dynamic cap (or whose F_n shrank) is sticking, not sliding.
+// One step of the tangential spring (docs/model.md §2.3): rotate the previous force into the
+// current tangent plane (unit normal n, magnitude kept), add −K_t·v_t·Δt, then cap at μ·F_n. A
+// sticking contact starts sliding when the trial force exceeds μ_s·F_n. A sliding one goes on
+// sliding while the slip still drives the spring outwards past μ_d·F_n; it sticks again (and holds
+// up to μ_s·F_n) once the trial force falls back inside μ_d·F_n or the slip stops or reverses — so
+// a contact at rest whose force sits at the dynamic cap (or whose F_n shrank) is sticking, not
+// sliding.
 inline void tangential_step(TangentialState &state, const double normal[3],
                             const double tangential_velocity[3], double stiffness, double dt,
                             double normal_force, const Friction &friction) {
@@ -109,7 +110,7 @@ inline void tangential_step(TangentialState &state, const double normal[3],
   }
 }
 
-// Elastic energy a contact stores in one body (SPEC §2.3): ½(F_n² + |F_t|²)/K_i'.
+// Elastic energy a contact stores in one body (docs/model.md §2.4): ½(F_n² + |F_t|²)/K_i'.
 inline double contact_energy_share(double normal_force, double tangential_force,
                                    double body_spring) {
   return 0.5 * (normal_force * normal_force + tangential_force * tangential_force) / body_spring;

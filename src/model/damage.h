@@ -1,4 +1,4 @@
-// Cumulative damage of a body by sub-critical loading cycles (SPEC §3.2):
+// Cumulative damage of a body by sub-critical loading cycles (docs/model.md §3.3):
 //   D* = [ (2γ / (2γ − 5D* + 5)) · (e_c / E_{n−1}) ]^(2γ/5),   E_n = E_{n−1} (1 − D*).
 #ifndef CRUSH_MODEL_DAMAGE_H
 #define CRUSH_MODEL_DAMAGE_H

@@ -1,4 +1,4 @@
-// The files a run writes (DESIGN.md "Files the run writes"): the fragment ledger (ledger.csv v1),
+// The files a run writes (docs/model.md §9): the fragment ledger (ledger.csv v1),
 // the body polyhedra (shapes.csv v1) and the damage/breakage event log (events.csv v1). This is the
 // one reader and writer of these formats, shared by the breakage fix and crush-post. Writers replace
 // the file atomically (temporary file, then rename); readers validate the version, the columns, every

@@ -1,6 +1,6 @@
 // Convex polyhedra: construction from half-spaces or points, exact mass properties (volume,
 // centroid, inertia by the divergence theorem), principal axes and dimensions, the two particle
-// sizes of SPEC §7 (volume-equivalent diameter, sieve size) and triangle-mesh export.
+// sizes of docs/model.md §7.1 (volume-equivalent diameter, sieve size) and triangle-mesh export.
 #ifndef CRUSH_MODEL_POLYHEDRON_H
 #define CRUSH_MODEL_POLYHEDRON_H
 

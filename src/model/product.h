@@ -1,6 +1,6 @@
-// Product measures of SPEC.md §7 from the rows of a ledger: number and mass distributions per size
-// bin, cumulative mass % passing at sieves, t10 relative to the feed size, largest fragment, number
-// and mean size of fragments, and η (the maximum continuous crushing degree).
+// Product measures of docs/model.md §7 from the rows of a ledger: number and mass distributions per
+// size bin, cumulative mass % passing at sieves, t10 relative to the feed size, largest fragment,
+// number and mean size of fragments, and η (the maximum continuous crushing degree).
 //
 // Rules (all sizes in mm, masses in kg, percentages of the product mass = the sum of the rows,
 // which the ledger reader holds equal to feed_mass within 1e-9):
@@ -100,7 +100,7 @@ double interpolated_passing(const std::vector<Piece> &pieces, double x_mm, doubl
 // Per-bin masses and counts of bins of width bin_mm from 0.
 std::vector<SizeBin> size_bins(const std::vector<Piece> &pieces, double bin_mm, double total_kg);
 
-// The maximum continuous interval of SPEC §7 over per-bin masses.
+// The maximum continuous interval of docs/model.md §7.4 over per-bin masses.
 ContinuousRun max_continuous_run(const std::vector<double> &bin_mass);
 
 Product compute_product(const Ledger &ledger, const ProductOptions &options);

@@ -1,7 +1,7 @@
-// What a breaking body turns into (SPEC §3.3–3.5): t10 from the breakage energy, the progeny
-// cumulative passing curve P(x) built from t10, and a sample of fragment masses and sizes that
-// follows P(x) and adds up exactly to the parent mass, with the fragments below min_size gathered
-// into one fines record.
+// What a breaking body turns into (docs/model.md §3.4–3.7): t10 from the breakage energy, the
+// progeny cumulative passing curve P(x) built from t10, and a sample of fragment masses and sizes
+// that follows P(x) and adds up exactly to the parent mass, with the fragments below min_size
+// gathered into one fines record.
 //
 // A fragment's size is its sphere-equivalent diameter d = (6 m / (π ρ))^(1/3).
 #ifndef CRUSH_MODEL_PROGENY_H
@@ -24,8 +24,8 @@ double t10(double e_cb, double e_hat, double A, double b_prime);
 double breakage_t10(const Parameters &parameters, const StrengthDistribution &strength, double e_cb,
                     double fracture_energy);
 
-// Cumulative mass % passing size x of the progeny of a parent of size L (SPEC §3.4), as a function
-// of y = x / L. Every family gives 100 % at y ≥ 1: no fragment is larger than its parent.
+// Cumulative mass % passing size x of the progeny of a parent of size L (docs/model.md §3.5), as a
+// function of y = x / L. Every family gives 100 % at y ≥ 1: no fragment is larger than its parent.
 //   linear:          P = min(100, 10 t10 y)                 (jumps to 100 at y = 1 when t10 < 10)
 //   gaudin-schumann: P = 100 y^m, m = log10(100 / t10)
 //   beta:            t_n = 100 I_{t10/100}(α_n, β_n) at y = 1/n, plus (1, 100) and, when the table
@@ -62,7 +62,7 @@ struct Fragment {
   double size;  // sphere-equivalent diameter, m
 };
 
-// The fragments below min_size, not simulated (SPEC §3.5): their total mass and their size
+// The fragments below min_size, not simulated (docs/model.md §3.7): their total mass and their size
 // distribution as a cumulative curve on bins of equal width min_size / bins.
 struct FinesRecord {
   double mass = 0.0;            // kg

@@ -39,7 +39,7 @@ ShapeSpec spec_particle(int particle) {
       {1.07, 0.92, 10, 0.0076, 2700.0}};
   if (particle < 1 || particle > 7)
     throw std::runtime_error("shape: particle " + std::to_string(particle) +
-                             " is not in the SPEC table; allowed 1..7");
+                             " is not in the table of the seven particles; allowed 1..7");
   return table[particle - 1];
 }
 

@@ -1,6 +1,6 @@
-// The seven limestone particles of SPEC §4: convex polyhedra of C faces tangent to an ellipsoid,
-// with the proportions H (height/length) and V (width/length) measured on the polyhedron itself,
-// scaled to the binding mass; and the LIGGGHTS multisphere template file of a clump.
+// The seven limestone particles of docs/model.md §4: convex polyhedra of C faces tangent to an
+// ellipsoid, with the proportions H (height/length) and V (width/length) measured on the polyhedron
+// itself, scaled to the binding mass; and the LIGGGHTS multisphere template file of a clump.
 #ifndef CRUSH_MODEL_SHAPE_GENERATOR_H
 #define CRUSH_MODEL_SHAPE_GENERATOR_H
 
@@ -20,7 +20,7 @@ struct ShapeSpec {
   double density = 2700.0;  // kg/m³
 };
 
-// Row `particle` (1..7) of the SPEC §4 table at density 2700. Throws for another number.
+// Row `particle` (1..7) of the docs/model.md §4 table at density 2700. Throws for another number.
 ShapeSpec spec_particle(int particle);
 
 struct GeneratedShape {

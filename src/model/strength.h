@@ -1,5 +1,5 @@
 // Strength of a body: the upper-truncated lognormal distribution of the specific fracture energy
-// E (J/kg) of SPEC §3.1, with its size dependence E50(d) = E∞ [1 + (d0/d)^φ].
+// E (J/kg) of docs/model.md §3.2, with its size dependence E50(d) = E∞ [1 + (d0/d)^φ].
 #ifndef CRUSH_MODEL_STRENGTH_H
 #define CRUSH_MODEL_STRENGTH_H
 
@@ -26,8 +26,8 @@ class StrengthDistribution {
   double cdf(double e) const;       // P(E); 0 for E ≤ 0, 1 for E ≥ Emax
   double pdf(double e) const;       // dP/dE, 1/(J/kg); 0 outside (0, Emax)
   double quantile(double u) const;  // P⁻¹(u) in closed form, u ∈ (0, 1); throws otherwise
-  // E50b(e) = P⁻¹(P(e)/2): median strength of the bodies that break at specific energy e (SPEC
-  // §3.3).
+  // E50b(e) = P⁻¹(P(e)/2): median strength of the bodies that break at specific energy e
+  // (docs/model.md §3.4).
   double e50b(double e) const;
   // Initial fracture energy of a body with strength quantile u (body_quantile()).
   double sample(double u) const { return quantile(u); }

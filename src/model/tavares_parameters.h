@@ -1,5 +1,6 @@
-// Every parameter of the Tavares breakage model (SPEC §3), with the limestone values of SPEC §5 as
-// defaults, and the one place where they are checked. Keyword names are those of the LIGGGHTS fix.
+// Every parameter of the Tavares breakage model (docs/model.md §3), with the limestone values of
+// docs/model.md §5.2 as defaults, and the one place where they are checked. Keyword names are those
+// of the LIGGGHTS fix.
 #ifndef CRUSH_MODEL_TAVARES_PARAMETERS_H
 #define CRUSH_MODEL_TAVARES_PARAMETERS_H
 
@@ -8,13 +9,14 @@
 
 namespace crush::tavares {
 
-// Which energy normalises the breakage energy in t10 = A [1 - exp(-b' e_cb / Ê)] (SPEC §3.3).
+// Which energy normalises the breakage energy in t10 = A [1 - exp(-b' e_cb / Ê)]
+// (docs/model.md §3.4).
 enum class T10Normalisation {
   e50b,  // Ê = E50b(e_cb) = P⁻¹(P(e_cb)/2), the median strength of the bodies that break at e_cb
   fracture,  // Ê = E_{n-1}, the body's own current fracture energy
 };
 
-// Family of the progeny cumulative passing curve P(x) built from t10 (SPEC §3.4).
+// Family of the progeny cumulative passing curve P(x) built from t10 (docs/model.md §3.5).
 enum class ProgenyFamily { linear, gaudin_schumann, beta };
 
 // One row of the t_n table of the `beta` family: t_n = 100 I_{t10/100}(alpha, beta), the mass %
@@ -29,7 +31,7 @@ struct Parameters {
   double e_inf = 150.0;     // E∞ of E50(d) = E∞ [1 + (d0/d)^φ], J/kg
   double d0 = 0.79e-3;      // d0, m
   double phi = 1.3;         // φ
-  double sigma2 = 0.09;     // σ², variance of ln E* (SPEC §5 reads the source's σ₂ as σ²)
+  double sigma2 = 0.09;     // σ², variance of ln E* (docs/model.md §5.2: σ₂ read as σ²)
   double emax_ratio = 4.0;  // Emax / E50
   double gamma = 5.0;       // γ of the damage law
   double A = 63.4;          // A of t10, in %

@@ -1,5 +1,5 @@
-// Geometry of the rotary impact tester of SPEC 6.1 (rotor, crushing chamber, feed tube) and of the
-// impact plate of SPEC 6.2, built as closed triangle meshes in metres.
+// Geometry of the rotary impact tester of docs/model.md §6.1 (rotor, crushing chamber, feed tube)
+// and of the impact plate of §6.2, built as closed triangle meshes in metres.
 //
 // Frame: z is the rotor axis, pointing up; z = 0 is the floor of the rotor's central chamber (the
 // bottom of the pipe bores). The rotor turns counter-clockwise seen from above (omega > 0 about +z).
@@ -23,23 +23,23 @@
 
 namespace crush {
 
-// Parameters with the SPEC 6.1 defaults (lengths in metres, angles in degrees).
+// Parameters with the docs/model.md §6.1 defaults (lengths in metres, angles in degrees).
 struct TesterParameters {
   // rotor
-  double rotor_diameter = 0.400;   // SPEC: 400 mm
-  double rotor_height = 0.080;     // SPEC: 80 mm, bottom of the disc to top of the top plate
-  double inlet_diameter = 0.050;   // SPEC: feed inlet 50 mm
-  double cone_height = 0.010;      // SPEC: dividing cone 10 mm high
-  double pipe_diameter = 0.050;    // SPEC: 50 mm, diameter of the circle inscribed in the bore
-  int pipe_count = 4;              // SPEC: four pipes
+  double rotor_diameter = 0.400;   // 400 mm
+  double rotor_height = 0.080;     // 80 mm, bottom of the disc to top of the top plate
+  double inlet_diameter = 0.050;   // feed inlet 50 mm
+  double cone_height = 0.010;      // dividing cone 10 mm high
+  double pipe_diameter = 0.050;    // 50 mm, diameter of the circle inscribed in the bore
+  int pipe_count = 4;              // four pipes
   int pipe_sides = 8;              // bore polygon (multiple of 4: flat floor, flat side walls)
   double pipe_wall = 0.005;        // pipe wall thickness
   double disc_thickness = 0.010;   // rotor bottom disc
   double entry_clearance = 0.001;  // r0 = pipe outer half-width + this
   // chamber
-  int anvil_count = 12;               // SPEC: 12 anvils
-  double anvil_diameter = 1.200;      // SPEC: 1200 mm, circle through the anvil tips
-  double spread_angle = 30.0;         // SPEC: 30 deg, angular pitch of one anvil's tooth profile
+  int anvil_count = 12;               // 12 anvils
+  double anvil_diameter = 1.200;      // 1200 mm, circle through the anvil tips
+  double spread_angle = 30.0;         // 30 deg, angular pitch of one anvil's tooth profile
   double back_angle = 3.0;            // part of the pitch taken by the back of the tooth
   int face_segments = 6;              // straight pieces approximating one involute face
   double base_radius = 0.0;           // involute base circle; 0: R^2 / sqrt(2 R^2 - r0^2)
@@ -52,7 +52,7 @@ struct TesterParameters {
   double feed_wall = 0.003;
   double feed_bottom = 0.075;
   double feed_top = 0.300;
-  // impact plate (SPEC 6.2): square steel plate, top face at z = 0
+  // impact plate (docs/model.md §6.2): square steel plate, top face at z = 0
   double plate_size = 0.200;
   double plate_thickness = 0.010;
   // tessellation of circles around the axis

@@ -1,5 +1,6 @@
-// crush-mesh: writes the STL meshes (metres) of the rotary impact tester (SPEC 6.1) and of the impact
-// plate (SPEC 6.2), plus tester.in, a LIGGGHTS include with the derived dimensions the decks use.
+// crush-mesh: writes the STL meshes (metres) of the rotary impact tester (docs/model.md §6.1) and
+// of the impact plate (§6.2), plus tester.in, a LIGGGHTS include with the derived dimensions the
+// decks use.
 #include "model/tester_geometry.h"
 
 #include <CLI/CLI.hpp>
@@ -54,9 +55,10 @@ void write_layout(const std::string &path, const crush::TesterParameters &p, con
 int main(int argc, char **argv) {
   crush::TesterParameters p;
   std::string out_dir = "meshes";
-  CLI::App app{"crush-mesh: STL meshes (metres) of the rotary impact tester (SPEC 6.1) and the impact plate "
-               "(SPEC 6.2). Defaults are SPEC 6.1. z is the rotor axis; z = 0 the floor of the rotor's "
-               "central chamber; the rotor turns counter-clockwise seen from above."};
+  CLI::App app{"crush-mesh: STL meshes (metres) of the rotary impact tester and the impact plate "
+               "(docs/model.md §6.1, §6.2). Defaults are those of §6.1. z is the rotor axis; "
+               "z = 0 the floor of the rotor's central chamber; the rotor turns counter-clockwise "
+               "seen from above."};
   app.add_option("--out", out_dir, "output folder (must exist)")->capture_default_str();
   auto length = [&](const char *name, double &value, const char *what) {
     app.add_option(name, value, std::string(what) + " [m]")->capture_default_str();

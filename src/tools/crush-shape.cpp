@@ -1,7 +1,7 @@
-// crush-shape: builds the SPEC §4 particles (or a free shape) and writes, per particle, the STL
-// surface, the LIGGGHTS multisphere template (`spheres file` of fix particletemplate/multisphere)
-// and a JSON metadata file (mass, volume, inertia, sizes, clump quality). All in metres, centred
-// on the centroid, x = length, y = width, z = height.
+// crush-shape: builds the docs/model.md §4 particles (or a free shape) and writes, per particle,
+// the STL surface, the LIGGGHTS multisphere template (`spheres file` of fix
+// particletemplate/multisphere) and a JSON metadata file (mass, volume, inertia, sizes, clump
+// quality). All in metres, centred on the centroid, x = length, y = width, z = height.
 #include "model/clump.h"
 #include "model/shape_generator.h"
 
@@ -86,20 +86,21 @@ void build(const crush::ShapeSpec &spec, const std::string &name, int spheres_pe
 }  // namespace
 
 int main(int argc, char **argv) {
-  CLI::App app{"Builds the SPEC particle shapes: STL, multisphere template and metadata JSON"};
+  CLI::App app{"Builds the seven particle shapes of docs/model.md §4: STL, multisphere template "
+               "and metadata JSON"};
   int particle = 0;
   bool all = false;
   std::string out_dir = "input/shapes", name = "shape";
   int spheres = 30;
   std::optional<double> H, V, mass, density;
   std::optional<int> faces;
-  app.add_option("--particle", particle, "SPEC §4 particle number")->check(CLI::Range(1, 7));
-  app.add_flag("--all", all, "all seven SPEC particles");
+  app.add_option("--particle", particle, "particle (docs/model.md §4)")->check(CLI::Range(1, 7));
+  app.add_flag("--all", all, "all seven particles");
   app.add_option("--out", out_dir, "output folder (created if missing)");
   app.add_option("--name", name, "file name stem of a free shape (without --particle/--all)");
   app.add_option("--spheres", spheres, "spheres per multisphere template")->check(CLI::PositiveNumber);
-  app.add_option("--H", H, "height/length (overrides the SPEC row)")->check(CLI::PositiveNumber);
-  app.add_option("--V", V, "width/length (overrides the SPEC row)")->check(CLI::PositiveNumber);
+  app.add_option("--H", H, "height/length (overrides the row)")->check(CLI::PositiveNumber);
+  app.add_option("--V", V, "width/length (overrides the row)")->check(CLI::PositiveNumber);
   app.add_option("--faces", faces, "number of faces C (>= 6)")->check(CLI::Range(6, 100000));
   app.add_option("--mass", mass, "mass in kg")->check(CLI::PositiveNumber);
   app.add_option("--density", density, "density in kg/m3 (default 2700)")->check(CLI::PositiveNumber);
