@@ -1,4 +1,5 @@
-// SPEC §2 contact laws against their analytic consequences, integrated as a 1-D collision.
+// The contact laws of docs/model.md §2 against their analytic consequences, integrated as a 1-D
+// collision.
 #include "model/contact_law.h"
 
 #include <gtest/gtest.h>

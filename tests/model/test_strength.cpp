@@ -13,8 +13,8 @@
 namespace crush::tavares {
 namespace {
 
-// The SPEC §5 limestone distribution at the nominal 20 mm, and two others: broad and mildly
-// truncated, narrow and strongly truncated.
+// The limestone distribution of docs/model.md §5.2 at the nominal 20 mm, and two others: broad and
+// mildly truncated, narrow and strongly truncated.
 struct Case {
   const char *name;
   double e50, emax_ratio, sigma2;

@@ -5,9 +5,9 @@
 # through a mesh (its centre stays inside the bore, at least half its size/2 from the bore walls:
 # its contact spheres lie inside the polyhedron). dt_fraction 0.25 keeps the test short.
 #   scene_rotary_exit.sh EXE OUT SEED
-# Estimate: a body sliding outwards along the trailing wall of a radial pipe turning at w, pressed on
-# it by the Coriolis force 2 m w v_r, with sliding friction mu (SPEC 5 dynamic mu_d = 0.01 of
-# limestone-steel: the body slides along the pipe):
+# Estimate: a body sliding outwards along the trailing wall of a radial pipe turning at w, pressed
+# on it by the Coriolis force 2 m w v_r, with sliding friction mu (docs/model.md §5.1: dynamic mu_d
+# = 0.01 of limestone-steel: the body slides along the pipe):
 #   r'' = w^2 r - 2 mu w r'  ->  v_r(R) = w sqrt(R^2 - r0^2) k,  k = sqrt(1 + mu^2) - mu
 # (exact for mu = 0, and for r0 << R); leaving the rim at v = w sqrt(R^2 + k^2 (R^2 - r0^2)).
 source "$(dirname "$0")/scene_lib.sh"

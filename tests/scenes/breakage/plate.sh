@@ -1,5 +1,5 @@
 #!/bin/bash
-# Scene checks of fix breakage/tavares on the plate deck (SPEC §3, issue checks):
+# Scene checks of fix breakage/tavares on the plate deck (docs/model.md §3):
 #   damage   a sub-critical impact only damages: E_n = E_{n-1}(1 - D*) with D* solving the damage
 #            equation (residual checked here, independently of the model code)
 #   repeat   the particle bounces between two plates (e = 1): damage accumulates over impacts

@@ -1,8 +1,8 @@
 #!/bin/bash
-# Head-on collisions against SPEC §2.1: for each restitution e, a 20 mm limestone-density sphere
-# hits a partner at 2 m/s (sphere–sphere, ±1 m/s each) or 1 m/s (walls). Checks restitution (1 %),
-# contact time (π/2)·√(m*/K_nl)·(1+e) (2 %), peak force v0·√(m*·K_nl) (1 %) and the residual overlap
-# at separation s_max·(1−e²) (1 % of s_max).
+# Head-on collisions against docs/model.md §2.1: for each restitution e, a 20 mm limestone-density
+# sphere hits a partner at 2 m/s (sphere–sphere, ±1 m/s each) or 1 m/s (walls). Checks restitution
+# (1 %), contact time (π/2)·√(m*/K_nl)·(1+e) (2 %), peak force v0·√(m*·K_nl) (1 %) and the residual
+# overlap at separation s_max·(1−e²) (1 % of s_max).
 #   collision.sh EXE PARTNER(sphere|primitive|mesh) E_PARTICLE E_PARTNER E1 [E2 ...]
 set -euo pipefail
 exe=$1 partner=$2 E=$3 Ew=$4
@@ -10,7 +10,8 @@ shift 4
 d=0.02 rho=2700 gap=1e-6
 failures=0
 for e in "$@"; do
-  # m* and K_nl from SPEC: K_i = E·L; walls 1/K = 1/(E L) + 1/(Ew L); pairs 1/K = 2/(E L).
+  # m* and K_nl (docs/model.md §2.2): K_i = E·L; walls 1/K = 1/(E L) + 1/(Ew L);
+  # pairs 1/K = 2/(E L).
   read -r mstar knl vrel dt steps < <(awk -v d=$d -v rho=$rho -v E="$E" -v Ew="$Ew" -v e="$e" \
       -v p="$partner" -v gap=$gap 'BEGIN {
     pi = atan2(0, -1); m = rho * pi * d^3 / 6; L = d

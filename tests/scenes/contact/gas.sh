@@ -1,7 +1,7 @@
 #!/bin/bash
 # e = 1, μ = 0: a gas of 525 spheres in a box of primitive walls (in.gas) conserves its energy over
 # more than 10^4 collisions. The conserved quantity is the kinetic energy plus the elastic energy
-# held in the contacts in flight (f_cc[2] of fix crush/contact, SPEC §2.3): it must stay within
+# held in the contacts in flight (f_cc[2], docs/model.md §2.4): it must stay within
 # 0.5 % of the initial kinetic energy at every output. The kinetic energy alone dips by what the
 # contacts hold at that instant (one head-on collision of two typical spheres holds ~2/525 of it at
 # full compression); its time average must stay within 0.5 % too.

@@ -1,7 +1,7 @@
 #!/bin/bash
-# Multisphere body against the equivalent plain sphere (SPEC §2.1: a clump's stiffness comes from
-# the body's size L, the volume-equivalent diameter from its mass and density, never from its
-# sub-spheres). A body falls at 1 m/s onto a steel primitive wall (limestone, no gravity):
+# Multisphere body against the equivalent plain sphere (docs/model.md §2.2: a clump's stiffness
+# comes from the body's size L, the volume-equivalent diameter from its mass and density, never from
+# its sub-spheres). A body falls at 1 m/s onto a steel primitive wall (limestone, no gravity):
 #   plain   plain sphere of diameter L (nve/sphere)
 #   stack3  3 touching spheres of 8 mm stacked vertically (same volume): only the bottom one touches
 #   pair2   2 touching spheres of 10 mm side by side: two contacts at once, each with the body's K_nl

@@ -1,11 +1,12 @@
 #!/bin/bash
-# Sliding-to-rolling sphere (SPEC §2.2) on a primitive floor, launched at v0 = 1 m/s without spin,
-# μ_s = 0.6, μ_d = 0.4. Kinetic friction μ_d·m·g slows it and spins it up until v = ω·R: it ends
-# rolling at 5/7·v0 (1 %) after sliding 12·v0²/(49·μ_d·g) (1 %) for a time 2·v0/(7·μ_d·g) (1 %);
-# once it rolls, its speed stays constant (fitted deceleration below 2 % of the epsd2 case's).
-# With MODE epsd2 the same run uses `rolling_friction epsd2` (μ_r = 0.05): a rolling resistance
-# torque μ_r·R·F_n makes the rolling sphere decelerate at 5/7·μ_r·g (3 %, least-squares slope of
-# v(t), which averages out the undamped oscillation of the sticking tangential spring).
+# Sliding-to-rolling sphere (docs/model.md §2.3) on a primitive floor, launched at v0 = 1 m/s
+# without spin, μ_s = 0.6, μ_d = 0.4. Kinetic friction μ_d·m·g slows it and spins it up until v =
+# ω·R: it ends rolling at 5/7·v0 (1 %) after sliding 12·v0²/(49·μ_d·g) (1 %) for a time
+# 2·v0/(7·μ_d·g) (1 %); once it rolls, its speed stays constant (fitted deceleration below 2 % of
+# the epsd2 case's). With MODE epsd2 the same run uses `rolling_friction epsd2` (μ_r = 0.05): a
+# rolling resistance torque μ_r·R·F_n makes the rolling sphere decelerate at 5/7·μ_r·g (3 %,
+# least-squares slope of v(t), which averages out the undamped oscillation of the sticking
+# tangential spring).
 #   rolling.sh EXE slide|epsd2
 set -euo pipefail
 exe=$1 mode=$2

@@ -1,6 +1,7 @@
 #!/bin/bash
 # fix crush/rotor against the every-step reference fix move/mesh ... rotate (in.rotor_pipe: a
-# limestone sphere in an acceleration pipe of meshes/rotor_pipes.stl at 1000 rpm, SPEC 2 contacts).
+# limestone sphere in an acceleration pipe of meshes/rotor_pipes.stl at 1000 rpm, contacts of
+# docs/model.md §2).
 #   rotor_pipe.sh EXE OUT CASE
 # CASE exit:   the sphere starts at rest in a pipe; fast (lag 0, pause yes) leaves the rim at the
 #              reference's horizontal speed within 1 %, with the mean wall force on it in the pipe
