@@ -42,7 +42,7 @@ add_test(NAME registry.help_lists_styles COMMAND ${CRUSH_EXE} -h)
 set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION
                      "breakage/tavares.*crush/contact.*crush/feed.*hysteretic/linear")
 
-# Contact model hysteretic/linear + linear/coulomb (SPEC §2): head-on collisions against the
+# Contact model hysteretic/linear + linear/coulomb (docs/model.md §2): head-on collisions against the
 # analytic restitution, contact time, peak force and residual overlap, for limestone and steel
 # particles against a sphere, a primitive wall and a mesh wall.
 foreach(partner sphere primitive mesh)
@@ -64,7 +64,7 @@ foreach(partner sphere primitive mesh)
 endforeach()
 add_subdirectory(post)
 
-# Contact model, further checks of issue 3 (tests/scenes/contact/*.sh; each says what it asserts).
+# Contact model, further checks (tests/scenes/contact/*.sh; each says what it asserts).
 # Multisphere bodies: restitution of the equivalent plain sphere, stiffness from the body size.
 add_test(NAME contact.multisphere_vs_sphere
          COMMAND ${SCENES}/contact/multisphere.sh ${CRUSH_EXE} 0.2 0.9
@@ -119,11 +119,11 @@ crush_contact_expect(dt_warn
   "WARNING: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 0)
 crush_contact_expect(dt_error
   "ERROR: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 1)
-# (end of the issue 3 contact checks)
+# (end of the contact checks)
 
-# Scene checks of issue 7 (meshes, rotary impact, impact plate and stream decks), short runs of the
-# decks in input/ from the repository root (SPEC 2 contact model; particle polyhedron unless said
-# otherwise); outputs under the build tree.
+# Scene checks (meshes, rotary impact, impact plate and stream decks), short runs of the decks in
+# input/ from the repository root (the contact model of docs/model.md §2; particle polyhedron unless
+# said otherwise); outputs under the build tree.
 set(SCENE_OUT ${CMAKE_CURRENT_BINARY_DIR}/scenes)
 foreach(seed 1 2)
   add_test(NAME scene.rotary_exit.seed${seed}
@@ -169,9 +169,9 @@ add_test(NAME scene.rotary_bad_rotor
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
                      "ERROR: rotary_impact: rotor = spinning is not allowed: use fast, reference or static")
-# (end of the issue 7 scene checks)
+# (end of the scene checks)
 
-# fix breakage/tavares + crush/feed (SPEC §3): damage, repeated damage until breakage, breakage
+# fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage, breakage
 # with conservation checks and serial = 2-rank ledgers, and errors for bad input.
 foreach(case damage repeat break sphere pair restart)
   add_test(NAME breakage.plate.${case}
@@ -202,13 +202,13 @@ foreach(entry ${CRUSH_BAD_BREAKAGE})
            COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${deck} "${pattern}" 1 1)
 endforeach()
 
-# fix crush/rotor (issue 9) against the every-step fix move/mesh reference: exit speed and wall
+# fix crush/rotor against the every-step fix move/mesh reference: exit speed and wall
 # force within 1 %, every 1 = reference, the lag rule's bound, the hold during a fall and its catch-up.
 foreach(case exit every1 lag drop)
   add_test(NAME rotor.pipe.${case}
            COMMAND ${SCENES}/rotor/rotor_pipe.sh ${CRUSH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/rotor/${case} ${case})
 endforeach()
-# (end of the issue 9 rotor checks)
+# (end of the rotor checks)
 
 # scripts/sweep: two short runs side by side, batch tables and plots.
 add_test(NAME scripts.sweep
