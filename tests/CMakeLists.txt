@@ -42,9 +42,9 @@ add_test(NAME registry.help_lists_styles COMMAND ${CRUSH_EXE} -h)
 set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION
                      "breakage/tavares.*crush/contact.*crush/feed.*hysteretic/linear")
 
-# Contact model hysteretic/linear + linear/coulomb (docs/model.md §2): head-on collisions against the
-# analytic restitution, contact time, peak force and residual overlap, for limestone and steel
-# particles against a sphere, a primitive wall and a mesh wall.
+# Contact model hysteretic/linear + linear/coulomb (docs/model.md §2): head-on collisions against
+# the analytic restitution, contact time, peak force and residual overlap, for limestone and
+# steel particles against a sphere, a primitive wall and a mesh wall.
 foreach(partner sphere primitive mesh)
   foreach(material limestone steel)
     if(material STREQUAL limestone)
@@ -171,8 +171,8 @@ set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
                      "ERROR: rotary_impact: rotor = spinning is not allowed: use fast, reference or static")
 # (end of the scene checks)
 
-# fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage, breakage
-# with conservation checks and serial = 2-rank ledgers, and errors for bad input.
+# fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage,
+# breakage with conservation checks and serial = 2-rank ledgers, and errors for bad input.
 foreach(case damage repeat break sphere pair restart)
   add_test(NAME breakage.plate.${case}
            COMMAND ${SCENES}/breakage/plate.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
