@@ -3,7 +3,7 @@
 # 25.2 m/s onto the steel plate) with `breakage yes` against the same particle made unbreakable
 # (`breakage no`: fix breakage/tavares still follows energies and damage), same timestep and
 # steps, serially; every run twice, the faster kept (the machine is shared). Two breakable cases:
-#   study   the deck as it is (SPEC §5 parameters, b' = 0.033): t10 ≈ 2 %, a few fragments
+#   study   the deck as it is (docs/model.md §5.2 values, b' = 0.033): t10 ≈ 2 %, a few fragments
 #   fifty   the deck with `b_prime 0.193` added to the fix: the same event, t10 ≈ 12 %, about 50
 #           fragments at min_size 2 mm (a body breaks as soon as e_c exceeds its strength, so
 #           e_c,b ≈ E and only b' or the progeny family change the fragment count)

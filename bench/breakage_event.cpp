@@ -1,4 +1,4 @@
-// Cost of one breakage event (SPEC §3.3–3.5) outside LIGGGHTS: crush::tavares::break_body (t10,
+// Cost of one breakage event (docs/model.md §3.4–3.7) outside LIGGGHTS: tavares::break_body (t10,
 // fragment sample, Voronoi split of the parent polyhedron, a clump per cell inside the parent's
 // clump) for the plate deck's particle, set up as fix breakage/tavares sets it up (principal frame,
 // its own 8-sphere clump, strength from the body's quantile, impact at its lowest point in the
@@ -71,7 +71,7 @@ int run(int argc, char **argv) {
       ->check(CLI::Range(0.0, 1.0e7));
   app.add_option("--min-size", min_size, "fragments below this are fines (m)")
       ->check(CLI::PositiveNumber);
-  app.add_option("--b-prime", parameters.b_prime, "b' of t10 (SPEC 5: 0.033)")->check(CLI::PositiveNumber);
+  app.add_option("--b-prime", parameters.b_prime, "b' of t10 (default 0.033)")->check(CLI::PositiveNumber);
   app.add_option("--progeny", progeny, "linear | gaudin-schumann");
   app.add_option("--t10-norm", t10_norm, "e50b | fracture");
   app.add_option("--spheres", options.spheres, "spheres per fragment clump")->check(CLI::Range(1, 64));

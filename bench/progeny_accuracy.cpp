@@ -1,4 +1,4 @@
-// How closely sampled fragments follow the progeny curve P(x) (SPEC §3.5). For each family, t10,
+// How closely fragments follow the progeny curve P(x) (docs/model.md §3.6). For each family, t10,
 // jitter and fines cut-off it samples one 20 mm parent with many seeds and prints, in cumulative %:
 //   mean_dev, max_dev  mean and worst sup |F − P| over [min_size, L)
 //   dev<L/4            mean sup |F − P| over [min_size, L/4), where fragments are small

@@ -1,6 +1,6 @@
 #!/bin/bash
-# Cost of the rotary scene's rotor (issue 9), the rotary deck input/rotary_impact/in.rotary_impact
-# (SPEC particle 7 polyhedron, breakage on, 1000 rpm) with -var rotor:
+# Cost of the rotary scene's rotor, the rotary deck input/rotary_impact/in.rotary_impact (particle 7
+# polyhedron of docs/model.md §4, breakage on, 1000 rpm) with -var rotor:
 #   static     the pipes never move (the cost floor; its particle is not flung, so it runs fewer steps)
 #   reference  body and pipes turned every step by fix move/mesh (the plain LIGGGHTS way)
 #   fast       the default: static body with a surface velocity, pipes turned by fix crush/rotor

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Does the fast rotor change the product? (issue 9) The rotary scene with -var rotor fast and with
+# Does the fast rotor change the product? The rotary scene with -var rotor fast and with
 # -var rotor reference (body and pipes turned by fix move/mesh every step), the same seeds, through
 # scripts/sweep; then per measure (eta, t10 and % passing at each standard sieve of crush-post) the
 # mean and 95 % confidence interval over the seeds (Student t) of each, whether each mean lies in the
