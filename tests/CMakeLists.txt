@@ -112,9 +112,13 @@ crush_contact_expect(residual_factor
 crush_contact_expect(negative_modulus
   "ERROR: model hysteretic/linear: youngsModulus -10000000.000000 of type 1 must be > 0" 1 1)
 crush_contact_expect(dt_fraction
-  "ERROR: fix crush/contact: dt_fraction 2 is not allowed; use a number in (0, 1]" 1 1)
+  "ERROR: fix crush/contact: keyword dt_fraction: 2 is not allowed; allowed is in (0, 1]" 1 1)
+crush_contact_expect(dt_fraction_text
+  "ERROR: fix crush/contact: keyword dt_fraction: '0.1abc' is not a number; allowed is a number in (0, 1]" 1 1)
+crush_contact_expect(dt_action
+  "ERROR: fix crush/contact: keyword dt_action: 'loud' is not allowed; allowed are warn, error, none, adapt" 1 1)
 crush_contact_expect(unknown_keyword
-  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction and dt_action" 1 1)
+  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction, dt_action" 1 1)
 crush_contact_expect(dt_warn
   "WARNING: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 0)
 crush_contact_expect(dt_error
@@ -187,6 +191,8 @@ set(CRUSH_BAD_BREAKAGE
     "not_a_number|fix b all breakage/tavares e_inf abc|is not a number"
     "feed_no_density|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl position 0 0 0|keyword density"
     "feed_no_fix|crush/feed nofix shape input/shapes/particle7.stl density 2700 position 0 0 0|no fix breakage/tavares with ID nofix"
+    "feed_bad_number|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl density 2700 position 0 0 0.0z|keyword position: '0.0z' is not a number. allowed is any number (m)"
+    "feed_spheres_fraction|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl density 2700 position 0 0 0 spheres 2.5|keyword spheres: '2.5' is not an integer. allowed is an integer from 1 to"
     "feed_bad_file|fix b all breakage/tavares\ncrush/feed b shape nowhere.stl density 2700 position 0 0 0|cannot read STL file nowhere.stl")
 foreach(entry ${CRUSH_BAD_BREAKAGE})
   string(REPLACE "|" ";" parts "${entry}")
@@ -207,6 +213,27 @@ endforeach()
 foreach(case exit every1 lag drop)
   add_test(NAME rotor.pipe.${case}
            COMMAND ${SCENES}/rotor/rotor_pipe.sh ${CRUSH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/rotor/${case} ${case})
+endforeach()
+# Bad arguments of fix crush/rotor: an error naming the keyword, the value and what is allowed
+# (patterns for grep: "." stands for the message's semicolon, which would split the CMake list).
+set(CRUSH_BAD_ROTOR
+    "omega_text|omega fast|keyword omega: 'fast' is not a number. allowed is any number (rad/s)"
+    "every_fraction|omega 1 every 2.5|keyword every: '2.5' is not an integer. allowed is an integer from 1 to 1000000000"
+    "lag_range|omega 1 lag 2|keyword lag: 2 is not allowed. allowed is 0 to 1"
+    "margin_text|omega 1 margin 1mm|keyword margin: '1mm' is not a number. allowed is a number >= 0 m"
+    "pause|omega 1 pause maybe|keyword pause: 'maybe' is not allowed. allowed are yes, no"
+    "origin_short|omega 1 origin 0 0|keyword origin needs 3 values")
+foreach(entry ${CRUSH_BAD_ROTOR})
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 extra)
+  list(GET parts 2 pattern)
+  set(deck ${CMAKE_CURRENT_BINARY_DIR}/rotor_bad/in.${name})
+  file(READ ${SCENES}/rotor/in.bad_input template)
+  string(REPLACE "\${fix_line}" "fix r all crush/rotor mesh m origin 0 0 0 axis 0 0 1 ${extra}" template "${template}")
+  file(WRITE ${deck} "${template}")
+  add_test(NAME rotor.input.${name}
+           COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${deck} "ERROR: fix crush/rotor: ${pattern}" 1 1)
 endforeach()
 # (end of the rotor checks)
 

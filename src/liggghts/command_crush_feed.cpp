@@ -9,35 +9,32 @@
 #include "liggghts/command_crush_feed.h"
 
 #include <Eigen/Geometry>
+#include <climits>
 #include <cmath>
-#include <cstdlib>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "error.h"
 #include "lammps.h"
 #include "modify.h"
 
 #include "liggghts/fix_breakage_tavares.h"
+#include "model/arguments.h"
 #include "model/stl.h"
 
 namespace crush::glue {
 
 namespace {
 
-double read_number(int &iarg, int narg, char **arg, const std::string &keyword) {
-  if (iarg >= narg) throw std::invalid_argument("keyword " + keyword + " needs more values");
-  char *end = nullptr;
-  const double value = std::strtod(arg[iarg], &end);
-  if (end == arg[iarg] || *end != '\0' || !std::isfinite(value))
-    throw std::invalid_argument("keyword " + keyword + ": '" + arg[iarg] + "' is not a number");
-  ++iarg;
-  return value;
-}
+using crush::args::KeywordArgs;
+using crush::args::Range;
 
-Eigen::Vector3d read_vector(int &iarg, int narg, char **arg, const std::string &keyword) {
+// The three numbers after the keyword.
+Eigen::Vector3d read_vector(const KeywordArgs &a, const std::string &unit) {
+  a.need(3);
   Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) v[k] = read_number(iarg, narg, arg, keyword);
+  for (int k = 0; k < 3; ++k) v[k] = args::real(a.keyword(), a.value(k), Range::any(), unit);
   return v;
 }
 
@@ -50,51 +47,51 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   LAMMPS_NS::FixBreakageTavares::Feed particle;
   std::string shape_file;
   double scale = 1.0, mass = 0.0;
-  bool have_position = false;
-  for (int iarg = 1; iarg < narg;) {
-    const std::string key = arg[iarg++];
+  bool have_density = false, have_position = false;
+  for (KeywordArgs a(std::vector<std::string>(arg + 1, arg + narg)); !a.done();) {
+    const std::string key = a.keyword();
+    int nvalues = 1;
     if (key == "shape") {
-      if (iarg >= narg) throw std::invalid_argument("keyword shape needs a file name");
-      shape_file = arg[iarg++];
+      shape_file = a.value();
     } else if (key == "density") {
-      particle.density = read_number(iarg, narg, arg, key);
+      particle.density = args::real(key, a.value(), Range::above(0.0), "kg/m^3");
+      have_density = true;
     } else if (key == "position") {
-      particle.pose.centre = read_vector(iarg, narg, arg, key);
+      particle.pose.centre = read_vector(a, "m");
       have_position = true;
+      nvalues = 3;
     } else if (key == "velocity") {
-      particle.pose.velocity = read_vector(iarg, narg, arg, key);
+      particle.pose.velocity = read_vector(a, "m/s");
+      nvalues = 3;
     } else if (key == "omega") {
-      particle.pose.omega = read_vector(iarg, narg, arg, key);
+      particle.pose.omega = read_vector(a, "rad/s");
+      nvalues = 3;
     } else if (key == "orientation") {
-      const double w = read_number(iarg, narg, arg, key);
-      const Eigen::Vector3d xyz = read_vector(iarg, narg, arg, key);
-      const Eigen::Quaterniond q(w, xyz.x(), xyz.y(), xyz.z());
-      if (!(q.norm() > 0.0)) throw std::invalid_argument("keyword orientation: zero quaternion");
-      particle.pose.rotation = q.normalized().toRotationMatrix();
+      nvalues = 4;
+      a.need(nvalues);
+      double q[4];
+      for (int k = 0; k < 4; ++k) q[k] = args::real(key, a.value(k), Range::any());
+      const Eigen::Quaterniond rotation(q[0], q[1], q[2], q[3]);
+      if (!(rotation.norm() > 0.0)) throw std::invalid_argument("keyword orientation: zero quaternion");
+      particle.pose.rotation = rotation.normalized().toRotationMatrix();
     } else if (key == "scale") {
-      scale = read_number(iarg, narg, arg, key);
+      scale = args::real(key, a.value(), Range::above(0.0));
     } else if (key == "mass") {
-      mass = read_number(iarg, narg, arg, key);
+      mass = args::real(key, a.value(), Range::above(0.0), "kg");
     } else if (key == "spheres") {
-      const double n = read_number(iarg, narg, arg, key);
-      if (n < 1 || n != std::floor(n))
-        throw std::invalid_argument("keyword spheres: use an integer >= 1");
-      particle.spheres = static_cast<int>(n);
+      particle.spheres = static_cast<int>(args::integer(key, a.value(), 1, INT_MAX));
     } else if (key == "type") {
-      const double t = read_number(iarg, narg, arg, key);
-      if (t < 1 || t != std::floor(t)) throw std::invalid_argument("keyword type: use an atom type >= 1");
-      particle.atom_type = static_cast<int>(t);
+      particle.atom_type = static_cast<int>(args::integer(key, a.value(), 1, INT_MAX));
     } else {
-      throw std::invalid_argument("unknown keyword " + key +
-                                  "; allowed are shape density position velocity omega "
-                                  "orientation scale mass spheres type");
+      throw std::invalid_argument(args::unknown_keyword(
+          key, {"shape", "density", "position", "velocity", "omega", "orientation", "scale", "mass", "spheres",
+                "type"}));
     }
+    a.next(nvalues);
   }
   if (shape_file.empty()) throw std::invalid_argument("keyword shape is required");
-  if (!(particle.density > 0.0)) throw std::invalid_argument("keyword density (> 0) is required");
+  if (!have_density) throw std::invalid_argument("keyword density is required");
   if (!have_position) throw std::invalid_argument("keyword position is required");
-  if (!(scale > 0.0)) throw std::invalid_argument("keyword scale must be > 0");
-  if (mass < 0.0) throw std::invalid_argument("keyword mass must be > 0");
 
   std::vector<Eigen::Vector3d> points;
   for (const Triangle &t : read_stl(shape_file))

@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "atom.h"
 #include "comm.h"
@@ -17,35 +19,27 @@
 #include "neighbor.h"
 #include "update.h"
 
+#include "model/arguments.h"
 #include "model/contact_law.h"
 
 namespace LAMMPS_NS {
 
 namespace {
-[[noreturn]] void bad_argument(Error *error, const std::string &message) {
-  error->all(FLERR, ("fix crush/contact: " + message).c_str());
-  std::abort();
+
+FixCrushContact::DtAction dt_action_of(const std::string &word) {
+  if (word == "warn") return FixCrushContact::DtAction::warn;
+  if (word == "error") return FixCrushContact::DtAction::error;
+  if (word == "none") return FixCrushContact::DtAction::none;
+  return FixCrushContact::DtAction::adapt;
 }
+
 }  // namespace
 
 FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
-  for (int iarg = 3; iarg < narg; iarg += 2) {
-    const std::string key = arg[iarg];
-    if (iarg + 1 >= narg) bad_argument(error, "keyword " + key + " needs a value");
-    const std::string value = arg[iarg + 1];
-    if (key == "dt_fraction") {
-      dt_fraction_ = std::atof(value.c_str());
-      if (!(dt_fraction_ > 0.0 && dt_fraction_ <= 1.0))
-        bad_argument(error, "dt_fraction " + value + " is not allowed; use a number in (0, 1]");
-    } else if (key == "dt_action") {
-      if (value == "warn") dt_action_ = DtAction::warn;
-      else if (value == "error") dt_action_ = DtAction::error;
-      else if (value == "none") dt_action_ = DtAction::none;
-      else if (value == "adapt") dt_action_ = DtAction::adapt;
-      else bad_argument(error, "dt_action " + value + " is not allowed; use warn, error, none or adapt");
-    } else {
-      bad_argument(error, "unknown keyword " + key + "; allowed are dt_fraction and dt_action");
-    }
+  try {
+    read_arguments(std::vector<std::string>(arg + 3, arg + narg));
+  } catch (const std::invalid_argument &e) {
+    error->all(FLERR, (std::string("fix crush/contact: ") + e.what()).c_str());
   }
   peratom_flag = 1;
   size_peratom_cols = 2;
@@ -58,6 +52,20 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   grow_arrays(atom->nmax);
   atom->add_callback(0);
   for (int i = 0; i < atom->nmax; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+}
+
+void FixCrushContact::read_arguments(const std::vector<std::string> &words) {
+  using namespace crush::args;
+  for (KeywordArgs a(words); !a.done();) {
+    if (a.keyword() == "dt_fraction") {
+      dt_fraction_ = real(a.keyword(), a.value(), Range{0.0, 1.0, true, false});
+    } else if (a.keyword() == "dt_action") {
+      dt_action_ = dt_action_of(choice(a.keyword(), a.value(), {"warn", "error", "none", "adapt"}));
+    } else {
+      throw std::invalid_argument(unknown_keyword(a.keyword(), {"dt_fraction", "dt_action"}));
+    }
+    a.next(1);
+  }
 }
 
 FixCrushContact::~FixCrushContact() {

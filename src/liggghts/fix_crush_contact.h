@@ -4,8 +4,8 @@
 //   fix ID group crush/contact [dt_fraction F] [dt_action warn|error|none|adapt]
 //
 // Per atom (f_ID[1], f_ID[2]): the elastic contact energy ½(F_n² + |F_t|²)/K_i' summed over the
-// sphere's contacts (J, SPEC §2.3) and its largest normal contact force (N). Zeroed before the
-// forces of every step; pairs add to their owned atoms only, so a pair with a ghost partner counts
+// sphere's contacts (J, docs/model.md §2.4) and its largest normal contact force (N). Zeroed before
+// the forces of every step; pairs add to their owned atoms only, so a pair with a ghost partner counts
 // once. Global vector (f_ID[1..5]): largest normal contact force, total contact energy, critical
 // time t_c = 2·√(m/K_nu) of the lightest body against a rigid partner, dt/t_c, and the work the
 // walls have done on the atoms since the fix was defined, Σ dt·F·v_wall over the wall contacts of
@@ -21,6 +21,8 @@
 #define CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 
 #include <algorithm>
+#include <string>
+#include <vector>
 
 #include "fix.h"
 
@@ -58,6 +60,7 @@ class FixCrushContact : public Fix {
   void expect_body(double mass, double density, int type);
 
  private:
+  void read_arguments(const std::vector<std::string> &words);
   void check_timestep(bool force_report);
   void judge_timestep(double mass, double density, int type, bool at_once);
   void apply_timestep(double dt);

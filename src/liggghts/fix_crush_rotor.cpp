@@ -8,7 +8,10 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <set>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "atom.h"
 #include "comm.h"
@@ -22,6 +25,8 @@
 #include "update.h"
 #include "variable.h"
 
+#include "model/arguments.h"
+
 namespace LAMMPS_NS {
 
 namespace {
@@ -33,106 +38,19 @@ using NodeVelocity = MultiVectorContainer<double, 3, 3>;
   std::abort();
 }
 
-double number(Error *error, const std::string &keyword, const char *text) {
-  char *end = nullptr;
-  const double value = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(value))
-    bad_argument(error, std::string("keyword ") + keyword + ": " + text + " is not a number");
-  return value;
-}
-
-bool yes_no(Error *error, const std::string &keyword, const std::string &value) {
-  if (value == "yes") return true;
-  if (value == "no") return false;
-  bad_argument(error, keyword + " " + value + " is not allowed; use yes or no");
-}
+const char *const kUsage =
+    "use fix ID group crush/rotor mesh MESHID origin X Y Z axis AX AY AZ omega W|v_NAME "
+    "[every K | lag F] [pause yes|no] [margin M] [axisymmetric yes|no]";
 
 }  // namespace
 
 FixCrushRotor::FixCrushRotor(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
-  const std::string usage =
-      "use fix ID group crush/rotor mesh MESHID origin X Y Z axis AX AY AZ omega W|v_NAME "
-      "[every K | lag F] [pause yes|no] [margin M] [axisymmetric yes|no]";
-  bool have_mesh = false, have_origin = false, have_axis = false, have_omega = false;
-  bool have_every = false, have_lag = false;
-  auto need = [&](int iarg, int count) {
-    if (iarg + count >= narg)
-      bad_argument(error, std::string("keyword ") + arg[iarg] + " needs " + std::to_string(count) +
-                              (count == 1 ? " value" : " values") + "; " + usage);
-  };
-  for (int iarg = 3; iarg < narg;) {
-    const std::string key = arg[iarg];
-    if (key == "mesh") {
-      need(iarg, 1);
-      mesh_id_ = arg[iarg + 1];
-      have_mesh = true;
-      iarg += 2;
-    } else if (key == "origin" || key == "axis") {
-      need(iarg, 3);
-      double *v = key == "origin" ? origin_ : axis_;
-      for (int k = 0; k < 3; ++k) v[k] = number(error, key, arg[iarg + 1 + k]);
-      (key == "origin" ? have_origin : have_axis) = true;
-      iarg += 4;
-    } else if (key == "omega") {
-      need(iarg, 1);
-      const std::string value = arg[iarg + 1];
-      if (value.rfind("v_", 0) == 0) omega_variable_ = value.substr(2);
-      else omega_ = number(error, key, arg[iarg + 1]);
-      have_omega = true;
-      iarg += 2;
-    } else if (key == "every") {
-      need(iarg, 1);
-      const double k = number(error, key, arg[iarg + 1]);
-      if (k < 1.0 || k != std::floor(k) || k > 1e9)
-        bad_argument(error, std::string("every ") + arg[iarg + 1] +
-                                " is not allowed; use a whole number of steps >= 1");
-      every_ = static_cast<int>(k);
-      have_every = true;
-      iarg += 2;
-    } else if (key == "lag") {
-      need(iarg, 1);
-      lag_fraction_ = number(error, key, arg[iarg + 1]);
-      if (!(lag_fraction_ >= 0.0 && lag_fraction_ <= 1.0))
-        bad_argument(error, std::string("lag ") + arg[iarg + 1] +
-                                " is not allowed; use a fraction in [0, 1] of min(smallest radius, skin/2)");
-      have_lag = true;
-      iarg += 2;
-    } else if (key == "pause") {
-      need(iarg, 1);
-      pause_ = yes_no(error, key, arg[iarg + 1]);
-      iarg += 2;
-    } else if (key == "margin") {
-      need(iarg, 1);
-      margin_ = number(error, key, arg[iarg + 1]);
-      if (margin_ < 0.0)
-        bad_argument(error, std::string("margin ") + arg[iarg + 1] + " is not allowed; use a distance >= 0 (m)");
-      iarg += 2;
-    } else if (key == "axisymmetric") {
-      need(iarg, 1);
-      axisymmetric_ = yes_no(error, key, arg[iarg + 1]);
-      iarg += 2;
-    } else {
-      bad_argument(error, "unknown keyword " + key +
-                              "; allowed are mesh, origin, axis, omega, every, lag, pause, margin, axisymmetric");
-    }
+  try {
+    read_arguments(std::vector<std::string>(arg + 3, arg + narg));
+  } catch (const std::invalid_argument &e) {
+    bad_argument(error, e.what());
   }
-  if (!have_mesh || !have_origin || !have_axis || !have_omega)
-    bad_argument(error, std::string("missing keyword ") +
-                            (!have_mesh ? "mesh" : !have_origin ? "origin" : !have_axis ? "axis" : "omega") +
-                            "; " + usage);
-  if (have_every && have_lag) bad_argument(error, "every and lag exclude each other; give one of them");
-  const double length = std::sqrt(axis_[0] * axis_[0] + axis_[1] * axis_[1] + axis_[2] * axis_[2]);
-  if (!(length > 0.0)) bad_argument(error, "axis 0 0 0 is not allowed; give a direction");
-  for (double &a : axis_) a /= length;
-
-  fix_mesh_ = find_mesh();
-  if (!fix_mesh_)
-    bad_argument(error, "mesh " + mesh_id_ + " is not the ID of a fix mesh/surface");
-  if (fix_mesh_->surfaceVel())
-    bad_argument(error, "mesh " + mesh_id_ +
-                            " has a surface velocity (velocity or surface_ang_vel of fix mesh/surface); "
-                            "give it none: this fix sets the wall velocity");
-  if (!omega_variable_.empty()) current_omega();  // checks the variable now
+  attach_mesh();
 
   force_reneighbor = 1;
   next_reneighbor = -1;
@@ -141,6 +59,62 @@ FixCrushRotor::FixCrushRotor(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg,
   global_freq = 1;
   extvector = 0;
   time_integrate = 0;
+}
+
+// The keywords, the required ones given, every and lag not both, the axis a unit vector.
+void FixCrushRotor::read_arguments(const std::vector<std::string> &words) {
+  using namespace crush::args;
+  std::set<std::string> given;
+  for (KeywordArgs a(words); !a.done();) {
+    const std::string key = a.keyword();
+    int nvalues = 1;
+    if (key == "mesh") {
+      mesh_id_ = a.value();
+    } else if (key == "origin" || key == "axis") {
+      nvalues = 3;
+      a.need(nvalues);
+      double *v = key == "origin" ? origin_ : axis_;
+      for (int k = 0; k < 3; ++k) v[k] = real(key, a.value(k), Range::any(), key == "origin" ? "m" : "");
+    } else if (key == "omega") {
+      if (a.value().rfind("v_", 0) == 0) omega_variable_ = a.value().substr(2);
+      else omega_ = real(key, a.value(), Range::any(), "rad/s");
+    } else if (key == "every") {
+      every_ = static_cast<int>(integer(key, a.value(), 1, 1000000000));
+    } else if (key == "lag") {
+      lag_fraction_ = real(key, a.value(), Range::between(0.0, 1.0));
+    } else if (key == "pause") {
+      pause_ = yes_no(key, a.value());
+    } else if (key == "margin") {
+      margin_ = real(key, a.value(), Range::at_least(0.0), "m");
+    } else if (key == "axisymmetric") {
+      axisymmetric_ = yes_no(key, a.value());
+    } else {
+      throw std::invalid_argument(unknown_keyword(
+          key, {"mesh", "origin", "axis", "omega", "every", "lag", "pause", "margin", "axisymmetric"}));
+    }
+    given.insert(key);
+    a.next(nvalues);
+  }
+  for (const char *required : {"mesh", "origin", "axis", "omega"})
+    if (!given.count(required))
+      throw std::invalid_argument(std::string("missing keyword ") + required + "; " + kUsage);
+  if (given.count("every") && given.count("lag"))
+    throw std::invalid_argument("every and lag exclude each other; give one of them");
+  const double length = std::sqrt(axis_[0] * axis_[0] + axis_[1] * axis_[1] + axis_[2] * axis_[2]);
+  if (!(length > 0.0)) throw std::invalid_argument("axis 0 0 0 is not allowed; give a direction");
+  for (double &a : axis_) a /= length;
+}
+
+// The mesh to turn: a fix mesh/surface without a surface velocity of its own; the omega variable.
+void FixCrushRotor::attach_mesh() {
+  fix_mesh_ = find_mesh();
+  if (!fix_mesh_)
+    bad_argument(error, "mesh " + mesh_id_ + " is not the ID of a fix mesh/surface");
+  if (fix_mesh_->surfaceVel())
+    bad_argument(error, "mesh " + mesh_id_ +
+                            " has a surface velocity (velocity or surface_ang_vel of fix mesh/surface); "
+                            "give it none: this fix sets the wall velocity");
+  if (!omega_variable_.empty()) current_omega();  // checks the variable now
 }
 
 FixCrushRotor::~FixCrushRotor() = default;

@@ -1,5 +1,5 @@
-// fix crush/rotor: turns a rotor mesh about a fixed axis at a constant or variable speed, cheaply
-// (issue 9), while the wall velocity the contacts see stays exact every step.
+// fix crush/rotor: turns a rotor mesh about a fixed axis at a constant or variable speed, cheaply,
+// while the wall velocity the contacts see stays exact every step.
 //
 //   fix ID group crush/rotor mesh MESHID origin X Y Z axis AX AY AZ omega W|v_NAME
 //       [every K | lag F] [pause yes|no] [margin M] [axisymmetric yes|no]
@@ -33,6 +33,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fix.h"
 
@@ -54,6 +55,8 @@ class FixCrushRotor : public Fix {
   double compute_vector(int n) override;
 
  private:
+  void read_arguments(const std::vector<std::string> &words);
+  void attach_mesh();
   class FixMesh *find_mesh() const;
   class TriMesh *tri_mesh() const;
   void measure_mesh();
