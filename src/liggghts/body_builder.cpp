@@ -58,13 +58,13 @@ int create_body(LAMMPS_NS::LAMMPS *lmp, const BodySpec &spec) {
   return first;
 }
 
-void finalize_new_bodies(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *ms, int created_atoms) {
+void finalize_new_bodies(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *ms) {
   LAMMPS_NS::Atom *atom = lmp->atom;
-  int created_all = 0;
-  MPI_Allreduce(&created_atoms, &created_all, 1, MPI_INT, MPI_SUM, lmp->world);
+  // Atoms were removed and created since natoms was last right: count them again.
+  const LAMMPS_NS::bigint nlocal = atom->nlocal;
+  MPI_Allreduce(&nlocal, &atom->natoms, 1, MPI_LMP_BIGINT, MPI_SUM, lmp->world);
   if (atom->tag_enable) {
     atom->tag_extend();
-    atom->natoms += created_all;
     if (atom->map_style) {
       atom->nghost = 0;
       atom->map_init();

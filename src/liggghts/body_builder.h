@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/clump.h"
+#include "model/pose.h"
 
 namespace LAMMPS_NS {
 class LAMMPS;
@@ -16,14 +17,7 @@ class FixMultisphere;
 
 namespace crush::glue {
 
-// Where a rigid body is and how it moves: centre of mass, rotation body frame -> space (columns:
-// the body's principal axes in space), velocity and angular velocity in space.
-struct BodyPose {
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-  Eigen::Vector3d omega = Eigen::Vector3d::Zero();
-};
+using BodyPose = crush::Pose;
 
 // A body to create: its clump (sphere centres in the principal frame), mass properties and pose.
 struct BodySpec {
@@ -41,8 +35,8 @@ struct BodySpec {
 // finalize_new_bodies() on all ranks once every body of this step is created.
 int create_body(LAMMPS_NS::LAMMPS *lmp, const BodySpec &spec);
 
-// Collective: atom tags, atom map and body ids of the bodies created since the last call.
-void finalize_new_bodies(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *ms, int created_atoms);
+// Collective: atom count, atom tags, atom map and body ids after bodies were removed and created.
+void finalize_new_bodies(LAMMPS_NS::LAMMPS *lmp, LAMMPS_NS::FixMultisphere *ms);
 
 // Pose of the local body with multisphere index ibody.
 BodyPose body_pose(LAMMPS_NS::FixMultisphere *ms, int ibody);

@@ -1,0 +1,232 @@
+// The breakage state machine: loading cycles, damage and breakage decisions, replacement plans,
+// conservation at replacement and the restart record.
+#include "model/population.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/damage.h"
+#include "model/strength.h"
+
+namespace crush::tavares {
+namespace {
+
+const ConvexPolyhedron kBox = ConvexPolyhedron::box({-0.012, -0.009, -0.006}, {0.012, 0.009, 0.006});
+
+Population population(double min_size = 2e-3) {
+  Parameters p;
+  p.min_size = min_size;
+  return Population(p, FragmentOptions{}, 7);
+}
+
+// A fed body created at step 0, at rest at the origin.
+long long fed_body(Population &pop, const Pose &pose = {}) {
+  const long long id = pop.feed(kBox, 2700.0, 8, 1, pose);
+  const ReplacementPlan plan = pop.plan_replacement({});
+  EXPECT_TRUE(plan.remove.empty());
+  EXPECT_EQ(plan.create.size(), 1u);
+  pop.replacement_done(0, {}, {});
+  return id;
+}
+
+std::map<long long, BodyContact> contact(long long id, double specific_energy, double mass,
+                                         const Eigen::Vector3d &point = {0.012, 0.0, 0.0}) {
+  BodyContact c;
+  c.energy = specific_energy * mass;
+  c.largest_force = 1.0;
+  c.point = point;
+  return {{id, c}};
+}
+
+// The motion of a plan's new bodies as a simulation would have them (rigid motion composed).
+std::map<long long, Motion> motion_of(const ReplacementPlan &plan) {
+  std::map<long long, Motion> out;
+  for (const NewBody &b : plan.create) {
+    Motion &m = out[b.parent];
+    m.mass += b.mass;
+    m.momentum += b.mass * b.pose.velocity;
+    const Eigen::Vector3d w = b.pose.rotation.transpose() * b.pose.omega;
+    m.kinetic_energy += 0.5 * b.mass * b.pose.velocity.squaredNorm() +
+                        0.5 * w.dot(b.moments.cwiseProduct(w));
+  }
+  return out;
+}
+
+TEST(Population, FedBodyHasTheMassOfItsShapeAndAStrengthFromItsSizeDistribution) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const Body &body = *pop.find(id);
+  EXPECT_NEAR(body.mass, 2700.0 * kBox.volume(), 1e-15);
+  EXPECT_DOUBLE_EQ(pop.feed_mass(), body.mass);
+  EXPECT_NEAR(body.size, std::cbrt(6.0 * kBox.volume() / M_PI), 1e-15);
+  const StrengthDistribution strength(pop.parameters(), body.size);
+  EXPECT_GT(body.fracture_energy, 0.0);
+  EXPECT_LT(body.fracture_energy, strength.emax());
+  EXPECT_EQ(body.birth_step, 0);
+}
+
+TEST(Population, SubCriticalCycleDamagesByTheTavaresLaw) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const double mass = pop.find(id)->mass, before = pop.find(id)->fracture_energy;
+  const double peak = 0.6 * before;
+  for (double e : {0.2 * peak, peak, 0.5 * peak})  // loading to the peak, unloading
+    EXPECT_TRUE(pop.follow_cycles(contact(id, e, mass), 1, 0.0, true).empty());
+  EXPECT_TRUE(pop.events().empty());  // the cycle has not ended yet
+  EXPECT_TRUE(pop.follow_cycles({}, 2, 1e-6, true).empty());
+  ASSERT_EQ(pop.events().size(), 1u);
+  const BreakageEvent &event = pop.events()[0];
+  EXPECT_EQ(event.kind, EventKind::damage);
+  EXPECT_DOUBLE_EQ(event.e_c, peak);
+  // D* solves D = [2γ/(2γ − 5D + 5) · e/E]^(2γ/5) and E_n = E_{n−1}(1 − D*).
+  const double g = pop.parameters().gamma, d = event.damage;
+  EXPECT_NEAR(d, std::pow(2.0 * g / (2.0 * g - 5.0 * d + 5.0) * 0.6, 2.0 * g / 5.0), 1e-12);
+  EXPECT_NEAR(pop.find(id)->fracture_energy, before * (1.0 - d), 1e-9 * before);
+  EXPECT_EQ(pop.damage_events(), 1);
+}
+
+TEST(Population, BreaksAboveItsFractureEnergyIntoFragmentsThatConserveMassAndMomentum) {
+  Population pop = population();
+  Pose pose;
+  pose.centre = {0.1, 0.2, 0.3};
+  pose.rotation = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  pose.velocity = {3.0, -1.0, 0.5};
+  pose.omega = {100.0, -40.0, 250.0};
+  const long long id = fed_body(pop, pose);
+  const Body parent = *pop.find(id);
+  const double e_b = 1.01 * parent.fracture_energy;
+  const auto contacts = contact(id, e_b, parent.mass, pose.centre + pose.rotation * Eigen::Vector3d(0.012, 0, 0));
+  const std::vector<long long> breaking = pop.follow_cycles(contacts, 5, 1e-5, true);
+  ASSERT_EQ(breaking, std::vector<long long>{id});
+  const BreakageReport report = pop.break_body(id, pose, contacts.at(id).point, 5, 1e-5);
+  EXPECT_EQ(pop.find(id), nullptr);
+  EXPECT_DOUBLE_EQ(report.energy, e_b);
+  // t10 = A [1 − exp(−b′ e_b / E50b)] with E50b = P⁻¹(P(e_b)/2) (t10_norm e50b, the default).
+  const StrengthDistribution strength(pop.parameters(), parent.size);
+  const double e50b = strength.quantile(strength.cdf(e_b) / 2.0);
+  const Parameters &p = pop.parameters();
+  EXPECT_NEAR(report.t10, p.A * (1.0 - std::exp(-p.b_prime * e_b / e50b)), 1e-9);
+  ASSERT_EQ(pop.events().back().kind, EventKind::breakage);
+  EXPECT_DOUBLE_EQ(pop.events().back().t10, report.t10);
+
+  ASSERT_EQ(pop.parents_to_replace().front(), id);
+  const ReplacementPlan plan = pop.plan_replacement({{id, pose}});
+  ASSERT_EQ(plan.remove, std::vector<long long>{id});
+  ASSERT_EQ(static_cast<int>(plan.create.size()), report.fragments);
+  for (const NewBody &b : plan.create) {
+    const Body &fragment = *pop.find(b.id);
+    EXPECT_EQ(fragment.parent, id);
+    EXPECT_EQ(fragment.generation, 1);
+    // Rigid motion: v + ω×r at the fragment's centre.
+    EXPECT_TRUE(b.pose.velocity.isApprox(pose.velocity + pose.omega.cross(b.pose.centre - pose.centre), 1e-12));
+    EXPECT_TRUE(b.pose.omega.isApprox(pose.omega));
+  }
+  EXPECT_NEAR(pop.total_mass(), parent.mass, 1e-12 * parent.mass);
+  EXPECT_NEAR(report.fines_mass, pop.fines_mass(), 1e-15);
+
+  Motion before;
+  before.mass = parent.mass;
+  before.momentum = parent.mass * pose.velocity;
+  const Eigen::Vector3d w = pose.rotation.transpose() * pose.omega;
+  before.kinetic_energy = 0.5 * parent.mass * pose.velocity.squaredNorm() +
+                          0.5 * w.dot(parent.shape.inertia(parent.mass / parent.shape.volume()) * w);
+  pop.replacement_done(6, {{id, before}}, motion_of(plan));
+  EXPECT_LT(pop.largest_momentum_error(), 1e-12);
+  EXPECT_LT(std::abs(pop.largest_energy_gain()), 1e-9);  // rigid motion: kinetic energy kept
+  for (const NewBody &b : plan.create) EXPECT_EQ(pop.find(b.id)->birth_step, 6);
+  EXPECT_FALSE(pop.replacement_pending());
+}
+
+TEST(Population, ReplacementReportsMomentumAndEnergyThatTheSimulationChanged) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const double mass = pop.find(id)->mass;
+  const auto contacts = contact(id, 2.0 * pop.find(id)->fracture_energy, mass);
+  ASSERT_FALSE(pop.follow_cycles(contacts, 1, 0.0, true).empty());
+  Pose pose;
+  pose.velocity = {10.0, 0.0, 0.0};
+  pop.break_body(id, pose, contacts.at(id).point, 1, 0.0);
+  const ReplacementPlan plan = pop.plan_replacement({{id, pose}});
+  std::map<long long, Motion> after = motion_of(plan);
+  after[id].momentum *= 1.01;
+  after[id].kinetic_energy *= 1.02;
+  Motion before{mass, mass * pose.velocity, 0.5 * mass * 100.0};
+  pop.replacement_done(2, {{id, before}}, after);
+  EXPECT_GT(pop.largest_momentum_error(), 0.005);
+  EXPECT_GT(pop.largest_energy_gain(), 0.01);
+}
+
+TEST(Population, BreakageOffKeepsBodiesWholeAndOnlyDamages) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const double mass = pop.find(id)->mass, strength = pop.find(id)->fracture_energy;
+  EXPECT_TRUE(pop.follow_cycles(contact(id, 1.5 * strength, mass), 1, 0.0, false).empty());
+  pop.follow_cycles({}, 2, 0.0, false);
+  EXPECT_NE(pop.find(id), nullptr);
+  EXPECT_EQ(pop.breakage_events(), 0);
+  EXPECT_TRUE(pop.events().empty());  // a peak above the strength does not damage either
+}
+
+TEST(Population, AdoptedSphereHasItsDiameterAsSize) {
+  Population pop = population();
+  const long long id = pop.adopt_sphere(0.005, 0.0014);
+  EXPECT_DOUBLE_EQ(pop.find(id)->size, 0.01);
+  EXPECT_DOUBLE_EQ(pop.find(id)->mass, 0.0014);
+  EXPECT_DOUBLE_EQ(pop.feed_mass(), 0.0014);
+  EXPECT_FALSE(pop.replacement_pending());
+}
+
+TEST(Population, RestartRecordRestoresTheWholeState) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const double mass = pop.find(id)->mass;
+  const auto contacts = contact(id, 1.2 * pop.find(id)->fracture_energy, mass);
+  pop.follow_cycles(contacts, 1, 0.0, true);
+  pop.break_body(id, Pose{}, contacts.at(id).point, 1, 0.0);  // fragments pending
+  const std::vector<double> state = pop.serialise();
+  Population copy = population(5e-3);  // other parameters: the record holds the state only
+  copy.restore(state);
+  EXPECT_EQ(copy.serialise(), state);
+  const Ledger a = pop.ledger({}, 1.0, {}), b = copy.ledger({}, 1.0, {});
+  ASSERT_EQ(a.rows.size(), b.rows.size());
+  for (size_t k = 0; k < a.rows.size(); ++k) {
+    EXPECT_EQ(a.rows[k].id, b.rows[k].id);
+    EXPECT_EQ(a.rows[k].mass, b.rows[k].mass);
+    EXPECT_TRUE(a.rows[k].position == b.rows[k].position);
+  }
+  EXPECT_EQ(copy.parents_to_replace(), pop.parents_to_replace());
+
+  std::vector<double> wrong = state;
+  wrong[0] = 99.0;
+  EXPECT_THROW(copy.restore(wrong), std::runtime_error);
+  EXPECT_THROW(copy.restore(std::vector<double>(state.begin(), state.end() - 3)), std::runtime_error);
+}
+
+TEST(Population, LedgerAddsUpToTheFeedMass) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const auto contacts = contact(id, 3.0 * pop.find(id)->fracture_energy, pop.find(id)->mass);
+  pop.follow_cycles(contacts, 1, 0.0, true);
+  pop.break_body(id, Pose{}, contacts.at(id).point, 1, 0.0);
+  const Ledger ledger = pop.ledger({}, 0.5, {{"rpm", "1000"}});
+  double mass = 0.0;
+  for (const LedgerRow &row : ledger.rows) mass += row.mass;
+  EXPECT_NEAR(mass, ledger.header.feed_mass, 1e-12 * mass);
+  EXPECT_EQ(ledger.header.find("rpm").value_or(""), "1000");
+  EXPECT_EQ(ledger.header.seed, 7);
+}
+
+TEST(Population, RefusesBadParametersAndUnknownBodies) {
+  Parameters p;
+  p.sigma2 = -1.0;
+  EXPECT_THROW(Population(p, FragmentOptions{}, 1), std::invalid_argument);
+  FragmentOptions o;
+  o.single_sphere_size = -1.0;
+  EXPECT_THROW(Population(Parameters{}, o, 1), std::invalid_argument);
+  Population pop = population();
+  EXPECT_THROW(pop.break_body(42, Pose{}, Eigen::Vector3d::Zero(), 0, 0.0), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace crush::tavares
