@@ -1,4 +1,4 @@
-// The loading cycles of one body (SPEC §2.3, §3.2–3.3), followed step by step from its specific
+// The loading cycles of one body (docs/model.md §3.1), followed step by step from its specific
 // contact energy e_c: a cycle starts when e_c reaches e_min and ends when it falls below again; the
 // body breaks as soon as e_c exceeds its fracture energy during loading, and a cycle that ends
 // without breakage damages it with its peak energy.
@@ -17,12 +17,15 @@ class LoadingCycle {
     ended,   // a sub-critical cycle ended: damage with peak(), then reset()
   };
 
-  // A fragment created inside its parent's contacts holds, at its first step, elastic energy the
-  // parent had already spent on breaking: that part does not count for its first cycle.
+  // A fragment created inside its parent's contact holds, at its first step, elastic energy the
+  // parent had already stored there: that part does not count. The offset follows the inherited
+  // contact as it unloads (it is the lowest energy seen since) and is gone once the body is free,
+  // so reloading counts from the lowest level and a later impact counts in full.
   void inherit(double specific_energy) { inherited_ = specific_energy; }
 
   // This step's specific contact energy (J/kg, 0 without contacts) against the fracture energy.
   Verdict update(double specific_energy, double fracture_energy, double e_min, bool breakable) {
+    inherited_ = std::min(inherited_, std::max(specific_energy, 0.0));
     energy_ = specific_energy - inherited_;
     if (breakable && energy_ > fracture_energy) return Verdict::breaks;
     if (energy_ >= e_min) {

@@ -42,5 +42,41 @@ TEST(LoadingCycle, InheritedEnergyDoesNotCountInTheFirstCycle) {
   EXPECT_EQ(c.update(300.0, 200.0, 0.1, true), Verdict::breaks);  // later cycles count in full
 }
 
+// A fragment whose inherited contact unloads before any cycle starts keeps no offset: its next
+// impact counts in full.
+TEST(LoadingCycle, InheritedOffsetEndsWithTheInheritedContact) {
+  LoadingCycle c;
+  c.inherit(50.0);
+  EXPECT_EQ(c.update(50.0, 200.0, 0.1, true), Verdict::none);
+  EXPECT_EQ(c.update(20.0, 200.0, 0.1, true), Verdict::none);  // unloading: nothing gained
+  EXPECT_FALSE(c.loading());
+  EXPECT_DOUBLE_EQ(c.inherited(), 20.0);  // the offset follows the contact down
+  EXPECT_EQ(c.update(0.0, 200.0, 0.1, true), Verdict::none);  // free flight: no cycle ended
+  EXPECT_DOUBLE_EQ(c.inherited(), 0.0);
+  EXPECT_EQ(c.update(30.0, 200.0, 0.1, true), Verdict::none);
+  EXPECT_DOUBLE_EQ(c.energy(), 30.0);
+  EXPECT_EQ(c.update(250.0, 200.0, 0.1, true), Verdict::breaks);
+  EXPECT_DOUBLE_EQ(c.energy(), 250.0);
+}
+
+// Partial unloading of the inherited contact lowers the offset: reloading from there counts.
+TEST(LoadingCycle, ReloadingAfterPartialUnloadingCountsFromTheLowestLevel) {
+  LoadingCycle c;
+  c.inherit(100.0);
+  c.update(100.0, 200.0, 0.1, true);
+  c.update(40.0, 200.0, 0.1, true);
+  EXPECT_EQ(c.update(140.0, 200.0, 0.1, true), Verdict::none);
+  EXPECT_DOUBLE_EQ(c.energy(), 100.0);
+  EXPECT_EQ(c.update(250.0, 200.0, 0.1, true), Verdict::breaks);  // 250 − 40 = 210 > 200
+}
+
+// A first cycle that never starts (energy always below e_min) ends nothing and damages nothing.
+TEST(LoadingCycle, FirstCycleThatNeverStartsEndsNothing) {
+  LoadingCycle c;
+  for (double e : {0.01, 0.05, 0.09, 0.0}) EXPECT_EQ(c.update(e, 200.0, 0.1, true), Verdict::none);
+  EXPECT_FALSE(c.loading());
+  EXPECT_DOUBLE_EQ(c.peak(), 0.0);
+}
+
 }  // namespace
 }  // namespace crush::tavares
