@@ -483,7 +483,7 @@ void FixBreakageTavares::break_bodies(
     const OwnedBody &owner = owners.at(id);
     crush::tavares::BreakageReport report;
     try {
-      report = population_.break_body(id, owner.pose, contacts.at(id).point, update->ntimestep,
+      report = population_.break_body(id, owner.pose, contacts.at(id), update->ntimestep,
                                       clock_);
     } catch (const std::exception &e) {
       fail("body " + std::to_string(id) + " cannot break: " + e.what());

@@ -13,6 +13,12 @@
 
 namespace crush::tavares {
 
+FragmentOptions::Fill parse_fragment_fill(const std::string &text) {
+  if (text == "cell") return FragmentOptions::Fill::cell;
+  if (text == "clump") return FragmentOptions::Fill::clump;
+  throw std::invalid_argument("keyword fragment_fill: '" + text + "' is not allowed; allowed are cell, clump");
+}
+
 double volume_equivalent_size(double volume) { return std::cbrt(6.0 * volume / M_PI); }
 
 ConvexPolyhedron inscribed_polyhedron(double radius, int n) {
@@ -36,11 +42,19 @@ double room_in_clump(const std::vector<Sphere> &clump, const Eigen::Vector3d &x)
   return room;
 }
 
-// The cell described in its own principal frame, and where that frame sits in the parent's. Its
-// clump stays inside the parent's clump when the cell reaches into it (confined = false if not).
+// Largest radius of a sphere centred at x (parent frame) that stays clear of the partner of every
+// held contact: the partner is the half-space beyond the plane through q − δ·n normal to n, so the
+// sphere may touch it but not overlap it (only the contact's holder keeps the overlap).
+double room_before_partners(const std::vector<HeldContact> &contacts, const Eigen::Vector3d &x) {
+  double room = std::numeric_limits<double>::infinity();
+  for (const HeldContact &c : contacts) room = std::min(room, c.normal.dot(c.point - x) - c.overlap);
+  return room;
+}
+
+// The cell described in its own principal frame, and where that frame sits in the parent's, with
+// its clump (see FragmentOptions::fill); no spheres when the clump found no room.
 FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
-                           const FragmentOptions &options, const std::vector<Sphere> &clump,
-                           bool &confined) {
+                           const FragmentOptions &options, const BreakingBody &parent) {
   const MassProperties mp = cell.mass_properties(density);
   Eigen::Matrix3d axes = mp.principal_axes;
   if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
@@ -53,18 +67,81 @@ FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
   f.moments = mp.principal_moments;
   f.size = volume_equivalent_size(mp.volume);
   const int n = f.size < options.single_sphere_size ? 1 : options.spheres;
-  confined = true;
-  if (!clump.empty()) {
-    const auto room = [&](const Eigen::Vector3d &x) {
-      return room_in_clump(clump, mp.centroid + axes * x);
-    };
-    f.spheres = fill_within(f.shape, n, room);
-  }
-  if (f.spheres.empty()) {
-    confined = clump.empty();
+  const auto in_parent = [&](const Eigen::Vector3d &x) -> Eigen::Vector3d {
+    return mp.centroid + axes * x;
+  };
+  if (options.fill == FragmentOptions::Fill::clump && !parent.clump.empty()) {
+    f.spheres = fill_within(f.shape, n, [&](const Eigen::Vector3d &x) {
+      return std::min(room_in_clump(parent.clump, in_parent(x)),
+                      room_before_partners(parent.contacts, in_parent(x)));
+    });
+  } else if (!parent.contacts.empty()) {
+    f.spheres = fill_within(f.shape, n, [&](const Eigen::Vector3d &x) {
+      return room_before_partners(parent.contacts, in_parent(x));
+    });
+  } else {
     f.spheres = fill(f.shape, n);
   }
   return f;
+}
+
+// Radius of the largest sphere inside `shape` whose deepest point along n is q (centre q − r·n),
+// at most rmax; negative when q lies outside the shape. The sphere is inside the half-space
+// m·x ≤ b when r·(1 − m·n) ≤ b − m·q.
+double reaching_radius(const ConvexPolyhedron &shape, const Eigen::Vector3d &q,
+                       const Eigen::Vector3d &n, double rmax) {
+  double r = rmax;
+  const double tolerance = 1e-9 * shape.extents().maxCoeff();
+  for (const Plane &plane : shape.planes()) {
+    const double gap = -plane.signed_distance(q);
+    if (gap < -tolerance) return -1.0;
+    const double slope = 1.0 - plane.normal.dot(n);
+    if (slope > 1e-12) r = std::min(r, gap / slope);
+  }
+  return r;
+}
+
+// Candidate deepest points of a contact: q and three rings in its contact disc, the circle of
+// radius √(2 r δ) where the carrying sphere cuts the partner's surface, at q's depth.
+std::vector<Eigen::Vector3d> contact_disc(const HeldContact &c) {
+  const double a = std::sqrt(2.0 * c.radius * c.overlap);
+  const Eigen::Vector3d u = c.normal.unitOrthogonal(), v = c.normal.cross(u);
+  std::vector<Eigen::Vector3d> points = {c.point};
+  for (const double ring : {a / 3.0, 2.0 * a / 3.0, a})
+    for (int k = 0; k < 12; ++k) {
+      const double t = 2.0 * M_PI * k / 12.0;
+      points.push_back(c.point + ring * (std::cos(t) * u + std::sin(t) * v));
+    }
+  return points;
+}
+
+// Each contact goes on with one cell: the one that fits the largest sphere whose deepest point
+// lies in the contact disc at the parent's overlap (at most the carrying sphere's radius, at
+// least twice the overlap so that its centre stays clear of the partner's surface). One holder
+// per contact: its elastic energy ½K_f δ² stays below the parent's ½K δ² (K grows with the size),
+// so the replacement stores no more than the parent did. Contacts without a holder are dropped.
+void carry_contacts(const std::vector<HeldContact> &contacts, std::vector<FragmentBody> &cells,
+                    BreakageOutcome &out) {
+  for (const HeldContact &c : contacts) {
+    FragmentBody *holder = nullptr;
+    Sphere best{Eigen::Vector3d::Zero(), 2.0 * c.overlap};
+    for (const Eigen::Vector3d &p : contact_disc(c)) {
+      for (FragmentBody &f : cells) {
+        const Eigen::Vector3d q = f.axes.transpose() * (p - f.offset);
+        const Eigen::Vector3d n = f.axes.transpose() * c.normal;
+        const double r = reaching_radius(f.shape, q, n, c.radius);
+        if (r >= best.radius && r > 0.0) {
+          holder = &f;
+          best = {q - r * n, r};
+        }
+      }
+    }
+    if (holder) {
+      holder->spheres.push_back(best);
+      ++holder->held_contacts;
+    }
+    ++(holder ? out.carried_contacts : out.dropped_contacts);
+  }
 }
 
 }  // namespace
@@ -77,11 +154,23 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
   if (options.spheres < 1 || options.fines_cells < 1)
     throw std::invalid_argument("breakage: spheres and fines cells must be >= 1");
   const double density = body.mass / body.shape.volume();
-  const double size = volume_equivalent_size(body.shape.volume());
+  const double size = body.size > 0.0 ? body.size : volume_equivalent_size(body.shape.volume());
 
   BreakageOutcome out;
   const StrengthDistribution strength(parameters, size);
   out.t10 = breakage_t10(parameters, strength, body.breakage_energy, body.fracture_energy);
+  if (size <= parameters.min_size) {  // too small to split into bodies: all of it is fines
+    FragmentBody whole;
+    whole.shape = body.shape;
+    whole.axes = Eigen::Matrix3d::Identity();
+    whole.offset = Eigen::Vector3d::Zero();
+    whole.mass = body.mass;
+    whole.density = density;
+    whole.size = size;
+    out.unsimulated.push_back(std::move(whole));
+    out.dropped_contacts = static_cast<int>(body.contacts.size());
+    return out;
+  }
   const ProgenyCurve curve(parameters, out.t10);
   BodyRng sizes(seed, body.id, body.generation, RandomStream::fragments);
   const FragmentSample sample =
@@ -93,24 +182,31 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
   for (const Fragment &f : sample.fragments) volumes.push_back(f.mass / density);
   const int fines_cells = sample.fines.mass > 0.0 ? options.fines_cells : 0;
   for (int k = 0; k < fines_cells; ++k) volumes.push_back(sample.fines.mass / density / fines_cells);
+  std::vector<FragmentBody> cells;  // the resolved ones
+  std::vector<ConvexPolyhedron> fines_cells_of_split;
   if (volumes.size() == 1) {  // nothing to cut: the body survives as one fragment
-    bool confined = true;
-    out.fragments.push_back(describe_cell(body.shape, density, options, body.clump, confined));
-    return out;
+    cells.push_back(describe_cell(body.shape, density, options, body));
+  } else {
+    SplitOptions split_options;
+    split_options.impact_concentration = options.impact_concentration;
+    const SplitResult split = split_detailed(
+        body.shape, volumes, body.impact,
+        body_key(seed, body.id, body.generation, RandomStream::geometry), split_options);
+    const size_t resolved = sample.fragments.size();
+    for (size_t i = 0; i < resolved; ++i)
+      cells.push_back(describe_cell(split.cells[i], density, options, body));
+    fines_cells_of_split.assign(split.cells.begin() + resolved, split.cells.end());
   }
-
-  SplitOptions split_options;
-  split_options.impact_concentration = options.impact_concentration;
-  const SplitResult split = split_detailed(body.shape, volumes, body.impact,
-                                           body_key(seed, body.id, body.generation,
-                                                    RandomStream::geometry),
-                                           split_options);
-  out.max_cell_volume_error = split.max_relative_volume_error;
-  const size_t resolved = sample.fragments.size();
-  for (size_t i = 0; i < resolved; ++i) {
-    bool confined = true;
-    FragmentBody f = describe_cell(split.cells[i], density, options, body.clump, confined);
-    (confined ? out.fragments : out.unsimulated).push_back(std::move(f));
+  carry_contacts(body.contacts, cells, out);
+  // A cell is simulated when it has spheres and is larger than min_size (cells carry exact
+  // volumes, not the sampled ones: the size that decides is the breakage model's own).
+  for (FragmentBody &f : cells) {
+    const bool simulated = !f.spheres.empty() && f.size > parameters.min_size;
+    if (!simulated) {
+      out.carried_contacts -= f.held_contacts;
+      out.dropped_contacts += f.held_contacts;
+    }
+    (simulated ? out.fragments : out.unsimulated).push_back(std::move(f));
   }
 
   // Cells carry their exact volumes; the sample's masses only shaped them. Masses follow the cells,
@@ -120,9 +216,9 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
   for (const FragmentBody &f : out.unsimulated) resolved_mass += f.mass;
   out.fines.mass = std::max(0.0, body.mass - resolved_mass);
   double fines_volume = 0.0;
-  for (size_t i = resolved; i < split.cells.size(); ++i) {
-    fines_volume += split.cells[i].volume();
-    out.fines_offset += split.cells[i].volume() * split.cells[i].centroid();
+  for (const ConvexPolyhedron &cell : fines_cells_of_split) {
+    fines_volume += cell.volume();
+    out.fines_offset += cell.volume() * cell.centroid();
   }
   if (fines_volume > 0.0) out.fines_offset /= fines_volume;
   return out;

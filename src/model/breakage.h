@@ -1,4 +1,4 @@
-// One breakage event of SPEC §3.3–3.5, end to end and without LIGGGHTS: t10 from the breakage
+// One breakage event (docs/model.md §3.4–3.7), end to end and without LIGGGHTS: t10 from the breakage
 // energy, fragment masses from the progeny curve, Voronoi cells of the parent's polyhedron with
 // those masses (smaller cells near the contact that broke it), a sphere clump per cell, and the
 // fines. Every fragment is described in its own principal frame, placed in the parent's frame.
@@ -6,6 +6,7 @@
 #define CRUSH_MODEL_BREAKAGE_H
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "model/clump.h"
@@ -21,6 +22,24 @@ struct FragmentOptions {
   double single_sphere_size = 0.0;    // fragments with d_eq below this are one sphere (m)
   double impact_concentration = 1.0;  // how strongly small cells gather at the impact point
   int fines_cells = 4;                // cells that carry the fines' volume (removed, not simulated)
+  // Where fragment spheres may go: `cell` fills each cell up to its faces, no deeper into the
+  // parent's contact partners than the parent's overlap; `clump` keeps them inside the parent's
+  // own clump as well (cells without room there become unresolved pieces).
+  enum class Fill { cell, clump };
+  Fill fill = Fill::cell;
+};
+
+// "cell" or "clump"; throws std::invalid_argument naming the keyword otherwise.
+FragmentOptions::Fill parse_fragment_fill(const std::string &text);
+
+// A contact the breaking body holds: where the sphere that carries it reaches deepest into the
+// partner (a wall or another body), in the body frame.
+struct HeldContact {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();   // deepest point q of the sphere
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // unit, from the body toward the partner
+  double overlap = 0.0;  // m
+  double radius = 0.0;   // of the sphere that carries it, m
+  double force = 0.0;    // normal force, N
 };
 
 // A parent body at the moment it breaks. The shape is in the body frame: centroid at the origin.
@@ -35,6 +54,11 @@ struct BreakingBody {
   // The body's own clump (body frame). Fragment spheres stay inside it where they can, so that
   // the replacement creates no overlap with neighbours that the body did not already have.
   std::vector<Sphere> clump;
+  // Its contacts now. The fragment whose cell holds a contact's deepest point goes on touching the
+  // same partner with the same overlap (docs/model.md §3.6): its clump gets a sphere inside its cell
+  // with that deepest point.
+  std::vector<HeldContact> contacts;
+  double size = 0.0;  // L, m; 0: the volume-equivalent diameter of the shape
 };
 
 struct FragmentBody {
@@ -46,6 +70,7 @@ struct FragmentBody {
   Eigen::Vector3d moments;  // principal moments of inertia, kg·m²
   double size = 0.0;        // volume-equivalent diameter, m
   std::vector<Sphere> spheres;  // the clump, in the principal frame, inside the cell
+  int held_contacts = 0;        // the last ones of `spheres` carry on contacts of the parent
 };
 
 struct BreakageOutcome {
@@ -55,11 +80,14 @@ struct BreakageOutcome {
   // Centroid of the fines' cells in the parent frame: the fines leave with the parent's rigid-body
   // velocity there, which conserves the linear momentum of the replaced set exactly.
   Eigen::Vector3d fines_offset = Eigen::Vector3d::Zero();
-  double max_cell_volume_error = 0.0;  // relative, of the Voronoi split
-  // Cells of resolved size with no room inside the parent's clump (they lie where the clump does
-  // not reach, at the surface): simulating them would create overlaps the parent did not have,
-  // so they leave as unresolved pieces of their own size (mass, size and offset only).
+  // Cells that leave as unresolved pieces of their own size (mass, size and offset only): cells
+  // with no room inside the parent's clump (they lie where the clump does not reach, at the
+  // surface: simulating them would create overlaps the parent did not have), cells that came out
+  // no larger than min_size, and the whole body when it is itself no larger than min_size.
   std::vector<FragmentBody> unsimulated;
+  // The parent's contacts that a fragment carries on, and those it could not (their deepest point
+  // lies in fines or in a cell without room for a sphere that reaches it).
+  int carried_contacts = 0, dropped_contacts = 0;
 };
 
 // Breaks the body. Deterministic for (seed, id, generation). Masses of fragments and fines add up

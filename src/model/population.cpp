@@ -144,8 +144,8 @@ void Population::add_fines(long long id, const Body &body, double mass, double s
   fines_.push_back(row);
 }
 
-BreakageReport Population::break_body(long long id, const Pose &pose,
-                                      const Eigen::Vector3d &impact, long long step, double time) {
+BreakageReport Population::break_body(long long id, const Pose &pose, const BodyContact &contact,
+                                      long long step, double time) {
   const auto found = bodies_.find(id);
   if (found == bodies_.end())
     throw std::invalid_argument("body " + std::to_string(id) + " is not tracked");
@@ -158,7 +158,22 @@ BreakageReport Population::break_body(long long id, const Pose &pose,
   breaking.fracture_energy = body.fracture_energy;
   breaking.breakage_energy = body.cycle.energy();
   breaking.clump = body.clump;
-  breaking.impact = pose.rotation.transpose() * (impact - pose.centre);
+  breaking.size = body.size;
+  const auto to_body = [&](const Eigen::Vector3d &x) {
+    return Eigen::Vector3d(pose.rotation.transpose() * (x - pose.centre));
+  };
+  breaking.impact = to_body(contact.point);
+  double largest = 0.0;
+  for (const HeldContact &held : contact.held) {
+    HeldContact c = held;
+    c.point = to_body(held.point);
+    c.normal = pose.rotation.transpose() * held.normal;
+    breaking.contacts.push_back(c);
+    if (held.force > largest) {
+      largest = held.force;
+      breaking.impact = c.point;
+    }
+  }
   const BreakageOutcome outcome = tavares::break_body(parameters_, options_, breaking, seed_);
 
   for (const FragmentBody &f : outcome.fragments) {
@@ -201,6 +216,8 @@ BreakageReport Population::break_body(long long id, const Pose &pose,
   report.fines_mass = event.fines_mass;
   report.fragments = event.fragments;
   report.unsimulated = static_cast<int>(outcome.unsimulated.size());
+  report.carried_contacts = outcome.carried_contacts;
+  report.dropped_contacts = outcome.dropped_contacts;
   return report;
 }
 

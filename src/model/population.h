@@ -55,6 +55,7 @@ struct BodyContact {
   double energy = 0.0;            // elastic energy summed over its contacts, J
   double largest_force = 0.0;     // N
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // where the largest force acts, space
+  std::vector<HeldContact> held;  // per sphere in contact, its largest contact (space frame)
 };
 
 // Mass, linear momentum and kinetic energy (translation + rotation) of a set of bodies, as the
@@ -84,6 +85,7 @@ struct BreakageReport {
   int generation = 0;
   double size = 0.0, energy = 0.0, strength = 0.0, t10 = 0.0, fines_mass = 0.0;
   int fragments = 0, unsimulated = 0;
+  int carried_contacts = 0, dropped_contacts = 0;
 };
 
 class Population {
@@ -103,9 +105,11 @@ class Population {
   // none): damages bodies whose sub-critical cycle ended and returns the ids that break now.
   std::vector<long long> follow_cycles(const std::map<long long, BodyContact> &contacts,
                                        long long step, double time, bool breakable);
-  // Breaks a body that follow_cycles named, at its pose now with the contact point in space:
-  // fragments and fines wait for the replacement. Throws std::invalid_argument when it cannot.
-  BreakageReport break_body(long long id, const Pose &pose, const Eigen::Vector3d &impact,
+  // Breaks a body that follow_cycles named, at its pose now with its contacts of this step:
+  // fragments and fines wait for the replacement; the fragments whose cells hold a contact go on
+  // touching its partner. The impact point that gathers the small cells is the deepest point of
+  // the contact with the largest force. Throws std::invalid_argument when it cannot break.
+  BreakageReport break_body(long long id, const Pose &pose, const BodyContact &contact,
                             long long step, double time);
 
   // Bodies waiting for the next exchange (fed ones and fragments).

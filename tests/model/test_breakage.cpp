@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "model/body_random.h"
+#include "model/clump.h"
 
 namespace crush::tavares {
 namespace {
@@ -98,12 +99,14 @@ TEST(Breakage, InscribedPolyhedronStaysInsideTheSphere) {
 namespace crush::tavares {
 namespace {
 
-TEST(Breakage, FragmentSpheresStayInsideTheParentClump) {
+TEST(Breakage, FragmentSpheresStayInsideTheParentClumpWithClumpFill) {
   Parameters p;
   p.min_size = 2e-3;
   BreakingBody body = box_body(4, 900.0);
   body.clump = fill(body.shape, 12);
-  const BreakageOutcome out = break_body(p, {}, body, 5);
+  FragmentOptions options;
+  options.fill = FragmentOptions::Fill::clump;
+  const BreakageOutcome out = break_body(p, options, body, 5);
   int confined_spheres = 0;
   for (const FragmentBody &f : out.fragments)
     for (const Sphere &s : f.spheres) {
@@ -120,6 +123,131 @@ TEST(Breakage, FragmentSpheresStayInsideTheParentClump) {
   for (const FragmentBody &f : out.fragments) mass += f.mass;
   for (const FragmentBody &f : out.unsimulated) mass += f.mass;
   EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
+}
+
+// Cell fill: every resolved cell gets a clump that reaches close to its faces, and no sphere
+// reaches into the partner of a held contact beyond the holder's.
+TEST(Breakage, CellFillLeavesNoResolvedCellWithoutABodyAndKeepsClearOfThePartner) {
+  Parameters p;
+  p.min_size = 2e-3;
+  BreakingBody body = box_body(4, 900.0);
+  body.clump = fill(body.shape, 12);
+  HeldContact held;
+  held.normal = {1.0, 0.0, 0.0};
+  held.point = {0.012, 0.0, 0.0};
+  held.overlap = 5e-5;
+  held.radius = 0.005;
+  held.force = 1.0;
+  body.contacts = {held};
+  const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 5);
+  for (const FragmentBody &f : out.unsimulated) EXPECT_LE(f.size, p.min_size);
+  double covered = 0.0, volume = 0.0;
+  for (const FragmentBody &f : out.fragments) {
+    for (size_t k = 0; k + f.held_contacts < f.spheres.size(); ++k) {
+      const Eigen::Vector3d centre = f.offset + f.axes * f.spheres[k].centre;
+      EXPECT_LE(centre.x() + f.spheres[k].radius, held.point.x() - held.overlap + 1e-12);
+    }
+    if (f.size < 4e-3) continue;
+    covered += clump_quality(f.shape, f.spheres, 4000).coverage * f.shape.volume();
+    volume += f.shape.volume();
+  }
+  EXPECT_GT(covered / volume, 0.5);
+}
+
+
+// A parent that is just above min_size splits or turns to fines without error; one at or below it
+// is all fines. Both size measures: the polyhedron's volume-equivalent diameter (fed bodies and
+// fragments) and a given size (a plain sphere's diameter, larger than its inscribed polyhedron's).
+TEST(Breakage, ParentsNearMinSizeNeverFailAndKeepTheirMass) {
+  Parameters p;
+  p.min_size = 1.5e-3;
+  FragmentOptions options;
+  options.single_sphere_size = 4e-3;
+  for (const double factor : {0.97, 0.999, 1.001, 1.03, 1.2}) {
+    for (const bool sphere : {false, true}) {
+      BreakingBody b;
+      b.id = 5;
+      const double size = factor * p.min_size;
+      if (sphere) {
+        b.shape = inscribed_polyhedron(size / 2.0);
+        b.size = size;
+        b.clump = {{Eigen::Vector3d::Zero(), size / 2.0}};
+      } else {
+        const double side = size * std::cbrt(M_PI / 6.0);  // a cube of d_eq = size
+        b.shape = ConvexPolyhedron::box(Eigen::Vector3d::Constant(-side / 2), Eigen::Vector3d::Constant(side / 2));
+      }
+      b.mass = 2700.0 * b.shape.volume();
+      b.fracture_energy = 300.0;
+      b.breakage_energy = 900.0;
+      BreakageOutcome out;
+      ASSERT_NO_THROW(out = break_body(p, options, b, 3)) << "factor " << factor << " sphere " << sphere;
+      double mass = out.fines.mass;
+      for (const FragmentBody &f : out.fragments) {
+        mass += f.mass;
+        EXPECT_GT(f.size, p.min_size);
+      }
+      for (const FragmentBody &f : out.unsimulated) mass += f.mass;
+      EXPECT_NEAR(mass, b.mass, 1e-12 * b.mass);
+      const double l = sphere ? size : volume_equivalent_size(b.shape.volume());
+      if (l <= p.min_size) {
+        EXPECT_TRUE(out.fragments.empty());
+        ASSERT_EQ(out.unsimulated.size(), 1u);
+        EXPECT_DOUBLE_EQ(out.unsimulated[0].mass, b.mass);
+      }
+    }
+  }
+}
+
+// The fragment whose cell holds the parent's contact goes on touching the partner with the same
+// overlap: a sphere inside its cell whose deepest point is the parent's.
+TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
+  Parameters p;
+  p.min_size = 1e-3;
+  int carried = 0;
+  for (long long id = 1; id <= 10; ++id) {
+    BreakingBody body = box_body(id, 400.0 + 30.0 * id);
+    body.clump = fill_within(body.shape, 8, nullptr);
+    const Eigen::Vector3d n(1.0, 0.0, 0.0);
+    const Sphere *outer = &body.clump[0];
+    for (const Sphere &s : body.clump)
+      if (s.centre.dot(n) + s.radius > outer->centre.dot(n) + outer->radius) outer = &s;
+    HeldContact held;
+    held.point = outer->centre + outer->radius * n;
+    held.normal = n;
+    held.overlap = 1e-4;
+    held.radius = outer->radius;
+    held.force = 1e4;
+    body.contacts = {held};
+    body.impact = held.point;
+    const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 7);
+    ASSERT_EQ(out.carried_contacts + out.dropped_contacts, 1);
+    if (out.dropped_contacts) continue;  // its point fell into fines: booked, not carried
+    ++carried;
+    int holders = 0;
+    for (const FragmentBody &f : out.fragments) {
+      if (!f.held_contacts) continue;
+      ++holders;
+      const Sphere &s = f.spheres.back();
+      const Eigen::Vector3d centre = f.offset + f.axes * s.centre;  // parent frame
+      // Its deepest point lies in the parent's contact disc, at the parent's depth.
+      const Eigen::Vector3d deepest = centre + s.radius * n;
+      EXPECT_NEAR((deepest - held.point).dot(n), 0.0, 1e-12);
+      EXPECT_LE((deepest - held.point).norm(), std::sqrt(2.0 * held.radius * held.overlap) * (1 + 1e-9));
+      EXPECT_GE(s.radius, 2.0 * held.overlap);
+      EXPECT_LE(s.radius, outer->radius * (1.0 + 1e-12));
+      EXPECT_GE(f.shape.inscribed_radius(s.centre), s.radius * (1.0 - 1e-9));
+      // Against the partner's plane x = q.x − δ: the same overlap δ.
+      EXPECT_NEAR(centre.x() + s.radius - (held.point.x() - held.overlap), held.overlap, 1e-12);
+      // No sphere of a sibling overlaps it.
+      for (const FragmentBody &g : out.fragments) {
+        if (&g == &f) continue;
+        for (const Sphere &t : g.spheres)
+          EXPECT_GE((g.offset + g.axes * t.centre - centre).norm(), s.radius + t.radius - 1e-12);
+      }
+    }
+    EXPECT_EQ(holders, 1);
+  }
+  EXPECT_GE(carried, 7);  // most contacts lie in a resolved fragment's cell
 }
 
 }  // namespace

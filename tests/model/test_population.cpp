@@ -99,7 +99,7 @@ TEST(Population, BreaksAboveItsFractureEnergyIntoFragmentsThatConserveMassAndMom
   const auto contacts = contact(id, e_b, parent.mass, pose.centre + pose.rotation * Eigen::Vector3d(0.012, 0, 0));
   const std::vector<long long> breaking = pop.follow_cycles(contacts, 5, 1e-5, true);
   ASSERT_EQ(breaking, std::vector<long long>{id});
-  const BreakageReport report = pop.break_body(id, pose, contacts.at(id).point, 5, 1e-5);
+  const BreakageReport report = pop.break_body(id, pose, contacts.at(id), 5, 1e-5);
   EXPECT_EQ(pop.find(id), nullptr);
   EXPECT_DOUBLE_EQ(report.energy, e_b);
   // t10 = A [1 − exp(−b′ e_b / E50b)] with E50b = P⁻¹(P(e_b)/2) (t10_norm e50b, the default).
@@ -146,7 +146,7 @@ TEST(Population, ReplacementReportsMomentumAndEnergyThatTheSimulationChanged) {
   ASSERT_FALSE(pop.follow_cycles(contacts, 1, 0.0, true).empty());
   Pose pose;
   pose.velocity = {10.0, 0.0, 0.0};
-  pop.break_body(id, pose, contacts.at(id).point, 1, 0.0);
+  pop.break_body(id, pose, contacts.at(id), 1, 0.0);
   const ReplacementPlan plan = pop.plan_replacement({{id, pose}});
   std::map<long long, Motion> after = motion_of(plan);
   after[id].momentum *= 1.01;
@@ -183,7 +183,7 @@ TEST(Population, RestartRecordRestoresTheWholeState) {
   const double mass = pop.find(id)->mass;
   const auto contacts = contact(id, 1.2 * pop.find(id)->fracture_energy, mass);
   pop.follow_cycles(contacts, 1, 0.0, true);
-  pop.break_body(id, Pose{}, contacts.at(id).point, 1, 0.0);  // fragments pending
+  pop.break_body(id, Pose{}, contacts.at(id), 1, 0.0);  // fragments pending
   const std::vector<double> state = pop.serialise();
   Population copy = population(5e-3);  // other parameters: the record holds the state only
   copy.restore(state);
@@ -208,7 +208,7 @@ TEST(Population, LedgerAddsUpToTheFeedMass) {
   const long long id = fed_body(pop);
   const auto contacts = contact(id, 3.0 * pop.find(id)->fracture_energy, pop.find(id)->mass);
   pop.follow_cycles(contacts, 1, 0.0, true);
-  pop.break_body(id, Pose{}, contacts.at(id).point, 1, 0.0);
+  pop.break_body(id, Pose{}, contacts.at(id), 1, 0.0);
   const Ledger ledger = pop.ledger({}, 0.5, {{"rpm", "1000"}});
   double mass = 0.0;
   for (const LedgerRow &row : ledger.rows) mass += row.mass;
@@ -225,7 +225,7 @@ TEST(Population, RefusesBadParametersAndUnknownBodies) {
   o.single_sphere_size = -1.0;
   EXPECT_THROW(Population(Parameters{}, o, 1), std::invalid_argument);
   Population pop = population();
-  EXPECT_THROW(pop.break_body(42, Pose{}, Eigen::Vector3d::Zero(), 0, 0.0), std::invalid_argument);
+  EXPECT_THROW(pop.break_body(42, Pose{}, BodyContact{}, 0, 0.0), std::invalid_argument);
 }
 
 }  // namespace
