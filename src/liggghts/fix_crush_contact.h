@@ -44,12 +44,13 @@ class FixCrushContact : public Fix {
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
 
-  // Called by the contact models for an owned atom i in contact.
+  // Called by crush::glue::ContactEnergyTally for an owned atom i in contact.
   void tally(int i, double energy, double normal_force) {
     contact_[i][0] += energy;
     contact_[i][1] = std::max(contact_[i][1], normal_force);
   }
-  // Called by the contact models for a wall contact of a time step (not at setup): F·v_wall·dt.
+  // Called by crush::glue::ContactEnergyTally for a wall contact of a time step (not at setup):
+  // F·v_wall·dt.
   void add_wall_work(double work) { wall_work_ += work; }
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }

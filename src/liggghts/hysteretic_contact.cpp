@@ -1,8 +1,8 @@
 #include "liggghts/hysteretic_contact.h"
 
 #include <cstdlib>
-#include <map>
 
+#include "contact_models.h"
 #include "error.h"
 #include "fix_property_global.h"
 #include "lammps.h"
@@ -10,9 +10,26 @@
 
 namespace crush::glue {
 
-ContactSplit &contact_split(const LIGGGHTS::ContactModels::ContactModelBase *owner) {
-  static std::map<const LIGGGHTS::ContactModels::ContactModelBase *, ContactSplit> splits;
-  return splits[owner];
+namespace {
+const char *const kHandOverName = "crush_hand_over";
+}  // namespace
+
+ContactHandOver ContactHandOver::add(LIGGGHTS::IContactHistorySetup *hsetup,
+                                     LIGGGHTS::ContactModels::ContactModelBase *owner) {
+  const int offset = hsetup->add_history_value("hystSpringI", "0");
+  hsetup->add_history_value("hystSpringJ", "0");
+  hsetup->add_history_value("hystFirstTouch", "0");
+  owner->add_history_offset(kHandOverName, offset);
+  return ContactHandOver(offset);
+}
+
+ContactHandOver ContactHandOver::find(LAMMPS_NS::LAMMPS *lmp,
+                                      LIGGGHTS::ContactModels::ContactModelBase *owner,
+                                      const char *caller) {
+  const int offset = owner->get_history_offset(kHandOverName);
+  if (offset < 0)
+    contact_error(lmp, std::string(caller) + " needs the normal model hysteretic/linear");
+  return ContactHandOver(offset);
 }
 
 namespace {

@@ -1,6 +1,6 @@
 // Shared pieces of the hysteretic/linear normal and linear/coulomb tangential contact models:
-// their model identifiers, the per-contact data the normal model hands to the tangential model,
-// and the reading of the optional material properties they add to LIGGGHTS's set.
+// their model identifiers, the per-contact values the normal model hands on, and the reading of
+// the optional material properties they add to LIGGGHTS's set.
 #ifndef CRUSH_LIGGGHTS_HYSTERETIC_CONTACT_H
 #define CRUSH_LIGGGHTS_HYSTERETIC_CONTACT_H
 
@@ -9,26 +9,52 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 }
-namespace LIGGGHTS::ContactModels {
+namespace LIGGGHTS {
+class IContactHistorySetup;
+namespace ContactModels {
 class ContactModelBase;
 
 // Model identifiers are 6 bits; LIGGGHTS's own models use low numbers, ours start at 40.
 static const int HYSTERETIC_LINEAR = 40;
 static const int LINEAR_COULOMB = 40;
-}  // namespace LIGGGHTS::ContactModels
+}  // namespace ContactModels
+}  // namespace LIGGGHTS
 
 namespace crush::glue {
 
-// What the normal model computed for the contact being evaluated right now, read by the tangential
-// model of the same contact model right after it (LIGGGHTS calls them in that order).
-struct ContactSplit {
-  double spring_i = 0.0;  // K_i' of body i (E_i·L_i·softening)
-  double spring_j = 0.0;  // K_j' of body j; 0 for a wall (the wall takes no energy)
-  bool fresh = true;      // first step of this contact: no history to continue
-};
+// What the normal model hands on about the contact it has just evaluated, to the tangential model
+// and the energy tally that LIGGGHTS calls right after it for the same contact: the stiffness
+// K_i' = E_i·L_i·softening of each body (K_j' = 0 for a wall, which takes no energy) and whether
+// the contact has no history to continue (first touch).
+// The values live in the contact's own history, LIGGGHTS's per-contact data, at an offset the
+// normal model registers by name with the contact model both sub-models belong to
+// (ContactModelBase::add_history_offset, as LIGGGHTS's own normal models hand values to the other
+// sub-models). The normal model rewrites them at every evaluation of the contact, so nothing in them
+// carries over from one step to the next.
+class ContactHandOver {
+ public:
+  ContactHandOver() = default;  // none yet
+  // Adds the values to the contact history and registers their offset (the normal model).
+  static ContactHandOver add(LIGGGHTS::IContactHistorySetup *hsetup,
+                             LIGGGHTS::ContactModels::ContactModelBase *owner);
+  // The hand-over of the normal model of `owner`; stops with an error naming `caller` if it has none.
+  static ContactHandOver find(LAMMPS_NS::LAMMPS *lmp, LIGGGHTS::ContactModels::ContactModelBase *owner,
+                              const char *caller);
 
-// The ContactSplit shared by the sub-models of one LIGGGHTS contact model.
-ContactSplit &contact_split(const LIGGGHTS::ContactModels::ContactModelBase *owner);
+  void write(double *contact_history, double spring_i, double spring_j, bool first_touch) const {
+    double *const values = contact_history + offset_;
+    values[0] = spring_i;
+    values[1] = spring_j;
+    values[2] = first_touch ? 1.0 : 0.0;
+  }
+  double spring_i(const double *contact_history) const { return contact_history[offset_]; }
+  double spring_j(const double *contact_history) const { return contact_history[offset_ + 1]; }
+  bool first_touch(const double *contact_history) const { return contact_history[offset_ + 2] != 0.0; }
+
+ private:
+  explicit ContactHandOver(int offset) : offset_(offset) {}
+  int offset_ = -1;
+};
 
 // Value of the optional `fix property/global NAME scalar V`, or `fallback` when the deck has none.
 // Stops with an error naming the property, the value and [lo, hi] when V is outside.

@@ -1,14 +1,16 @@
-// Normal contact model `hysteretic/linear` (SPEC §2.1): hysteretic linear spring of Walton–Braun
-// type, no viscous term. Stiffness from Young's modulus and the body size L (the volume-equivalent
-// diameter of the body from its mass and density, so a multisphere body has the stiffness of its
-// whole body, whatever its number of spheres): K_i = E_i·L_i·softening, pairs 1/K_nl = 1/K_i + 1/K_j,
-// walls 1/K_nl = 1/(E_p·L_p) + 1/(E_w·L_p) (both times softening); K_nu = K_nl/e².
+// Normal contact model `hysteretic/linear` (docs/model.md §2.1, §2.2): hysteretic linear spring
+// of Walton–Braun type, no viscous term. Stiffness from Young's modulus and the body size L (the
+// volume-equivalent diameter of the body from its mass and density, so a multisphere body has the
+// stiffness of its whole body, whatever its number of spheres): K_i = E_i·L_i·softening, pairs
+// 1/K_nl = 1/K_i + 1/K_j, walls 1/K_nl = 1/(E_p·L_p) + 1/(E_w·L_p) (both times softening);
+// K_nu = K_nl/e².
 //
 // Properties (fix property/global): youngsModulus peratomtype, coefficientRestitution
 // peratomtypepair (0 < e ≤ 1), optional residualForceFactor scalar λ (0 ≤ λ < 1, default 0) and
 // stiffnessSoftening scalar (0 < f ≤ 1, default 1).
 // History per contact: overlap and force of the previous step and the step they belong to (a
-// contact whose history is not from the previous step starts afresh: first touch).
+// contact whose history is not from the previous step starts afresh: first touch); then what it
+// hands on to the tangential model and the energy tally (crush::glue::ContactHandOver).
 #ifndef CRUSH_LIGGGHTS_NORMAL_MODEL_HYSTERETIC_LINEAR_H
 #define CRUSH_LIGGGHTS_NORMAL_MODEL_HYSTERETIC_LINEAR_H
 
@@ -30,10 +32,11 @@ template <>
 class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
  public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *owner)
-      : NormalModelBase(lmp, hsetup, owner), split_(crush::glue::contact_split(owner)) {
+      : NormalModelBase(lmp, hsetup, owner) {
     history_offset_ = hsetup->add_history_value("hystOverlapPrev", "0");
     hsetup->add_history_value("hystForcePrev", "0");
     hsetup->add_history_value("hystStep", "0");
+    hand_over_ = crush::glue::ContactHandOver::add(hsetup, owner);
   }
 
   void registerSettings(Settings &) override {}
@@ -43,7 +46,7 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
     static const char *caller = "model hysteretic/linear";
     registry.registerProperty("youngsModulus", &MODEL_PARAMS::createYoungsModulus);
     registry.connect("youngsModulus", youngs_modulus_, caller);
-    // LIGGGHTS's own check wants e > 0.05; SPEC allows any 0 < e ≤ 1, checked below.
+    // LIGGGHTS's own check wants e > 0.05; docs/model.md §2.1 allows any 0 < e ≤ 1, checked below.
     registry.registerProperty("coeffRest", &MODEL_PARAMS::createCoeffRest, false);
     registry.connect("coeffRest", restitution_, caller);
 
@@ -74,23 +77,22 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
     const double *density = atom->density;
     const double size_i = body_size(sidata.mi, density[sidata.i], sidata.radi);
     const double spring_i = body_stiffness(youngs_modulus_[sidata.itype], size_i, softening_);
-    double loading;
+    double loading, spring_j = 0.0;
     if (sidata.is_wall) {
       loading = series_stiffness(spring_i,
                                  body_stiffness(youngs_modulus_[sidata.jtype], size_i, softening_));
-      split_.spring_j = 0.0;
     } else {
       const double size_j = body_size(sidata.mj, density[sidata.j], sidata.radj);
-      split_.spring_j = body_stiffness(youngs_modulus_[sidata.jtype], size_j, softening_);
-      loading = series_stiffness(spring_i, split_.spring_j);
+      spring_j = body_stiffness(youngs_modulus_[sidata.jtype], size_j, softening_);
+      loading = series_stiffness(spring_i, spring_j);
     }
-    split_.spring_i = spring_i;
 
     double *const history = &sidata.contact_history[history_offset_];
     const double step = static_cast<double>(update->ntimestep);
-    split_.fresh = !(history[2] == step - 1.0 || history[2] == step);
-    const double previous_overlap = split_.fresh ? 0.0 : history[0];
-    const double previous_force = split_.fresh ? 0.0 : history[1];
+    const bool first_touch = !(history[2] == step - 1.0 || history[2] == step);
+    hand_over_.write(sidata.contact_history, spring_i, spring_j, first_touch);
+    const double previous_overlap = first_touch ? 0.0 : history[0];
+    const double previous_force = first_touch ? 0.0 : history[1];
 
     const NormalLaw law = NormalLaw::from_restitution(
         loading, restitution_[sidata.itype][sidata.jtype], residual_factor_);
@@ -129,8 +131,8 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
 
  private:
-  crush::glue::ContactSplit &split_;
   int history_offset_ = 0;
+  crush::glue::ContactHandOver hand_over_;
   double *youngs_modulus_ = nullptr;
   double **restitution_ = nullptr;
   double residual_factor_ = 0.0;

@@ -1,8 +1,9 @@
-// Tangential contact model `linear/coulomb` (SPEC §2.2), used with the normal model
+// Tangential contact model `linear/coulomb` (docs/model.md §2.3), used with the normal model
 // hysteretic/linear: a linear spring K_t = r_K·K_nl on the tangential displacement, rotated into
 // the current tangent plane every step, capped at μ·F_n with μ = μ_s while the contact sticks and
-// μ = μ_d once it slides. It also hands each body its share of the contact's elastic energy
-// (SPEC §2.3), and the work of a wall contact, to fix crush/contact when the deck has one.
+// μ = μ_d once it slides. Its history continues unless the normal model found the contact at first
+// touch (crush::glue::ContactHandOver). Once it has added its force, the contact's energy
+// accounting runs (crush::glue::ContactEnergyTally).
 //
 // Properties (fix property/global): coefficientFriction peratomtypepair (μ_s), optional
 // coefficientFrictionDynamic peratomtypepair (0 ≤ μ_d ≤ μ_s; default μ_s) and
@@ -21,7 +22,7 @@
 #include "tangential_model_base.h"
 #include "update.h"
 
-#include "liggghts/fix_crush_contact.h"
+#include "liggghts/contact_energy_tally.h"
 #include "liggghts/hysteretic_contact.h"
 #include "model/contact_law.h"
 
@@ -32,7 +33,9 @@ template <>
 class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
  public:
   TangentialModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *owner)
-      : TangentialModelBase(lmp, hsetup, owner), split_(crush::glue::contact_split(owner)) {
+      : TangentialModelBase(lmp, hsetup, owner),
+        hand_over_(crush::glue::ContactHandOver::find(lmp, owner, "tangential linear/coulomb")),
+        energy_tally_(hand_over_) {
     history_offset_ = hsetup->add_history_value("coulombFx", "1");
     hsetup->add_history_value("coulombFy", "1");
     hsetup->add_history_value("coulombFz", "1");
@@ -64,7 +67,7 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
     ntypes_ = ntypes;
     stiffness_ratio_ =
         crush::glue::optional_scalar_property(lmp, "tangentialStiffnessRatio", 1.0, 1e-12, 1e12, caller);
-    energy_fix_ = static_cast<FixCrushContact *>(modify->find_fix_style_strict("crush/contact", 0));
+    energy_tally_.connect(modify);
   }
 
   void surfacesIntersect(const SurfacesIntersectData &sidata, ForceData &i_forces,
@@ -73,7 +76,8 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
     double *const history = &sidata.contact_history[history_offset_];
     TangentialState state{{0.0, 0.0, 0.0}, false};
-    if (!split_.fresh) state = {{history[0], history[1], history[2]}, history[3] != 0.0};
+    if (!hand_over_.first_touch(sidata.contact_history))
+      state = {{history[0], history[1], history[2]}, history[3] != 0.0};
 
     const Friction friction{static_friction_[sidata.itype][sidata.jtype],
                             dynamic_friction_[sidata.itype * (ntypes_ + 1) + sidata.jtype]};
@@ -98,19 +102,8 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
         j_forces.delta_torque[k] -= sidata.crj * torque[k];
       }
     }
-    // The whole contact force is in i_forces now (the normal model ran first); the wall's work
-    // counts in time steps only (shearupdate is off in the setup force pass).
-    if (energy_fix_ && sidata.is_wall && sidata.computeflag && sidata.shearupdate && sidata.v_j) {
-      const double *v = sidata.v_j, *force = i_forces.delta_F;
-      energy_fix_->add_wall_work(update->dt * (force[0] * v[0] + force[1] * v[1] + force[2] * v[2]));
-    }
-    if (energy_fix_ && sidata.computeflag) {
-      const double tangential = std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
-      const double fn = scale * sidata.Fn, ft = scale * tangential;
-      energy_fix_->tally(sidata.i, contact_energy_share(fn, ft, split_.spring_i), fn);
-      if (!sidata.is_wall && sidata.j < atom->nlocal)
-        energy_fix_->tally(sidata.j, contact_energy_share(fn, ft, split_.spring_j), fn);
-    }
+    // The whole contact force is in i_forces now (the normal model ran first).
+    energy_tally_.add(sidata, i_forces, f, atom->nlocal, update->dt);
   }
 
   void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) override {
@@ -124,13 +117,13 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
 
  private:
-  crush::glue::ContactSplit &split_;
+  crush::glue::ContactHandOver hand_over_;
+  crush::glue::ContactEnergyTally energy_tally_;
   int history_offset_ = 0;
   int ntypes_ = 0;
   double **static_friction_ = nullptr;
   std::vector<double> dynamic_friction_;
   double stiffness_ratio_ = 1.0;
-  FixCrushContact *energy_fix_ = nullptr;
 };
 
 }  // namespace ContactModels
