@@ -157,7 +157,8 @@ void FixBreakageTavares::parse(int narg, char **arg) {
   const std::vector<std::string> keywords = {
       "e_inf", "d0", "phi", "sigma2", "emax_ratio", "gamma", "A", "b_prime", "e_min", "t10_norm",
       "progeny", "beta_table", "min_size", "spheres", "single_sphere_size",
-      "impact_concentration", "fines_cells", "seed", "out", "ledger_every", "breakage", "label"};
+      "impact_concentration", "fines_cells", "fragment_fill", "inherited", "seed", "out",
+      "ledger_every", "breakage", "label"};
   args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg));
   while (!list.done()) {
     const std::string key = list.keyword();
@@ -165,6 +166,10 @@ void FixBreakageTavares::parse(int narg, char **arg) {
       *real->second.first = args::real(key, list.value(), real->second.second);
     } else if (key == "t10_norm") {
       p.t10_norm = crush::tavares::parse_t10_normalisation(list.value());
+    } else if (key == "inherited") {
+      p.inherited = crush::tavares::parse_inherited_energy(list.value());
+    } else if (key == "fragment_fill") {
+      fragments.fill = crush::tavares::parse_fragment_fill(list.value());
     } else if (key == "progeny") {
       p.progeny = crush::tavares::parse_progeny_family(list.value());
     } else if (key == "beta_table") {

@@ -90,7 +90,8 @@ std::vector<long long> Population::follow_cycles(const std::map<long long, BodyC
     if (!touching && !body.cycle.loading()) continue;
     const double e_c = touching ? contact->second.energy / body.mass : 0.0;
     if (body.newborn) {  // fragments: see LoadingCycle::inherit
-      if (touching && body.birth_step == step) body.cycle.inherit(e_c);
+      if (touching && body.birth_step == step && parameters_.inherited == InheritedEnergy::discount)
+        body.cycle.inherit(e_c);
       body.newborn = false;
     }
     switch (body.cycle.update(e_c, body.fracture_energy, parameters_.e_min, breakable)) {

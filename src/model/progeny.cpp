@@ -48,9 +48,11 @@ double t10(double e_cb, double e_hat, double A, double b_prime) {
 
 double breakage_t10(const Parameters &parameters, const StrengthDistribution &strength, double e_cb,
                     double fracture_energy) {
-  const double e_hat =
-      parameters.t10_norm == T10Normalisation::e50b ? strength.e50b(e_cb) : fracture_energy;
-  return t10(e_cb, e_hat, parameters.A, parameters.b_prime);
+  switch (parameters.t10_norm) {
+    case T10Normalisation::e50b: return t10(e_cb, strength.e50b(e_cb), parameters.A, parameters.b_prime);
+    case T10Normalisation::fracture: return t10(e_cb, fracture_energy, parameters.A, parameters.b_prime);
+    default: return t10(e_cb, 1.0, parameters.A, parameters.b_prime);  // b' in kg/J
+  }
 }
 
 ProgenyCurve::ProgenyCurve(ProgenyFamily family, double t10, const std::vector<BetaRow> &beta_table)

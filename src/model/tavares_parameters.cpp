@@ -92,8 +92,9 @@ std::vector<BetaRow> parse_beta_table(const std::string &text, const std::string
 T10Normalisation parse_t10_normalisation(const std::string &word) {
   if (word == "e50b") return T10Normalisation::e50b;
   if (word == "fracture") return T10Normalisation::fracture;
+  if (word == "dimensional") return T10Normalisation::dimensional;
   throw std::invalid_argument("tavares: t10_norm = '" + word +
-                              "' is not allowed; t10_norm must be e50b or fracture");
+                              "' is not allowed; t10_norm must be e50b, fracture or dimensional");
 }
 
 ProgenyFamily parse_progeny_family(const std::string &word) {
@@ -105,7 +106,11 @@ ProgenyFamily parse_progeny_family(const std::string &word) {
 }
 
 std::string to_string(T10Normalisation normalisation) {
-  return normalisation == T10Normalisation::e50b ? "e50b" : "fracture";
+  switch (normalisation) {
+    case T10Normalisation::e50b: return "e50b";
+    case T10Normalisation::fracture: return "fracture";
+    default: return "dimensional";
+  }
 }
 
 std::string to_string(ProgenyFamily family) {
@@ -118,6 +123,14 @@ std::string to_string(ProgenyFamily family) {
       return "beta";
   }
   return "linear";
+}
+
+
+InheritedEnergy parse_inherited_energy(const std::string &word) {
+  if (word == "discount") return InheritedEnergy::discount;
+  if (word == "count") return InheritedEnergy::count;
+  throw std::invalid_argument("tavares: inherited = '" + word +
+                              "' is not allowed; inherited must be discount or count");
 }
 
 }  // namespace crush::tavares

@@ -14,7 +14,13 @@ namespace crush::tavares {
 enum class T10Normalisation {
   e50b,  // Ê = E50b(e_cb) = P⁻¹(P(e_cb)/2), the median strength of the bodies that break at e_cb
   fracture,  // Ê = E_{n-1}, the body's own current fracture energy
+  dimensional,  // no Ê: t10 = A [1 - exp(-b' e_cb)] with b' in kg/J
 };
+
+// Which contact energy counts for a fragment that is created inside its parent's contact
+// (docs/model.md §3.1): `discount` counts only what the contact adds after the fragment exists
+// (the parent's stored energy was spent on the parent's breakage); `count` counts it all.
+enum class InheritedEnergy { discount, count };
 
 // Family of the progeny cumulative passing curve P(x) built from t10 (docs/model.md §3.5).
 enum class ProgenyFamily { linear, gaudin_schumann, beta };
@@ -41,6 +47,7 @@ struct Parameters {
   std::vector<BetaRow> beta_table;                // needed when progeny == beta
   double e_min = 0.1;        // loading cycles below this specific energy do nothing, J/kg
   double min_size = 1.0e-3;  // fragments smaller than this become unresolved fines, m
+  InheritedEnergy inherited = InheritedEnergy::discount;
 
   // Throws std::invalid_argument naming the keyword, the value and the allowed range for the first
   // parameter out of range (σ² ≤ 0, Emax/E50 ≤ 1, E∞ ≤ 0, d0 < 0, φ < 0, γ ≤ 0, A ∉ (0,100],
@@ -59,6 +66,7 @@ std::vector<BetaRow> parse_beta_table(const std::string &text, const std::string
 // Keyword values <-> enums; the parsers throw std::invalid_argument listing the allowed words.
 T10Normalisation parse_t10_normalisation(const std::string &word);
 ProgenyFamily parse_progeny_family(const std::string &word);
+InheritedEnergy parse_inherited_energy(const std::string &word);
 std::string to_string(T10Normalisation normalisation);
 std::string to_string(ProgenyFamily family);
 

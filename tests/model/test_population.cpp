@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/damage.h"
@@ -166,6 +167,33 @@ TEST(Population, BreakageOffKeepsBodiesWholeAndOnlyDamages) {
   EXPECT_NE(pop.find(id), nullptr);
   EXPECT_EQ(pop.breakage_events(), 0);
   EXPECT_TRUE(pop.events().empty());  // a peak above the strength does not damage either
+}
+
+// A fragment born inside its parent's contact: with `discount` the energy it holds at birth does
+// not count, with `count` it does.
+TEST(Population, InheritedEnergyCountsOnlyWhenAskedTo) {
+  for (const InheritedEnergy rule : {InheritedEnergy::discount, InheritedEnergy::count}) {
+    Parameters p;
+    p.min_size = 2e-3;
+    p.inherited = rule;
+    Population pop(p, FragmentOptions{}, 7);
+    const long long id = fed_body(pop);
+    const auto contacts = contact(id, 1.5 * pop.find(id)->fracture_energy, pop.find(id)->mass);
+    pop.follow_cycles(contacts, 1, 0.0, true);
+    pop.break_body(id, Pose{}, contacts.at(id), 1, 0.0);
+    const ReplacementPlan plan = pop.plan_replacement({{id, Pose{}}});
+    pop.replacement_done(2, {}, {});
+    const long long fragment = plan.create.front().id;
+    const Body &f = *pop.find(fragment);
+    const double held = 1.2 * f.fracture_energy;  // at birth, above its strength
+    const auto breaking = pop.follow_cycles(contact(fragment, held, f.mass), 2, 0.0, true);
+    const bool broke = std::find(breaking.begin(), breaking.end(), fragment) != breaking.end();
+    EXPECT_EQ(broke, rule == InheritedEnergy::count);
+    if (rule == InheritedEnergy::discount) {  // loading on from there counts
+      const auto later = pop.follow_cycles(contact(fragment, held + 1.01 * f.fracture_energy, f.mass), 3, 0.0, true);
+      EXPECT_NE(std::find(later.begin(), later.end(), fragment), later.end());
+    }
+  }
 }
 
 TEST(Population, AdoptedSphereHasItsDiameterAsSize) {

@@ -68,6 +68,32 @@ TEST(T10, E50bNormalisationGivesAtLeastTheFractureOne) {
   }
 }
 
+// Each normalisation against its own formula, with an independently computed E50b for a 20 mm
+// limestone body: E50 = E∞[1 + (d0/d)^φ], Emax = 4 E50, E* = E Emax/(Emax − E), and E50b the
+// energy whose P is half of P(e_cb).
+TEST(T10, EachNormalisationMatchesItsFormula) {
+  Parameters p;
+  const double d = 0.020, e50 = 150.0 * (1.0 + std::pow(0.79e-3 / d, 1.3)), emax = 4.0 * e50;
+  const StrengthDistribution strength(p, d);
+  EXPECT_NEAR(strength.e50(), e50, 1e-9);
+  const auto star = [&](double e) { return e * emax / (emax - e); };
+  const auto cdf = [&](double e) {
+    return 0.5 * (1.0 + std::erf((std::log(star(e)) - std::log(star(e50))) / std::sqrt(2.0 * 0.09)));
+  };
+  for (const double e_cb : {100.0, 180.0, 300.0, 500.0}) {
+    // E50b by bisection on the independent cdf.
+    double lo = 1e-9, hi = e_cb;
+    for (int k = 0; k < 200; ++k) ((cdf(0.5 * (lo + hi)) < 0.5 * cdf(e_cb)) ? lo : hi) = 0.5 * (lo + hi);
+    const double e50b = 0.5 * (lo + hi);
+    p.t10_norm = T10Normalisation::e50b;
+    EXPECT_NEAR(breakage_t10(p, strength, e_cb, 250.0), 63.4 * (1.0 - std::exp(-0.033 * e_cb / e50b)), 1e-6);
+    p.t10_norm = T10Normalisation::fracture;
+    EXPECT_NEAR(breakage_t10(p, strength, e_cb, 250.0), 63.4 * (1.0 - std::exp(-0.033 * e_cb / 250.0)), 1e-12);
+    p.t10_norm = T10Normalisation::dimensional;
+    EXPECT_NEAR(breakage_t10(p, strength, e_cb, 250.0), 63.4 * (1.0 - std::exp(-0.033 * e_cb)), 1e-12);
+  }
+}
+
 TEST(ProgenyCurve, EveryFamilyPassesT10AtATenthOfTheParentSize) {
   const double t = 23.0;
   EXPECT_NEAR(ProgenyCurve(ProgenyFamily::linear, t).passing(0.002, 0.020), t, 1e-12);

@@ -90,6 +90,10 @@ TEST(TavaresParameters, ParsesBetaTablesAndKeywords) {
   EXPECT_THROW(parse_beta_table("2 1.5 0.8 7\n", "t"), std::invalid_argument);
   EXPECT_EQ(parse_progeny_family("gaudin-schumann"), ProgenyFamily::gaudin_schumann);
   EXPECT_EQ(parse_t10_normalisation("fracture"), T10Normalisation::fracture);
+  EXPECT_EQ(parse_t10_normalisation("dimensional"), T10Normalisation::dimensional);
+  EXPECT_EQ(parse_inherited_energy("count"), InheritedEnergy::count);
+  EXPECT_EQ(parse_inherited_energy("discount"), InheritedEnergy::discount);
+  EXPECT_THROW(parse_inherited_energy("all"), std::invalid_argument);
   EXPECT_EQ(to_string(parse_progeny_family("beta")), "beta");
   try {
     parse_progeny_family("rosin");
