@@ -154,6 +154,90 @@ std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups,
   return out;
 }
 
+namespace {
+
+std::set<std::string> parameter_keys(const std::vector<BatchGroup> &groups) {
+  std::set<std::string> keys;
+  for (const BatchGroup &g : groups)
+    for (const auto &kv : g.parameters) keys.insert(kv.first);
+  return keys;
+}
+
+// One row per parameter set: its parameters, the number of runs, mean and ci95 of every measure.
+std::string batch_csv(const std::vector<const BatchGroup *> &rows, const std::set<std::string> &keys,
+                      const std::vector<std::string> &names, const ProductOptions &options) {
+  std::string text = "# size=" + to_string(options.size) + " units=mm eta_bin_mm=" +
+                     format("%.9g", options.bin_mm) + " ci95=Student-t half-width\n";
+  for (const std::string &k : keys) text += k + ",";
+  text += "runs";
+  for (const std::string &n : names) text += "," + n + "_mean," + n + "_ci95";
+  text += "\n";
+  for (const BatchGroup *g : rows) {
+    for (const std::string &k : keys) text += g->parameter(k).value_or("") + ",";
+    text += std::to_string(g->products.size());
+    for (const std::string &n : names) {
+      const auto it = g->measures.find(n);
+      if (it == g->measures.end()) text += ",,";
+      else text += format(",%.9g,", it->second.mean) + (it->second.ci95 ? format("%.9g", *it->second.ci95) : "");
+    }
+    text += "\n";
+  }
+  return text;
+}
+
+// The groups with their parameters, runs, seeds, ledgers and statistics.
+nlohmann::json batch_json(const std::vector<BatchGroup> &groups, const ProductOptions &options) {
+  nlohmann::json j;
+  j["size_definition"] = to_string(options.size);
+  j["units"] = "mm";
+  j["eta_bin_mm"] = options.bin_mm;
+  j["confidence"] = "95 % Student-t interval: mean ± ci95";
+  j["groups"] = nlohmann::json::array();
+  for (const BatchGroup &g : groups) {
+    nlohmann::json jg;
+    for (const auto &[k, v] : g.parameters) jg["parameters"][k] = v;
+    if (g.parameters.empty()) jg["parameters"] = nlohmann::json::object();
+    jg["runs"] = g.products.size();
+    jg["seeds"] = g.seeds;
+    jg["ledgers"] = g.ledgers;
+    for (const auto &[n, s] : g.measures) jg["measures"][n] = statistic_json(s);
+    j["groups"].push_back(jg);
+  }
+  return j;
+}
+
+size_t run_count(const std::vector<BatchGroup> &groups) {
+  size_t n = 0;
+  for (const BatchGroup &g : groups) n += g.products.size();
+  return n;
+}
+
+// The screen table of the groups against one axis, in its order.
+std::string axis_table(const std::string &axis, const std::vector<const BatchGroup *> &rows) {
+  std::string table = "\nagainst " + axis + ":\n" +
+                      format("%10s  %-28s %4s  %-20s %-20s %-20s %-16s\n", axis.c_str(), "other parameters",
+                             "runs", "eta", "t10_%", "largest_mm", "count");
+  for (const BatchGroup *g : rows)
+    table += format("%10s  %-28s %4zu  %-20s %-20s %-20s %-16s\n", g->parameter(axis)->c_str(),
+                    parameters_text(*g, axis).c_str(), g->products.size(),
+                    ci_text(g->measures.at("eta")).c_str(), ci_text(g->measures.at("t10_percent")).c_str(),
+                    ci_text(g->measures.at("largest_mm")).c_str(), ci_text(g->measures.at("count")).c_str());
+  return table;
+}
+
+// The screen table of all groups, when no axis applies.
+std::string plain_table(const std::vector<BatchGroup> &groups) {
+  std::string table =
+      "\n" + format("%-40s %4s  %-20s %-20s %-20s\n", "parameters", "runs", "eta", "t10_%", "largest_mm");
+  for (const BatchGroup &g : groups)
+    table += format("%-40s %4zu  %-20s %-20s %-20s\n", parameters_text(g).c_str(), g.products.size(),
+                    ci_text(g.measures.at("eta")).c_str(), ci_text(g.measures.at("t10_percent")).c_str(),
+                    ci_text(g.measures.at("largest_mm")).c_str());
+  return table;
+}
+
+}  // namespace
+
 void setup_batch(CLI::App &app) {
   struct Options {
     std::vector<std::string> dirs;
@@ -177,84 +261,31 @@ void setup_batch(CLI::App &app) {
     const ProductOptions options = o->measure.product_options();
     const std::vector<BatchGroup> groups = collect_batch(o->dirs, options, o->ignore);
     const std::vector<std::string> names = batch_measure_names(options.sieves_mm);
-
-    std::set<std::string> keys;
-    for (const BatchGroup &g : groups)
-      for (const auto &kv : g.parameters) keys.insert(kv.first);
-    auto csv_of = [&](const std::vector<const BatchGroup *> &rows) {
-      std::string text = "# size=" + to_string(options.size) + " units=mm eta_bin_mm=" +
-                         format("%.9g", options.bin_mm) + " ci95=Student-t half-width\n";
-      for (const std::string &k : keys) text += k + ",";
-      text += "runs";
-      for (const std::string &n : names) text += "," + n + "_mean," + n + "_ci95";
-      text += "\n";
-      for (const BatchGroup *g : rows) {
-        for (const std::string &k : keys) text += g->parameter(k).value_or("") + ",";
-        text += std::to_string(g->products.size());
-        for (const std::string &n : names) {
-          const auto it = g->measures.find(n);
-          if (it == g->measures.end()) text += ",,";
-          else text += format(",%.9g,", it->second.mean) + (it->second.ci95 ? format("%.9g", *it->second.ci95) : "");
-        }
-        text += "\n";
-      }
-      return text;
-    };
+    const std::set<std::string> keys = parameter_keys(groups);
     std::vector<const BatchGroup *> all;
     for (const BatchGroup &g : groups) all.push_back(&g);
 
-    nlohmann::json j;
-    j["size_definition"] = to_string(options.size);
-    j["units"] = "mm";
-    j["eta_bin_mm"] = options.bin_mm;
-    j["confidence"] = "95 % Student-t interval: mean ± ci95";
-    j["groups"] = nlohmann::json::array();
-    for (const BatchGroup &g : groups) {
-      nlohmann::json jg;
-      for (const auto &[k, v] : g.parameters) jg["parameters"][k] = v;
-      if (g.parameters.empty()) jg["parameters"] = nlohmann::json::object();
-      jg["runs"] = g.products.size();
-      jg["seeds"] = g.seeds;
-      jg["ledgers"] = g.ledgers;
-      for (const auto &[n, s] : g.measures) jg["measures"][n] = statistic_json(s);
-      j["groups"].push_back(jg);
-    }
-
+    nlohmann::json j = batch_json(groups, options);
     std::string table = format("%zu runs in %zu parameter sets; size %s, mm; mean ± 95 %% CI\n",
-                               [&] { size_t n = 0; for (const auto &g : groups) n += g.products.size(); return n; }(),
-                               groups.size(), to_string(options.size).c_str());
+                               run_count(groups), groups.size(), to_string(options.size).c_str());
     std::vector<OutputFile> outputs;
     for (const std::string &axis : o->axes) {
       const auto rows = sorted_by(groups, axis);
       if (rows.empty()) continue;
-      table += "\nagainst " + axis + ":\n" +
-               format("%10s  %-28s %4s  %-20s %-20s %-20s %-16s\n", axis.c_str(), "other parameters", "runs",
-                      "eta", "t10_%", "largest_mm", "count");
+      table += axis_table(axis, rows);
       nlohmann::json ja = nlohmann::json::array();
-      for (const BatchGroup *g : rows) {
-        table += format("%10s  %-28s %4zu  %-20s %-20s %-20s %-16s\n", g->parameter(axis)->c_str(),
-                        parameters_text(*g, axis).c_str(), g->products.size(),
-                        ci_text(g->measures.at("eta")).c_str(), ci_text(g->measures.at("t10_percent")).c_str(),
-                        ci_text(g->measures.at("largest_mm")).c_str(), ci_text(g->measures.at("count")).c_str());
-        ja.push_back(static_cast<int>(g - groups.data()));
-      }
+      for (const BatchGroup *g : rows) ja.push_back(static_cast<int>(g - groups.data()));
       j["against"][axis] = ja;
-      if (!o->out.empty()) outputs.push_back({o->out + "/batch_" + axis + ".csv", csv_of(rows)});
+      if (!o->out.empty()) outputs.push_back({o->out + "/batch_" + axis + ".csv", batch_csv(rows, keys, names, options)});
     }
-    if (!j.contains("against")) {
-      table += "\n" + format("%-40s %4s  %-20s %-20s %-20s\n", "parameters", "runs", "eta", "t10_%", "largest_mm");
-      for (const BatchGroup &g : groups)
-        table += format("%-40s %4zu  %-20s %-20s %-20s\n", parameters_text(g).c_str(), g.products.size(),
-                        ci_text(g.measures.at("eta")).c_str(), ci_text(g.measures.at("t10_percent")).c_str(),
-                        ci_text(g.measures.at("largest_mm")).c_str());
-    }
+    if (!j.contains("against")) table += plain_table(groups);
     const std::string json = j.dump(2) + "\n";
     if (!o->json.empty()) outputs.push_back({o->json, json});
-    if (!o->csv.empty()) outputs.push_back({o->csv, csv_of(all)});
+    if (!o->csv.empty()) outputs.push_back({o->csv, batch_csv(all, keys, names, options)});
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
       outputs.push_back({o->out + "/batch.json", json});
-      outputs.push_back({o->out + "/batch.csv", csv_of(all)});
+      outputs.push_back({o->out + "/batch.csv", batch_csv(all, keys, names, options)});
     }
     write_outputs(outputs);
     std::cout << table;

@@ -1,6 +1,6 @@
 // The only file that reaches into LIGGGHTS's private style maps.
 //
-// Modify::fix_map and Modify::compute_map are private and Input::command_map is protected. The
+// Modify::fix_map is private and Input::command_map is protected. The
 // explicit-instantiation access idiom below is the one legal way to name them from outside: access
 // checks do not apply to the template arguments of an explicit instantiation.
 //
@@ -16,7 +16,6 @@
 
 #include <map>
 
-#include "compute.h"
 #include "fix.h"
 #include "input.h"
 #include "lammps.h"
@@ -40,17 +39,12 @@ struct FixMapTag {
   using type = std::map<std::string, FixCreator> *LAMMPS_NS::Modify::*;
   friend type stolen(FixMapTag);
 };
-struct ComputeMapTag {
-  using type = std::map<std::string, ComputeCreator> *LAMMPS_NS::Modify::*;
-  friend type stolen(ComputeMapTag);
-};
 struct CommandMapTag {
   using type = std::map<std::string, CommandCreator> *LAMMPS_NS::Input::*;
   friend type stolen(CommandMapTag);
 };
 
 template struct MemberThief<FixMapTag, &LAMMPS_NS::Modify::fix_map>;
-template struct MemberThief<ComputeMapTag, &LAMMPS_NS::Modify::compute_map>;
 template struct MemberThief<CommandMapTag, &LAMMPS_NS::Input::command_map>;
 
 struct FixStyle {

@@ -8,32 +8,26 @@
 namespace LAMMPS_NS {
 class LAMMPS;
 class Fix;
-class Compute;
 }  // namespace LAMMPS_NS
 
 namespace crush::glue {
 
 using FixCreator = LAMMPS_NS::Fix *(*)(LAMMPS_NS::LAMMPS *, int, char **);
-using ComputeCreator = LAMMPS_NS::Compute *(*)(LAMMPS_NS::LAMMPS *, int, int, char **);
 using CommandCreator = void (*)(LAMMPS_NS::LAMMPS *, int, char **);
 
 template <class T>
 LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   return new T(lmp, narg, arg);
 }
-template <class T>
-LAMMPS_NS::Compute *create_compute(LAMMPS_NS::LAMMPS *lmp, int, int narg, char **arg) {
-  return new T(lmp, narg, arg);
-}
 
 // One line of `liggghts-crush -h`: which kind of style, its name, what it does.
 struct StyleInfo {
-  std::string kind;  // "fix", "compute", "command", "pair/wall model"
+  std::string kind;  // "fix", "command", "pair/wall model", "combination"
   std::string name;
   std::string summary;
 };
 
-// Adds every fix, compute and command of the project to this LAMMPS instance's style maps, and the
+// Adds every fix and command of the project to this LAMMPS instance's style maps, and the
 // contact models to LIGGGHTS's process-wide granular factories. Idempotent; runs again by itself
 // after `clear` (see style_registry.cpp).
 void register_styles(LAMMPS_NS::LAMMPS *lmp);

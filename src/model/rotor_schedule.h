@@ -1,4 +1,4 @@
-// When a rotating mesh must turn, and by how much, if it is turned in jumps (issue 9).
+// When a rotating mesh must turn, and by how much, if it is turned in jumps.
 //
 // The rotor's true angle advances by omega*dt every step; the mesh follows in jumps so that no node
 // is ever more than the allowed lag (a distance at the mesh's reach, its largest distance from the
@@ -37,7 +37,6 @@ class RotorSchedule {
   double mesh_angle() const { return mesh_angle_; }
   double reach() const { return reach_; }
   double lag() const;               // |mesh - true| · reach now (m)
-  long steps() const { return steps_; }
 
  private:
   double reach_;

@@ -177,11 +177,10 @@ double solve_weights(const PowerDiagram &power, const std::vector<double> &targe
   return error;
 }
 
-}  // namespace
-
-SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<double> &volumes,
-                           const Eigen::Vector3d &impact, std::uint64_t seed,
-                           const SplitOptions &options) {
+// The request is usable: volumes positive and finite, a parent with volume, a finite impact
+// point, a concentration >= 0. Returns the sum of the volumes.
+double checked_total(const ConvexPolyhedron &parent, const std::vector<double> &volumes,
+                     const Eigen::Vector3d &impact, const SplitOptions &options) {
   if (volumes.empty())
     throw std::runtime_error("split: the list of requested fragment volumes is empty");
   if (!(parent.volume() > 0.0))
@@ -197,15 +196,10 @@ SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<dou
   if (!(options.impact_concentration >= 0.0))
     throw std::runtime_error("split: impact_concentration is " +
                              std::to_string(options.impact_concentration) + "; it must be >= 0");
+  return total;
+}
 
-  SplitResult result;
-  const size_t n = volumes.size();
-  if (n == 1) {
-    result.cells.push_back(parent);
-    result.seeds.push_back(parent.centroid());
-    return result;
-  }
-
+Frame working_frame(const ConvexPolyhedron &parent) {
   Frame frame;
   frame.origin = parent.centroid();
   frame.scale = std::cbrt(parent.volume());
@@ -221,32 +215,42 @@ SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<dou
   for (const Face &f : parent.faces())
     frame.planes.push_back(
         {f.plane.normal, (f.plane.offset - f.plane.normal.dot(frame.origin)) / frame.scale});
-  const auto inside = [&](const Eigen::Vector3d &y) {
-    return std::all_of(frame.planes.begin(), frame.planes.end(),
-                       [&](const Plane &p) { return p.signed_distance(y) < 0.0; });
-  };
+  return frame;
+}
 
-  // Impact point in working units, pulled inside along the ray from the centroid if needed.
+bool inside(const Frame &frame, const Eigen::Vector3d &y) {
+  return std::all_of(frame.planes.begin(), frame.planes.end(),
+                     [&](const Plane &p) { return p.signed_distance(y) < 0.0; });
+}
+
+// The impact point in working units, pulled inside along the ray from the centroid if needed.
+Eigen::Vector3d impact_in_frame(const Frame &frame, const Eigen::Vector3d &impact) {
   Eigen::Vector3d q = (impact - frame.origin) / frame.scale;
   double reach_along = 1.0;
   for (const Plane &p : frame.planes) {
     const double rate = p.normal.dot(q);
     if (rate > 0.0) reach_along = std::min(reach_along, 0.999 * p.offset / rate);
   }
-  q *= reach_along;
+  return q * reach_along;
+}
+
+// Seeds: uniform in the parent, pulled towards the impact point q; the k-th nearest to q takes
+// the k-th smallest volume.
+std::vector<Eigen::Vector3d> impact_seeds(const ConvexPolyhedron &parent, const Frame &frame,
+                                          const Eigen::Vector3d &q, const std::vector<double> &volumes,
+                                          std::uint64_t seed, double concentration) {
+  const size_t n = volumes.size();
   double reach = 0.0;
   for (const Eigen::Vector3d &v : parent.vertices())
     reach = std::max(reach, ((v - frame.origin) / frame.scale - q).norm());
-
-  // Seeds: uniform in the parent, pulled towards q; the k-th nearest takes the k-th smallest volume.
   std::mt19937_64 rng(seed);
   std::vector<Eigen::Vector3d> candidates;
   while (candidates.size() < n) {
     Eigen::Vector3d y;
     for (int a = 0; a < 3; ++a) y[a] = frame.lo[a] + (frame.hi[a] - frame.lo[a]) * uniform01(rng);
-    if (!inside(y)) continue;
+    if (!inside(frame, y)) continue;
     const double r = (y - q).norm();
-    candidates.push_back(q + (y - q) * std::pow(r / reach, options.impact_concentration));
+    candidates.push_back(q + (y - q) * std::pow(r / reach, concentration));
   }
   std::vector<size_t> by_distance(n), by_volume(n);
   std::iota(by_distance.begin(), by_distance.end(), 0);
@@ -258,65 +262,105 @@ SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<dou
                    [&](size_t a, size_t b) { return volumes[a] < volumes[b]; });
   std::vector<Eigen::Vector3d> seeds(n);
   for (size_t k = 0; k < n; ++k) seeds[by_volume[k]] = candidates[by_distance[k]];
+  return seeds;
+}
 
-  const double working_volume = parent.volume() / std::pow(frame.scale, 3);
-  std::vector<double> target(n);
-  for (size_t i = 0; i < n; ++i) target[i] = volumes[i] / total * working_volume;
-
-  // Initial weights r_i² of spheres of the requested volumes (a radical diagram), scaled down
-  // until every cell exists; with zero weights (plain Voronoi) every cell holds its seed.
-  PowerDiagram power(frame, n);
-  power.set_seeds(seeds);
-  thread_local Diagram pool[2];
-  Diagram &diagram = pool[0], &trial = pool[1];
+// Initial weights r_i² of spheres of the requested volumes (a radical diagram), scaled down
+// until every cell exists; with zero weights (plain Voronoi) every cell holds its seed.
+std::vector<double> initial_weights(const PowerDiagram &power, const std::vector<double> &target,
+                                    Diagram &diagram, int &diagrams) {
+  const size_t n = target.size();
   std::vector<double> w(n);
   for (double factor = 1.0;; factor *= 0.5) {
     for (size_t i = 0; i < n; ++i) w[i] = factor * std::pow(3.0 * target[i] / (4.0 * M_PI), 2.0 / 3.0);
     if (factor < 1e-3) std::fill(w.begin(), w.end(), 0.0);
-    ++result.diagrams;
-    if (power.compute(w, diagram)) break;
+    ++diagrams;
+    if (power.compute(w, diagram)) return w;
     if (factor < 1e-3) throw std::runtime_error("split: cannot build the Voronoi cells (coincident seeds)");
   }
+}
 
+// Relaxation: solve the weights loosely, move each seed to its cell's centroid, repeat (keeping
+// the previous seeds if a move empties a cell).
+void relax_seeds(PowerDiagram &power, const std::vector<double> &target, std::vector<Eigen::Vector3d> &seeds,
+                 std::vector<double> &w, Diagram &diagram, Diagram &trial, const SplitOptions &options,
+                 int &diagrams) {
   const double loose = std::max(options.volume_tolerance, 1e-2);
   for (int step = 0; step < options.relaxation_steps; ++step) {
-    solve_weights(power, target, w, diagram, trial, loose, options.max_newton_iterations,
-                  result.diagrams);
+    solve_weights(power, target, w, diagram, trial, loose, options.max_newton_iterations, diagrams);
     std::vector<Eigen::Vector3d> moved = diagram.centroid;
     power.set_seeds(moved);
-    ++result.diagrams;
-    if (!power.compute(w, diagram)) {  // keep the previous seeds if the move empties a cell
+    ++diagrams;
+    if (!power.compute(w, diagram)) {
       power.set_seeds(seeds);
-      ++result.diagrams;
+      ++diagrams;
       power.compute(w, diagram);
       break;
     }
     seeds = moved;
   }
+}
+
+// Cell i of the diagram as a polyhedron in the parent's units; its faces keep the exact planes:
+// the power plane of the neighbour (tag -1 - neighbour) or the parent's face (tag its index).
+ConvexPolyhedron cell_polyhedron(const ConvexPolyhedron &parent, const Frame &frame, const Diagram &diagram,
+                                 const std::vector<Eigen::Vector3d> &seeds, const std::vector<double> &w,
+                                 size_t i) {
+  const Eigen::Vector3d p = seeds[i];
+  return ConvexPolyhedron::from_voro_cell(
+      *diagram.cells[i], frame.origin + frame.scale * p, frame.scale, [&](int id, int &tag) {
+        if (id >= 0) {
+          const Eigen::Vector3d d = seeds[static_cast<size_t>(id)] - p;
+          const double dist = d.norm();
+          const Eigen::Vector3d normal = d / dist;
+          const double local = (d.squaredNorm() + w[i] - w[static_cast<size_t>(id)]) / (2.0 * dist);
+          tag = -1 - id;
+          return Plane{normal, normal.dot(frame.origin) + frame.scale * (local + normal.dot(p))};
+        }
+        if (id > parent_id(0) || id < parent_id(parent.faces().size() - 1))
+          throw std::runtime_error("split: a cell kept a face of its bounding box (internal error)");
+        const size_t k = static_cast<size_t>(parent_id(0) - id);
+        tag = static_cast<int>(k);
+        return parent.faces()[k].plane;
+      });
+}
+
+}  // namespace
+
+SplitResult split_detailed(const ConvexPolyhedron &parent, const std::vector<double> &volumes,
+                           const Eigen::Vector3d &impact, std::uint64_t seed,
+                           const SplitOptions &options) {
+  const double total = checked_total(parent, volumes, impact, options);
+  SplitResult result;
+  const size_t n = volumes.size();
+  if (n == 1) {
+    result.cells.push_back(parent);
+    result.seeds.push_back(parent.centroid());
+    return result;
+  }
+
+  const Frame frame = working_frame(parent);
+  const Eigen::Vector3d q = impact_in_frame(frame, impact);
+  std::vector<Eigen::Vector3d> seeds =
+      impact_seeds(parent, frame, q, volumes, seed, options.impact_concentration);
+  const double working_volume = parent.volume() / std::pow(frame.scale, 3);
+  std::vector<double> target(n);
+  for (size_t i = 0; i < n; ++i) target[i] = volumes[i] / total * working_volume;
+
+  PowerDiagram power(frame, n);
+  power.set_seeds(seeds);
+  thread_local Diagram pool[2];
+  Diagram &diagram = pool[0], &trial = pool[1];
+  std::vector<double> w = initial_weights(power, target, diagram, result.diagrams);
+  relax_seeds(power, target, seeds, w, diagram, trial, options, result.diagrams);
   result.max_relative_volume_error =
       solve_weights(power, target, w, diagram, trial, options.volume_tolerance,
                     options.max_newton_iterations, result.diagrams);
 
   result.cells.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d p = seeds[i];
-    result.cells.push_back(ConvexPolyhedron::from_voro_cell(
-        *diagram.cells[i], frame.origin + frame.scale * p, frame.scale, [&](int id, int &tag) {
-          if (id >= 0) {
-            const Eigen::Vector3d d = seeds[static_cast<size_t>(id)] - p;
-            const double dist = d.norm();
-            const Eigen::Vector3d normal = d / dist;
-            const double local = (d.squaredNorm() + w[i] - w[static_cast<size_t>(id)]) / (2.0 * dist);
-            tag = -1 - id;
-            return Plane{normal, normal.dot(frame.origin) + frame.scale * (local + normal.dot(p))};
-          }
-          if (id > parent_id(0) || id < parent_id(parent.faces().size() - 1))
-            throw std::runtime_error("split: a cell kept a face of its bounding box (internal error)");
-          const size_t k = static_cast<size_t>(parent_id(0) - id);
-          tag = static_cast<int>(k);
-          return parent.faces()[k].plane;
-        }));
-    result.seeds.push_back(frame.origin + frame.scale * p);
+    result.cells.push_back(cell_polyhedron(parent, frame, diagram, seeds, w, i));
+    result.seeds.push_back(frame.origin + frame.scale * seeds[i]);
   }
   return result;
 }
