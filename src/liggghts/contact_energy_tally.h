@@ -43,9 +43,13 @@ class ContactEnergyTally {
     const double scale = sidata.is_wall ? sidata.area_ratio : 1.0;
     const double fn = scale * sidata.Fn, ft = scale * std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]);
     const double *history = sidata.contact_history;
-    fix_->tally(sidata.i, crush::contact::contact_energy_share(fn, ft, hand_over_.spring_i(history)), fn);
+    // en points from the partner (j or the wall) to i.
+    const double toward_j[3] = {-sidata.en[0], -sidata.en[1], -sidata.en[2]};
+    fix_->tally(sidata.i, crush::contact::contact_energy_share(fn, ft, hand_over_.spring_i(history)),
+                fn, toward_j, sidata.deltan);
     if (!sidata.is_wall && sidata.j < nlocal)
-      fix_->tally(sidata.j, crush::contact::contact_energy_share(fn, ft, hand_over_.spring_j(history)), fn);
+      fix_->tally(sidata.j, crush::contact::contact_energy_share(fn, ft, hand_over_.spring_j(history)),
+                  fn, sidata.en, sidata.deltan);
   }
 
  private:

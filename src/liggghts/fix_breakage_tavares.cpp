@@ -71,6 +71,12 @@ struct ContactMessage {
   double energy, force, point[3];
 };
 
+// A sphere's largest contact, as its rank has it.
+struct HeldMessage {
+  long long id;
+  double point[3], normal[3], overlap, radius, force;
+};
+
 // A body as its owner rank has it.
 struct BodyMessage {
   long long id;
@@ -293,6 +299,36 @@ std::map<long long, crush::tavares::BodyContact> FixBreakageTavares::gather_cont
   return merged;
 }
 
+// The geometry of the largest contact of every sphere of these bodies (deepest point, normal
+// toward the partner, overlap), added to their contacts.
+void FixBreakageTavares::gather_held_contacts(
+    const std::vector<long long> &ids, std::map<long long, crush::tavares::BodyContact> &contacts) {
+  const std::set<long long> wanted(ids.begin(), ids.end());
+  std::vector<HeldMessage> held;
+  const double *body_ids = body_id_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    const double force = contact_->largest_normal_force(i);
+    if (body_ids[i] <= 0.0 || force <= 0.0 || !wanted.count(std::llround(body_ids[i]))) continue;
+    HeldMessage h{std::llround(body_ids[i]), {}, {}, contact_->largest_contact_overlap(i),
+                  atom->radius[i], force};
+    const double *n = contact_->largest_contact_normal(i);
+    for (int k = 0; k < 3; ++k) {
+      h.normal[k] = n[k];
+      h.point[k] = atom->x[i][k] + atom->radius[i] * n[k];
+    }
+    held.push_back(h);
+  }
+  for (const HeldMessage &h : gather_everywhere(held, world)) {
+    crush::tavares::HeldContact c;
+    c.point = Eigen::Vector3d(h.point);
+    c.normal = Eigen::Vector3d(h.normal);
+    c.overlap = h.overlap;
+    c.radius = h.radius;
+    c.force = h.force;
+    contacts[h.id].held.push_back(c);
+  }
+}
+
 // The requested bodies (all tracked bodies when ids is empty), as their owner ranks have them.
 std::map<long long, FixBreakageTavares::OwnedBody> FixBreakageTavares::gather_bodies(
     const std::vector<long long> &ids) {
@@ -500,10 +536,12 @@ void FixBreakageTavares::break_bodies(
     char line[256];
     std::snprintf(line, sizeof line,
                   "breakage/tavares: step %lld body %lld (generation %d, %.3g mm) broke at %.4g J/kg "
-                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g unresolved (%d pieces above min_size)\n",
+                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g unresolved (%d pieces above min_size), "
+                  "%d of %d contacts carried on\n",
                   static_cast<long long>(update->ntimestep), id, report.generation,
                   report.size * 1e3, report.energy, report.strength, report.t10,
-                  report.fragments, report.fines_mass * 1e3, report.unsimulated);
+                  report.fragments, report.fines_mass * 1e3, report.unsimulated,
+                  report.carried_contacts, report.carried_contacts + report.dropped_contacts);
     if (screen) fputs(line, screen);
     if (logfile) fputs(line, logfile);
   }
@@ -517,10 +555,13 @@ void FixBreakageTavares::end_of_step() {
     fill_per_atom();
   }
   if (!contact_ || population_.bodies().empty()) return;
-  const auto contacts = gather_contacts();
+  auto contacts = gather_contacts();
   const std::vector<long long> breaking =
       population_.follow_cycles(contacts, update->ntimestep, clock_, breakage_);
-  if (!breaking.empty()) break_bodies(breaking, contacts);
+  if (!breaking.empty()) {
+    gather_held_contacts(breaking, contacts);
+    break_bodies(breaking, contacts);
+  }
   if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
 }
 

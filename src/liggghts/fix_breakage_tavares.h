@@ -89,6 +89,8 @@ class FixBreakageTavares : public Fix {
 
   void parse(int narg, char **arg);
   std::map<long long, crush::tavares::BodyContact> gather_contacts();
+  void gather_held_contacts(const std::vector<long long> &ids,
+                            std::map<long long, crush::tavares::BodyContact> &contacts);
   std::map<long long, OwnedBody> gather_bodies(const std::vector<long long> &ids);
   void adopt_plain_spheres();
   void break_bodies(const std::vector<long long> &ids,

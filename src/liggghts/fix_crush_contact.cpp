@@ -71,6 +71,7 @@ void FixCrushContact::read_arguments(const std::vector<std::string> &words) {
 FixCrushContact::~FixCrushContact() {
   atom->delete_callback(id, 0);
   memory->destroy(contact_);
+  memory->destroy(largest_);
 }
 
 int FixCrushContact::setmask() { return FixConst::PRE_FORCE | FixConst::END_OF_STEP; }
@@ -212,12 +213,14 @@ double FixCrushContact::compute_vector(int n) {
 
 void FixCrushContact::grow_arrays(int nmax) {
   memory->grow(contact_, nmax, 2, "crush/contact:contact");
+  memory->grow(largest_, nmax, 4, "crush/contact:largest");
   array_atom = contact_;
 }
 
 void FixCrushContact::copy_arrays(int i, int j, int) {
   contact_[j][0] = contact_[i][0];
   contact_[j][1] = contact_[i][1];
+  for (int k = 0; k < 4; ++k) largest_[j][k] = largest_[i][k];
 }
 
 // Restart record: the wall work summed over the ranks, written by rank 0; read back by rank 0 alone,
@@ -237,6 +240,6 @@ void FixCrushContact::restart(char *buf) {
   wall_work_ = comm->me == 0 ? total : 0.0;
 }
 
-double FixCrushContact::memory_usage() { return 2.0 * atom->nmax * sizeof(double); }
+double FixCrushContact::memory_usage() { return 6.0 * atom->nmax * sizeof(double); }
 
 }  // namespace LAMMPS_NS

@@ -44,16 +44,27 @@ class FixCrushContact : public Fix {
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
 
-  // Called by crush::glue::ContactEnergyTally for an owned atom i in contact.
-  void tally(int i, double energy, double normal_force) {
+  // Called by crush::glue::ContactEnergyTally for an owned atom i in contact: its share of the
+  // contact energy, the normal force, the unit normal from the sphere toward its partner and the
+  // overlap (m).
+  void tally(int i, double energy, double normal_force, const double toward_partner[3],
+             double overlap) {
     contact_[i][0] += energy;
-    contact_[i][1] = std::max(contact_[i][1], normal_force);
+    if (normal_force > contact_[i][1]) {
+      contact_[i][1] = normal_force;
+      for (int k = 0; k < 3; ++k) largest_[i][k] = toward_partner[k];
+      largest_[i][3] = overlap;
+    }
   }
   // Called by crush::glue::ContactEnergyTally for a wall contact of a time step (not at setup):
   // F·v_wall·dt.
   void add_wall_work(double work) { wall_work_ += work; }
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }
+  // Of the contact with the largest normal force (valid while that force is > 0): the unit normal
+  // from the sphere toward its partner and the overlap (m).
+  const double *largest_contact_normal(int i) const { return largest_[i]; }
+  double largest_contact_overlap(int i) const { return largest_[i][3]; }
 
   enum class DtAction { warn, error, none, adapt };
 
@@ -68,6 +79,7 @@ class FixCrushContact : public Fix {
   double lightest_body(double &density, int &type) const;
 
   double **contact_ = nullptr;
+  double **largest_ = nullptr;  // per atom: normal toward the partner and overlap, largest contact
   double wall_work_ = 0.0;  // this rank's share
   double dt_fraction_ = 0.1;
   DtAction dt_action_ = DtAction::warn;
