@@ -7,3 +7,7 @@ target_link_libraries(split_fill PRIVATE crush_model crush_warnings)
 
 add_executable(breakage_event breakage_event.cpp)
 target_link_libraries(breakage_event PRIVATE crush_model CLI11::CLI11 crush_warnings)
+
+# Student-t quantiles (Boost.Math, as crush-post) for bench/rotor_product.sh.
+add_executable(student_t student_t.cpp)
+target_link_libraries(student_t PRIVATE crush_model crush_warnings)

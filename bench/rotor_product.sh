@@ -4,7 +4,8 @@
 # scripts/sweep; then per measure (eta, t10 and % passing at each standard sieve of crush-post) the
 # mean and 95 % confidence interval over the seeds (Student t) of each, whether each mean lies in the
 # other's interval, and Welch's two-sample t of the difference of the means against its 95 % critical
-# value (Welch-Satterthwaite degrees of freedom).
+# value (Welch-Satterthwaite degrees of freedom). The Student-t quantiles come from Boost.Math, as in
+# crush-post batch (bench/student_t, built with the project).
 #   bench/rotor_product.sh [--compare-only] [SEEDS] [OUT] [-- DECK VARIABLES]
 #     SEEDS "1 2 3 4 5", OUT /tmp/rotor_product (runs in OUT/fast and OUT/reference, as scripts/sweep
 #     writes them); e.g. -- -var fast 1 for the quick preset. --compare-only: only the comparison.
@@ -16,6 +17,8 @@ seeds=${1:-1 2 3 4 5} out=${2:-/tmp/rotor_product}
 shift $(( $# < 2 ? $# : 2 )) || true
 [[ ${1:-} == -- ]] && shift
 post=$root/${CRUSH_BUILD:-build}/crush-post
+student_t=$root/${CRUSH_BUILD:-build}/bench/student_t
+[[ -x $student_t ]] || { echo "rotor_product: $student_t is missing; build the project (target student_t)"; exit 1; }
 for rotor in fast reference; do
   if ((!compare_only)); then
     "$root/scripts/sweep" --seeds "$seeds" --out "$out/$rotor" -- "$@" -var rotor $rotor > "$out.$rotor.txt" 2>&1 ||
@@ -26,10 +29,17 @@ for rotor in fast reference; do
     awk -F, -v r=$rotor 'NR > 2 { print r, "passing_" $1 "mm", $2 }' "$d/product/sieves.csv"
     grep -o '"\(eta\|t10_percent\)": [-0-9.e+]*' "$d/product/product.json" | tr -d '":' | awk -v r=$rotor '{ print r, $1, $2 }'
   done
-done | awk '
-  # Student t quantiles (0.975) for 1..10 degrees of freedom
-  BEGIN { split("12.706 4.303 3.182 2.776 2.571 2.447 2.365 2.306 2.262 2.228 2.201 2.179 2.160 2.145 2.131 2.120 2.110 2.101 2.093 2.086", t, " ") }
-  function tcrit(df) { df = int(df); if (df < 1) df = 1; return df <= 20 ? t[df] : 1.96 }
+done | awk -v student_t="$student_t" '
+  # The 0.975 quantile of Student t with df degrees of freedom (at least 1), from bench/student_t.
+  function tcrit(df,   cmd) {
+    if (df < 1) df = 1
+    if (!(df in tq)) {
+      cmd = student_t " 0.975 " df
+      if ((cmd | getline tq[df]) <= 0) { print "rotor_product: " cmd " failed" > "/dev/stderr"; exit 1 }
+      close(cmd)
+    }
+    return tq[df]
+  }
   { key = $2; if (!(key in seen)) { seen[key] = 1; order[++m] = key }
     n[$1, key]++; s[$1, key] += $3; q[$1, key] += $3 * $3 }
   END {
