@@ -177,7 +177,7 @@ set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
 
 # fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage,
 # breakage with conservation checks and serial = 2-rank ledgers, and errors for bad input.
-foreach(case damage repeat break sphere pair restart)
+foreach(case damage repeat break sphere pair restart cascade squeeze)
   add_test(NAME breakage.plate.${case}
            COMMAND ${SCENES}/breakage/plate.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

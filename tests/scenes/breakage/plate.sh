@@ -8,6 +8,11 @@
 #            1e-12; momentum of every replacement conserved to 1e-9, no kinetic energy gained;
 #            serial and 2 ranks write the same ledger; crush-post reads it
 #   sphere   the same for a plain sphere atom (nve/sphere) instead of a fed polyhedron
+#   cascade  the breakage goes on in the contact: in the step after the replacement a fragment
+#            still overlaps the plate by the parent's overlap, the contact energy goes on (no more
+#            than the parent stored: the rest was spent on the breakage), and fragments break again
+#   squeeze  a particle squeezed between a floor and a slowly closing plate breaks again and again
+#            at its contacts (generations >= 3), mass of bodies + fines = feed mass to 1e-12
 #   pair     two fed particles sent at each other rebound with restitution e = 0.5 (within 5 %):
 #            bodies that appear only at the first step still get pair neighbours
 #   restart  a restart written after the breakage, read on 1 and on 2 ranks, continues to the
@@ -31,6 +36,13 @@ check_damage_rows() {  # every damage row: E_after = E_before (1 - D), D solves 
     } END { if (!n) { print "no damage event"; exit 1 } print n " damage events consistent"; exit bad }' "$1"
 }
 
+check_mass_balance() {  # sum of the ledger's masses against feed_mass
+  awk -F, 'NR == 1 { match($0, /feed_mass=[^ ]*/); feed = substr($0, RSTART + 10, RLENGTH - 10) + 0 }
+    NR > 2 { sum += $5; n++ }
+    END { rel = (sum - feed) / feed; printf "%d rows, mass balance %.3g\n", n, rel
+          exit (rel > 1e-12 || rel < -1e-12) }' "$1"
+}
+
 case $case in
 damage)
   "$exe" -in $deck -log none -echo none -var speed 3 -var tend 2e-3 -var out "$work/d" > "$work/log"
@@ -52,10 +64,7 @@ break|sphere)
   sphere=0; [[ $case == sphere ]] && sphere=1
   "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var sphere $sphere -var out "$work/s" > "$work/log1"
   grep -q ",breakage," "$work/s/events.csv" || { echo "no breakage at 25.2 m/s"; exit 1; }
-  awk -F, 'NR == 1 { match($0, /feed_mass=[^ ]*/); feed = substr($0, RSTART + 10, RLENGTH - 10) + 0 }
-    NR > 2 { sum += $5; n++ }
-    END { rel = (sum - feed) / feed; printf "%d rows, mass balance %.3g\n", n, rel
-          exit (rel > 1e-12 || rel < -1e-12) }' "$work/s/ledger.csv"
+  check_mass_balance "$work/s/ledger.csv"
   # The global vector of the fix (thermo columns dp, dE: LIGGGHTS drops the v_) at the end of the run.
   awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
     on && NF > 5 { dp = $col["dp"]; de = $col["dE"] }
@@ -81,6 +90,32 @@ restart)
     done
     echo "restart read on $np ranks: same ledger and events as the uninterrupted run"
   done
+  ;;
+cascade)
+  "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var every 1 -var seed 2 -var out "$work/c" > "$work/log"
+  grep -q "broke at .* [1-9][0-9]* of [0-9]* contacts carried on" "$work/log" ||
+    { grep "broke at" "$work/log"; echo "no contact carried on"; exit 1; }
+  # Rows of the steps before (N - 1, N: the breakage step) and after the replacement (N + 1).
+  awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
+    on && $1 ~ /^[0-9]+$/ && NF > 5 { step = $1; low[step] = $col["lowest"]; ec[step] = $col["ec"]
+                   if (!broke && $col["breaks"] >= 1) broke = step }
+    END {
+      if (!broke) { print "no breakage"; exit 1 }
+      b = broke; before = low[b]; after = low[b + 1]
+      printf "step %d: lowest sphere %.4g m into the plate, next step %.4g m; contact energy %.4g -> %.4g J/kg\n",
+             b, -before, -after, ec[b], ec[b + 1]
+      if (!(after < 0 && after <= 0.95 * before)) { print "the contact ended at the replacement"; exit 1 }
+      rate = ec[b] - ec[b - 1]
+      if (!(ec[b + 1] > 0)) { print "no contact energy after the replacement"; exit 1 }
+      if (!(ec[b + 1] <= ec[b] + 2 * rate)) { print "the replacement stored more energy than the parent had"; exit 1 }
+    }' "$work/log"
+  awk -F, 'NR > 2 && $3 == "breakage" { n++; if ($5 > g) g = $5 } END { printf "%d breakage events, generations up to %d\n", n, g; exit !(n >= 2) }' "$work/c/events.csv"
+  ;;
+squeeze)
+  "$exe" -in tests/scenes/breakage/in.squeeze -log none -echo none -var out "$work/q" > "$work/log"
+  awk -F, 'NR > 2 && $3 == "breakage" { n++; if ($5 > g) g = $5 }
+    END { printf "%d breakage events, generations up to %d\n", n, g; exit !(n >= 3 && g >= 3) }' "$work/q/events.csv"
+  check_mass_balance "$work/q/ledger.csv"
   ;;
 pair)
   "$exe" -in tests/scenes/breakage/in.pair_feed -log none -echo none -var out "$work/pair" > "$work/log"
