@@ -123,6 +123,14 @@ crush_contact_expect(dt_warn
   "WARNING: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 0)
 crush_contact_expect(dt_error
   "ERROR: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 1)
+# The contact energy per atom of fix crush/contact (f_ID[1]) = ½(F_n² + |F_t|²)/K_i' (docs/model.md
+# §2.4) from LIGGGHTS's own force on the atom, and f_ID[2] = the normal force: head-on and oblique
+# on a primitive wall, oblique on a mesh wall and across its triangles' edge, oblique sphere pair.
+foreach(case head oblique mesh mesh_edge pair)
+  add_test(NAME contact.energy.${case}
+           COMMAND ${SCENES}/contact/contact_energy.sh ${CRUSH_EXE} ${case}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
 # (end of the contact checks)
 
 # Scene checks (meshes, rotary impact, impact plate and stream decks), short runs of the decks in
