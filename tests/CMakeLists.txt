@@ -38,6 +38,15 @@ add_test(NAME registry.styles_survive_clear
 add_test(NAME registry.bad_args_after_clear
          COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${SCENES}/in.registry_bad_args
                  "fix crush/contact: unknown keyword loud" 1 1)
+# Every registered style used by name in a deck (LIGGGHTS's own style maps, not the help table),
+# its contact styles with our model's forces, before and after `clear`.
+add_test(NAME registry.styles_in_maps
+         COMMAND ${CRUSH_EXE} -in tests/scenes/in.registry_maps -var out ${CMAKE_CURRENT_BINARY_DIR}/registry_maps
+                 -log none
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(registry.styles_in_maps PROPERTIES
+                     PASS_REGULAR_EXPRESSION "pass 1 used every style.*pass 2 used every style"
+                     FAIL_REGULAR_EXPRESSION "ERROR|registry_maps: FAIL")
 add_test(NAME registry.help_lists_styles COMMAND ${CRUSH_EXE} -h)
 set_tests_properties(registry.help_lists_styles PROPERTIES PASS_REGULAR_EXPRESSION
                      "breakage/tavares.*crush/contact.*crush/feed.*hysteretic/linear")
