@@ -1,4 +1,4 @@
-// Voronoi split of a convex parent into fragments of requested volumes (SPEC §3.5): a power
+// Voronoi split of a convex parent into fragments of requested volumes (docs/model.md §3.6): a power
 // (weighted Voronoi) diagram of seeds clustered near the impact point, clipped by the parent's
 // faces, with weights solved by damped Newton so that each cell gets its requested volume, and a
 // few Lloyd steps (seeds moved to their cells' centroids) so that the cells are compact.
