@@ -110,7 +110,7 @@ FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(
     fail(e.what());
   }
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 10;
   global_freq = 1;
   extvector = 0;
   force_reneighbor = 1;
@@ -444,6 +444,7 @@ void FixBreakageTavares::remove_atoms_of(const std::vector<long long> &ids) {
   int i = 0;
   while (i < atom->nlocal) {
     if (body_ids[i] > 0.0 && doomed.count(std::llround(body_ids[i]))) {
+      if (contact_) contact_->drop_contacts_of(i, atom->v[i], atom->omega[i], update->dt);
       atom->avec->copy(atom->nlocal - 1, i, 1);
       atom->nlocal--;
     } else {
@@ -598,8 +599,28 @@ double FixBreakageTavares::compute_vector(int n) {
     case 3: return population_.fines_mass();
     case 4: return population_.total_mass();
     case 5: return population_.largest_momentum_error();
-    default: return population_.largest_energy_gain();
+    case 6: return population_.largest_energy_gain();
+    case 7: return population_.fines_kinetic_energy();
+    case 8: return population_.fines_moment().z();
+    default: return mass_moment_z();
   }
+}
+
+// Σ m·z of the simulated mass: multisphere bodies at their centre of mass with their own mass (a
+// sphere of a body carries the body's mass in rmass), other atoms with theirs.
+double FixBreakageTavares::mass_moment_z() {
+  double local = 0.0;
+  Multisphere &data = multisphere_->data();
+  for (int ibody = 0; ibody < data.n_body(); ++ibody) {
+    double centre[3];
+    data.xcm(centre, ibody);
+    local += data.mass(ibody) * centre[2];
+  }
+  for (int i = 0; i < atom->nlocal; ++i)
+    if (multisphere_->belongs_to(i) < 0) local += atom->rmass[i] * atom->x[i][2];
+  double global = 0.0;
+  MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, MPI_SUM, world);
+  return global;
 }
 
 // Restart record: count, then the fix's own values, then the population's state.

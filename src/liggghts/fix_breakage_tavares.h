@@ -23,7 +23,12 @@
 // Global vector: 1 bodies, 2 breakage events, 3 damage events, 4 fines mass (kg),
 // 5 mass of bodies and fines (kg, constant), 6 largest relative change of linear momentum and
 // 7 largest relative gain of kinetic energy over the replacements so far (fragments + fines vs
-// parent, as LIGGGHTS has them at the instant of replacement; ≤ 0 when no energy is injected).
+// parent, as LIGGGHTS has them at the instant of replacement; ≤ 0 when no energy is injected),
+// 8 kinetic energy that left with the fines so far (J: the parents' minus their fragments', at
+// each replacement; docs/model.md §8) and 9 the fines' first moment Σ m·z where they left (kg·m:
+// their potential energy is g·moment under gravity g along −z), 10 Σ m·z of the simulated bodies
+// (kg·m; multisphere bodies at their centre of mass with their own mass: thermo's per-sphere mass
+// of a clump sphere is its body's, so a sum over the spheres counts a body once per sphere).
 #ifndef CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 #define CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 
@@ -54,6 +59,7 @@ class FixBreakageTavares : public Fix {
   double memory_usage() override;
   void post_run() override;
   double compute_vector(int n) override;
+  double mass_moment_z();
   // The whole state (the population, the clock, the atom types) travels in the restart file;
   // redefine the fix with the same ID after read_restart and do not feed again.
   void write_restart(FILE *fp) override;

@@ -45,13 +45,16 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   size_peratom_cols = 2;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = 5;
+  size_vector = 12;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
-  for (int i = 0; i < atom->nmax; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+  for (int i = 0; i < atom->nmax; ++i) {
+    contact_[i][0] = contact_[i][1] = 0.0;
+    for (int k = 0; k < kHeld; ++k) held_[i][k] = 0.0;
+  }
 }
 
 void FixCrushContact::read_arguments(const std::vector<std::string> &words) {
@@ -72,6 +75,7 @@ FixCrushContact::~FixCrushContact() {
   atom->delete_callback(id, 0);
   memory->destroy(contact_);
   memory->destroy(largest_);
+  memory->destroy(held_);
 }
 
 int FixCrushContact::setmask() { return FixConst::PRE_FORCE | FixConst::END_OF_STEP; }
@@ -83,13 +87,23 @@ void FixCrushContact::init() {
   if (update->dt != judged_dt_) lightest_mass_ = -1.0;    // judge the new timestep at setup
 }
 
+// Per-step values (per atom and the stored energy now) start from zero in every force pass.
+void FixCrushContact::clear_step() {
+  for (int i = 0; i < atom->nlocal; ++i) {
+    contact_[i][0] = contact_[i][1] = 0.0;
+    for (int k = 0; k < kHeld; ++k) held_[i][k] = 0.0;
+  }
+  elastic_[0] = elastic_[1] = 0.0;
+  wall_half_step_ = 0.0;
+}
+
 void FixCrushContact::setup_pre_force(int) {
-  for (int i = 0; i < atom->nlocal; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+  clear_step();
   check_timestep(false);  // reports at the first run, after a timestep command, or a new lightest body
 }
 
 void FixCrushContact::pre_force(int) {
-  for (int i = 0; i < atom->nlocal; ++i) contact_[i][0] = contact_[i][1] = 0.0;
+  clear_step();
   // Bodies appear and disappear only when neighbour lists are rebuilt.
   if (neighbor->ago == 0) check_timestep(false);
 }
@@ -202,6 +216,27 @@ void FixCrushContact::apply_timestep(double dt) {
 double FixCrushContact::compute_vector(int n) {
   if (n == 2) return critical_time_;
   if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;
+  if (n == 11) {
+    double half = 0.0;
+    MPI_Allreduce(&wall_half_step_, &half, 1, MPI_DOUBLE, MPI_SUM, world);
+    return half;
+  }
+  if (n >= 5) {
+    const double *b = budget_;
+    const double local[8] = {elastic_[0], elastic_[1], b[0], b[1], b[2], b[3], b[4], b[5]};
+    double g[8];
+    MPI_Allreduce(local, g, 8, MPI_DOUBLE, MPI_SUM, world);
+    const double elastic_n = g[0], elastic_t = g[1], work_n = g[2], work_t = g[3];
+    const double created_n = g[4], created_t = g[5], lost_n = g[6], lost_t = g[7];
+    switch (n) {
+      case 5: return elastic_n + elastic_t;
+      case 6: return work_n + created_n - lost_n - elastic_n;
+      case 7: return work_t + created_t - lost_t - elastic_t;
+      case 8: return created_n + created_t;
+      case 9: return lost_n + lost_t;
+      default: return work_n + work_t;
+    }
+  }
   double local = n == 4 ? wall_work_ : 0.0;
   if (n < 2)
     for (int i = 0; i < atom->nlocal; ++i)
@@ -214,6 +249,7 @@ double FixCrushContact::compute_vector(int n) {
 void FixCrushContact::grow_arrays(int nmax) {
   memory->grow(contact_, nmax, 2, "crush/contact:contact");
   memory->grow(largest_, nmax, 4, "crush/contact:largest");
+  memory->grow(held_, nmax, kHeld, "crush/contact:held");
   array_atom = contact_;
 }
 
@@ -221,25 +257,31 @@ void FixCrushContact::copy_arrays(int i, int j, int) {
   contact_[j][0] = contact_[i][0];
   contact_[j][1] = contact_[i][1];
   for (int k = 0; k < 4; ++k) largest_[j][k] = largest_[i][k];
+  for (int k = 0; k < kHeld; ++k) held_[j][k] = held_[i][k];
 }
 
-// Restart record: the wall work summed over the ranks, written by rank 0; read back by rank 0 alone,
-// so that the sum over the ranks of any run that reads it is the same.
+// Restart record: the wall work and the cumulative budget terms (work, created, lost: normal and
+// tangential) summed over the ranks, written by rank 0; read back by rank 0 alone, so that the sum
+// over the ranks of any run that reads it is the same.
 void FixCrushContact::write_restart(FILE *fp) {
-  double total = 0.0;
-  MPI_Allreduce(&wall_work_, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+  const double local[7] = {wall_work_, budget_[0], budget_[1], budget_[2],
+                           budget_[3], budget_[4], budget_[5]};
+  double total[7];
+  MPI_Allreduce(local, total, 7, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
-  const int bytes = sizeof(double);
+  const int bytes = sizeof total;
   fwrite(&bytes, sizeof(int), 1, fp);
-  fwrite(&total, sizeof(double), 1, fp);
+  fwrite(total, sizeof(double), 7, fp);
 }
 
 void FixCrushContact::restart(char *buf) {
-  double total = 0.0;
-  std::memcpy(&total, buf, sizeof(double));
-  wall_work_ = comm->me == 0 ? total : 0.0;
+  double total[7];
+  std::memcpy(total, buf, sizeof total);
+  const bool mine = comm->me == 0;
+  wall_work_ = mine ? total[0] : 0.0;
+  for (int k = 0; k < 6; ++k) budget_[k] = mine ? total[k + 1] : 0.0;
 }
 
-double FixCrushContact::memory_usage() { return 6.0 * atom->nmax * sizeof(double); }
+double FixCrushContact::memory_usage() { return (6.0 + kHeld) * atom->nmax * sizeof(double); }
 
 }  // namespace LAMMPS_NS

@@ -12,6 +12,22 @@
 // every step (J; F the contact force on the sphere, v_wall the wall's velocity at the contact: a
 // moving mesh's node velocity or its surface velocity; static walls do none; kept in restart files:
 // a fix of the same ID read after read_restart goes on from the sum).
+// Energy budget of the contacts (docs/model.md §8), global vector f_ID[6..12] (J; every contact
+// counted once, wall contacts times their area ratio):
+//   6  elastic energy stored in the contacts now, Σ F_n²/(2K_nu) + |F_t|²/(2K_t) (recoverable)
+//   7  dissipated by the normal hysteresis since the fix was defined, W_n + C_n − L_n − E_n
+//   8  dissipated by friction, W_t + C_t − L_t − E_t
+//   9  created: stored energy of contacts that began already overlapping (C = C_n + C_t; a fragment
+//      placed in its parent's contact by fix breakage/tavares)
+//  10  lost: stored energy of the contacts of removed atoms (L = L_n + L_t; broken bodies)
+//  11  work the contact forces took out of the bodies' motion, W = W_n + W_t, with
+//      W_n = Σ_steps ½(F_n,prev + F_n)·v_n·dt (v_n the approach speed), W_t = −Σ ½(F_t,prev + F_t)·v_t·dt,
+//      and, for contacts of removed atoms, the half step they still worked on the bodies
+//  12  the half step of f_ID[5] that the velocity update has not applied yet, ½·dt·Σ F·v_wall over
+//      this step's wall contacts: f_ID[5] − f_ID[12] is the walls' work as the bodies have it at the
+//      end of the step (the trapezoidal sum that matches W)
+// so that W + C − L = E + D_n + D_t at every step; the net energy breakage took out of the contacts
+// is L − C. Cumulative terms are kept in restart files with the wall work.
 // t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
 // (or stops).
 // dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
@@ -59,6 +75,53 @@ class FixCrushContact : public Fix {
   // Called by crush::glue::ContactEnergyTally for a wall contact of a time step (not at setup):
   // F·v_wall·dt.
   void add_wall_work(double work) { wall_work_ += work; }
+  // Called by crush::glue::ContactEnergyTally for every wall contact of a force pass: ½·dt·F·v_wall.
+  void add_wall_half_step(double work) { wall_half_step_ += work; }
+  // Called by crush::glue::ContactEnergyTally for every contact (weight ½ for a pair with a ghost,
+  // which two ranks compute): the elastic energy stored now (normal, tangential), the work of this
+  // step (0 in setup passes) and whether the contact was created overlapping in this step.
+  void add_budget(double weight, double elastic_n, double elastic_t, double work_n, double work_t,
+                  bool created) {
+    elastic_[0] += weight * elastic_n;
+    elastic_[1] += weight * elastic_t;
+    budget_[0] += weight * work_n;
+    budget_[1] += weight * work_t;
+    if (created) {
+      budget_[2] += weight * elastic_n;
+      budget_[3] += weight * elastic_t;
+    }
+  }
+  // Called by crush::glue::ContactEnergyTally for an owned atom in contact: the whole stored
+  // energy of the contact (normal, tangential), the contact's force and torque on the atom, and
+  // the power of the contact's force on the other side at this step (−F·v_wall for a wall,
+  // F_j·v_j + T_j·ω_j for a partner atom): if the atom vanishes before the next step, the half
+  // step of work the contact still does on the bodies is known from them (drop_contacts_of).
+  void hold(int i, double elastic_n, double elastic_t, const double force[3],
+            const double torque[3], double partner_power) {
+    double *h = held_[i];
+    h[0] += elastic_n;
+    h[1] += elastic_t;
+    for (int k = 0; k < 3; ++k) {
+      h[2 + k] += force[k];
+      h[5 + k] += torque[k];
+    }
+    h[8] += partner_power;
+  }
+  // fix breakage/tavares removes owned atom i (a broken body), after the first half of the
+  // velocity update of the step: its contacts vanish with their stored energy. Books it as lost
+  // (each contact once per removed atom: a contact between two atoms removed in the same step
+  // counts twice), and the half step of work the contacts did on the bodies in this step's first
+  // velocity half-update, −½·dt·(F·v + T·ω + partner power), with the atom's velocity now.
+  void drop_contacts_of(int i, const double velocity[3], const double omega[3], double dt) {
+    double *h = held_[i];
+    double power = h[8];
+    for (int k = 0; k < 3; ++k) power += h[2 + k] * velocity[k] + h[5 + k] * omega[k];
+    const double half = -0.5 * dt * power;
+    budget_[0] += half;
+    budget_[4] += h[0] + half;
+    budget_[5] += h[1];
+    for (int k = 0; k < kHeld; ++k) h[k] = 0.0;
+  }
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }
   // Of the contact with the largest normal force (valid while that force is > 0): the unit normal
@@ -80,7 +143,14 @@ class FixCrushContact : public Fix {
 
   double **contact_ = nullptr;
   double **largest_ = nullptr;  // per atom: normal toward the partner and overlap, largest contact
+  static constexpr int kHeld = 9;
+  double **held_ = nullptr;  // per atom: of its contacts, stored energy n, t, force, torque, partner power
   double wall_work_ = 0.0;  // this rank's share
+  double elastic_[2] = {0.0, 0.0};  // this rank's share of the stored energy now: n, t
+  double wall_half_step_ = 0.0;     // this rank's ½·dt·Σ F·v_wall of this step's wall contacts
+  // This rank's share, cumulative: work n, t; created n, t; lost n, t.
+  double budget_[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  void clear_step();
   double dt_fraction_ = 0.1;
   DtAction dt_action_ = DtAction::warn;
   double lightest_mass_ = -1.0;

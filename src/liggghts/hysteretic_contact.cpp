@@ -17,8 +17,8 @@ const char *const kHandOverName = "crush_hand_over";
 ContactHandOver ContactHandOver::add(LIGGGHTS::IContactHistorySetup *hsetup,
                                      LIGGGHTS::ContactModels::ContactModelBase *owner) {
   const int offset = hsetup->add_history_value("hystSpringI", "0");
-  hsetup->add_history_value("hystSpringJ", "0");
-  hsetup->add_history_value("hystFirstTouch", "0");
+  hsetup->add_history_value("hystUnloadingK", "0");
+  hsetup->add_history_value("hystForceBefore", "0");
   owner->add_history_offset(kHandOverName, offset);
   return ContactHandOver(offset);
 }

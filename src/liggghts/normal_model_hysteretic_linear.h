@@ -90,12 +90,13 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
     double *const history = &sidata.contact_history[history_offset_];
     const double step = static_cast<double>(update->ntimestep);
     const bool first_touch = !(history[2] == step - 1.0 || history[2] == step);
-    hand_over_.write(sidata.contact_history, spring_i, spring_j, first_touch);
     const double previous_overlap = first_touch ? 0.0 : history[0];
     const double previous_force = first_touch ? 0.0 : history[1];
 
     const NormalLaw law = NormalLaw::from_restitution(
         loading, restitution_[sidata.itype][sidata.jtype], residual_factor_);
+    hand_over_.write(sidata.contact_history, spring_i, first_touch, law.unloading_stiffness,
+                     previous_force);
     const double overlap = sidata.deltan;
     const double force =
         hysteretic_normal_force(law, overlap, overlap - previous_overlap, previous_force);

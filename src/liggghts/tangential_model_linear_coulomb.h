@@ -82,8 +82,9 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
     const Friction friction{static_friction_[sidata.itype][sidata.jtype],
                             dynamic_friction_[sidata.itype * (ntypes_ + 1) + sidata.jtype]};
     const double velocity[3] = {sidata.vtr1, sidata.vtr2, sidata.vtr3};
-    tangential_step(state, sidata.en, velocity, stiffness_ratio_ * sidata.kn, update->dt,
-                    sidata.Fn, friction);
+    const double previous[3] = {state.force[0], state.force[1], state.force[2]};
+    const double stiffness = stiffness_ratio_ * sidata.kn;
+    tangential_step(state, sidata.en, velocity, stiffness, update->dt, sidata.Fn, friction);
     if (sidata.computeflag && sidata.shearupdate) {
       for (int k = 0; k < 3; ++k) history[k] = state.force[k];
       history[3] = state.sliding ? 1.0 : 0.0;
@@ -103,7 +104,8 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
       }
     }
     // The whole contact force is in i_forces now (the normal model ran first).
-    energy_tally_.add(sidata, i_forces, f, atom->nlocal, update->dt);
+    energy_tally_.add(sidata, i_forces, j_forces, {f, previous, velocity, stiffness}, atom->nlocal,
+                      update->dt);
   }
 
   void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) override {

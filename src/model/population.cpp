@@ -246,6 +246,7 @@ ReplacementPlan Population::plan_replacement(const std::map<long long, Pose> &pa
     m.mass += row.mass;
     m.momentum += row.mass * row.velocity;
     m.kinetic_energy += 0.5 * row.mass * row.velocity.squaredNorm();
+    fines_moment_ += row.mass * row.position;
   }
   pending_fines_.clear();
 
@@ -268,6 +269,7 @@ void Population::replacement_done(long long step, const std::map<long long, Moti
   for (const auto &[id, before] : parents_before) {
     Motion after;
     if (const auto f = fragments_after.find(id); f != fragments_after.end()) after += f->second;
+    fines_kinetic_energy_ += before.kinetic_energy - after.kinetic_energy;  // what left with fines
     if (const auto f = fines_motion_.find(id); f != fines_motion_.end()) after += f->second;
     // Momentum scale of the body's motion: its mass times the speed of its fastest point.
     double reach = 0.0;

@@ -139,6 +139,12 @@ class Population {
   double feed_mass() const { return feed_mass_; }
   double largest_momentum_error() const { return momentum_error_; }  // relative
   double largest_energy_gain() const { return energy_gain_; }        // relative, ≤ 0 when none
+  // Energy budget (docs/model.md §8), summed over the replacements so far: the kinetic energy
+  // (translation + rotation) that left the simulation with the fines, i.e. the parents' as the
+  // simulation had it minus their fragments' (J), and the first moment Σ m·x of the fines at the
+  // place they left (kg·m; their potential energy is −g·moment).
+  double fines_kinetic_energy() const { return fines_kinetic_energy_; }
+  const Eigen::Vector3d &fines_moment() const { return fines_moment_; }
   double largest_bound() const { return max_bound_; }  // largest vertex distance from a centre, m
   double largest_sphere() const { return max_sphere_radius_; }
   long long seed() const { return seed_; }
@@ -180,6 +186,8 @@ class Population {
   double feed_mass_ = 0.0, feed_size_ = 0.0;
   int breakage_events_ = 0, damage_events_ = 0;
   double momentum_error_ = 0.0, energy_gain_ = 0.0;
+  double fines_kinetic_energy_ = 0.0;
+  Eigen::Vector3d fines_moment_ = Eigen::Vector3d::Zero();
   double max_bound_ = 0.0, max_sphere_radius_ = 0.0;
   // Sieve size and principal dimensions, computed once per body when first written.
   std::map<long long, std::pair<double, Eigen::Vector3d>> sieve_cache_;

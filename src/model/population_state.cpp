@@ -9,7 +9,7 @@ namespace crush::tavares {
 
 namespace {
 
-constexpr double kStateVersion = 2.0;
+constexpr double kStateVersion = 3.0;
 
 struct Writer {
   std::vector<double> data;
@@ -150,8 +150,10 @@ std::vector<double> Population::serialise() const {
   Writer w;
   for (double x : {kStateVersion, static_cast<double>(next_id_), feed_mass_, feed_size_,
                    static_cast<double>(breakage_events_), static_cast<double>(damage_events_),
-                   max_bound_, max_sphere_radius_, momentum_error_, energy_gain_})
+                   max_bound_, max_sphere_radius_, momentum_error_, energy_gain_,
+                   fines_kinetic_energy_})
     w.put(x);
+  w.put(fines_moment_);
   w.put(static_cast<double>(bodies_.size()));
   for (const auto &[id, b] : bodies_) {
     for (double x : {static_cast<double>(id), static_cast<double>(b.parent),
@@ -202,6 +204,8 @@ void Population::restore(const std::vector<double> &state) {
   max_sphere_radius_ = r.get();
   momentum_error_ = r.get();
   energy_gain_ = r.get();
+  fines_kinetic_energy_ = r.get();
+  fines_moment_ = r.vector();
   bodies_.clear();
   sieve_cache_.clear();
   for (size_t n = r.count(); n > 0; --n) {

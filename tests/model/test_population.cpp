@@ -137,6 +137,22 @@ TEST(Population, BreaksAboveItsFractureEnergyIntoFragmentsThatConserveMassAndMom
   EXPECT_LT(std::abs(pop.largest_energy_gain()), 1e-9);  // rigid motion: kinetic energy kept
   for (const NewBody &b : plan.create) EXPECT_EQ(pop.find(b.id)->birth_step, 6);
   EXPECT_FALSE(pop.replacement_pending());
+
+  // Energy budget: what left with the fines is the parents' kinetic energy minus the fragments',
+  // and the fines' first moment closes the parent's (so potential energy m·g·z is conserved too).
+  const Motion fragments = motion_of(plan).at(id);
+  EXPECT_NEAR(pop.fines_kinetic_energy(), before.kinetic_energy - fragments.kinetic_energy,
+              1e-12 * before.kinetic_energy);
+  Eigen::Vector3d moment = pop.fines_moment();
+  for (const NewBody &b : plan.create) moment += b.mass * b.pose.centre;
+  EXPECT_TRUE(moment.isApprox(parent.mass * pose.centre, 1e-9));
+  if (pop.fines_mass() > 1e-6 * parent.mass) {
+    EXPECT_GT(pop.fines_kinetic_energy(), 0.0);
+  }
+  Population copy = population();
+  copy.restore(pop.serialise());
+  EXPECT_EQ(copy.fines_kinetic_energy(), pop.fines_kinetic_energy());
+  EXPECT_TRUE(copy.fines_moment() == pop.fines_moment());
 }
 
 TEST(Population, ReplacementReportsMomentumAndEnergyThatTheSimulationChanged) {
