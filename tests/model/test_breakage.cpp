@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "model/body_random.h"
 #include "model/clump.h"
 
@@ -65,16 +68,53 @@ TEST(Breakage, IsDeterministicForASeedAndDiffersBetweenSeeds) {
   EXPECT_TRUE(differs);
 }
 
+// t10 = A [1 − exp(−b′ e_cb / E50b)] (docs/model.md §3.4) for the box body, computed here from
+// §3.2 alone: size d = (6V/π)^(1/3), E50 = E∞[1 + (d0/d)^φ], Emax = 4 E50, P(E) = ½[1 + erf((ln E* −
+// ln E*50)/√(2σ²))] with E* = E Emax/(Emax − E), E50b by bisection on P(E50b) = P(e_cb)/2 (E50 when
+// e_cb ≥ Emax).
+double independent_t10(double e_cb) {
+  const double volume = 0.024 * 0.018 * 0.012, d = std::cbrt(6.0 * volume / M_PI);
+  const double e50 = 150.0 * (1.0 + std::pow(0.79e-3 / d, 1.3)), emax = 4.0 * e50;
+  const auto cdf = [&](double e) {
+    if (e >= emax) return 1.0;
+    const double star = e * emax / (emax - e), star50 = e50 * emax / (emax - e50);
+    return 0.5 * (1.0 + std::erf((std::log(star) - std::log(star50)) / std::sqrt(2.0 * 0.09)));
+  };
+  double e50b = e50;
+  if (e_cb < emax) {
+    double lo = 1e-9, hi = e_cb;
+    for (int k = 0; k < 200; ++k) ((cdf(0.5 * (lo + hi)) < 0.5 * cdf(e_cb)) ? lo : hi) = 0.5 * (lo + hi);
+    e50b = 0.5 * (lo + hi);
+  }
+  return 63.4 * (1.0 - std::exp(-0.033 * e_cb / e50b));
+}
+
+// Mass % of the product (fragments by their size, every fines piece below min_size) finer than x.
+double passing(const BreakageOutcome &out, double parent_mass, double x) {
+  double finer = out.fines.mass;
+  for (const auto &f : out.fragments) finer += f.size <= x ? f.mass : 0.0;
+  for (const auto &f : out.unsimulated) finer += f.size <= x ? f.mass : 0.0;
+  return 100.0 * finer / parent_mass;
+}
+
 TEST(Breakage, HigherEnergyGivesFinerProduct) {
   Parameters p;
   p.min_size = 1e-3;
-  const BreakageOutcome low = break_body(p, {}, box_body(5, 210.0), 1);
-  const BreakageOutcome high = break_body(p, {}, box_body(5, 2000.0), 1);
+  const BreakingBody low_body = box_body(5, 210.0), high_body = box_body(5, 2000.0);
+  const BreakageOutcome low = break_body(p, {}, low_body, 1);
+  const BreakageOutcome high = break_body(p, {}, high_body, 1);
   EXPECT_GT(high.t10, low.t10);
   double largest_low = 0.0, largest_high = 0.0;
   for (const auto &f : low.fragments) largest_low = std::max(largest_low, f.mass);
   for (const auto &f : high.fragments) largest_high = std::max(largest_high, f.mass);
   EXPECT_LT(largest_high, largest_low);
+  // The values: t10 of the model (below Emax: E50b; above: E50), and the product passes t10 at a
+  // tenth of the parent's size within the sampling (fragments near L/10 weigh ~0.1 % of the parent).
+  EXPECT_NEAR(low.t10, independent_t10(210.0), 1e-9 * low.t10);
+  EXPECT_NEAR(high.t10, independent_t10(2000.0), 1e-9 * high.t10);
+  const double size = std::cbrt(6.0 * low_body.shape.volume() / M_PI);
+  EXPECT_NEAR(passing(low, low_body.mass, size / 10.0), low.t10, 0.1);
+  EXPECT_NEAR(passing(high, high_body.mass, size / 10.0), high.t10, 0.1);
 }
 
 TEST(Breakage, SmallFragmentsAreSingleSpheres) {
@@ -140,7 +180,17 @@ TEST(Breakage, CellFillLeavesNoResolvedCellWithoutABodyAndKeepsClearOfThePartner
   held.force = 1.0;
   body.contacts = {held};
   const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 5);
-  for (const FragmentBody &f : out.unsimulated) EXPECT_LE(f.size, p.min_size);
+  // Resolved cells (above min_size) left without a body. With clump fill this body has some (cells
+  // where the parent's clump leaves no room), so the case occurs here; cell fill has none.
+  const auto resolved_without_body = [&](const BreakageOutcome &o) {
+    int n = 0;
+    for (const FragmentBody &f : o.unsimulated) n += f.size > p.min_size ? 1 : 0;
+    return n;
+  };
+  FragmentOptions clump_fill;
+  clump_fill.fill = FragmentOptions::Fill::clump;
+  EXPECT_GE(resolved_without_body(break_body(p, clump_fill, body, 5)), 1);
+  EXPECT_EQ(resolved_without_body(out), 0);
   double covered = 0.0, volume = 0.0;
   for (const FragmentBody &f : out.fragments) {
     for (size_t k = 0; k + f.held_contacts < f.spheres.size(); ++k) {
