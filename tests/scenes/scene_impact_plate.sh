@@ -10,19 +10,20 @@ run_deck "$exe" input/impact_plate/in.impact_plate "$out" -var speed "$speed" -v
   -var tend 0.0015 -var series_dt 2e-6 -var dump_dt 1 "$@"
 sphere=0; [[ " $* " == *" particle sphere "* ]] && sphere=1
 e=$(awk '$1 == "variable" && $2 == "e_ls" { print $4 }' "$root/input/common/materials.in")
-awk -v speed="$speed" -v e="$e" -v sphere=$sphere '
+awk -v speed="$speed" -v e="$e" -v sphere=$sphere "$by_name"'
   function abs(x) { return x < 0 ? -x : x }
-  /^#/ { next }
+  /^#/ { header(); next }
   # Before the contact gravity alone acts and the speed grows; the contact begins at the first drop.
-  { f = $3; v = $13; vz_sign = ($12 > last_z) ? 1 : -1
+  { f = field("contact_force"); v = field("v1"); z = field("z1"); vz_sign = (z > last_z) ? 1 : -1
     if (!hit && NR > 2 && v < last_v) { hit = 1; v_in = last_v }
     if (hit && !out && vz_sign > 0 && f < 1e-9 * f_peak) { out = 1 }
     if (hit && f > f_peak) f_peak = f
     if (out) v_out = v
-    if (!hit && $2 != 1) { print "FAIL: " $2 " bodies before the impact"; bad = 1; exit 1 }
-    if ($2 < 1) { print "FAIL: no body left"; bad = 1; exit 1 }
-    last_v = v; last_z = $12 }
-  END { if (bad) exit 1
+    bodies = field("bodies")
+    if (!hit && bodies != 1) { print "FAIL: " bodies " bodies before the impact"; bad = 1; exit 1 }
+    if (bodies < 1) { print "FAIL: no body left"; bad = 1; exit 1 }
+    last_v = v; last_z = z }
+  END { if (bad || failed) exit 1
         if (!out) v_out = v
         if (!hit) { print "FAIL: no contact with the plate"; exit 1 }
         printf "impact speed %.4f m/s (requested %s, %+.3f %%), rebound %.4f m/s (ratio %.4f, e = %s)\n", \

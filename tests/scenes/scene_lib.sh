@@ -21,3 +21,16 @@ tester() { awk -v n="$1" '$1 == "variable" && $2 == n { print $4 }' "$root/meshe
 
 # logged LOGFILE REGEX: the first number after REGEX in the log
 logged() { grep -a -o -E "$2 *[-0-9.eE+]+" "$1" | head -1 | grep -o -E "[-0-9.eE+]+$"; }
+
+# Columns by header name (awk): put "$by_name" in front of an awk program. header(), on a header
+# line, maps each name to its column in col[]: a time series' "# time(s) bodies ..." (the units in
+# parentheses dropped) or LIGGGHTS's thermo "Step ..." (which drops the v_ and c_ of variables and
+# computes). field(NAME) is that field of the current line; a name the last header did not have
+# prints FAIL and sets failed (END blocks begin with `if (failed) exit 1`).
+by_name='
+  function header(   i, k, name) { split("", col); k = ($1 == "#") ? 1 : 0
+    for (i = 1 + k; i <= NF; i++) { name = $i; sub(/\(.*$/, "", name); col[name] = i - k } }
+  function field(name) {
+    if (!(name in col)) { print "FAIL: no column " name " in the header" > "/dev/stderr"; failed = 1; exit 1 }
+    return $col[name] }
+'

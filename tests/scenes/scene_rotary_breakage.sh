@@ -15,12 +15,13 @@ source "$(dirname "$0")/scene_lib.sh"
 exe=$1 out=$2
 run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var fast 1 -var seed 1 -var tend 0.22 \
   -var dump_dt 1 -var progress_dt 0.01
-awk '
-  /^#/ { next }
-  { n++; if (n == 1) e0 = $4
-    if ($16 == 0 && $4 > e_before) { e_before = $4; d_before = $5 }  # the flight to the anvils
-    d_end = $5; bodies = $2; events = $16 }
-  END {
+awk "$by_name"'
+  /^#/ { header(); next }
+  { n++; e = field("e_mech"); d = field("e_dissipated"); events = field("breakage_events")
+    if (n == 1) e0 = e
+    if (events == 0 && e > e_before) { e_before = e; d_before = d }  # the flight to the anvils
+    d_end = d; bodies = field("bodies") }
+  END { if (failed) exit 1
     gain = e_before - e0; bad = 0
     printf "in flight to the anvils: mechanical energy gained %.1f J/kg, dissipated %.2f J/kg\n", gain, d_before
     printf "at the end: %d bodies after %d breakage events, dissipated %.1f J/kg\n", bodies, events, d_end

@@ -22,16 +22,18 @@ R=$(tester rim_radius) r0=$(tester entry_radius) a=$(tester bore_radius) tip=$(t
 root_r=$(tester anvil_root_radius) floor_z=$(tester chamber_floor_z) lid_z=$(tester chamber_lid_z)
 rp=$(awk -F'size ' '/^rotary_impact: particle/ {split($2, w, " "); print w[1] / 2; exit}' "$out/log.liggghts")
 awk -v rpm=$rpm -v mu=$mu -v R="$R" -v r0="$r0" -v a="$a" -v tip="$tip" -v root_r="$root_r" \
-    -v zf="$floor_z" -v zl="$lid_z" -v rp="$rp" '
+    -v zf="$floor_z" -v zl="$lid_z" -v rp="$rp" "$by_name"'
   function abs(x) { return x < 0 ? -x : x }
   BEGIN { pi = atan2(0, -1); w = rpm * 2 * pi / 60; k = sqrt(1 + mu * mu) - mu
           v_est = w * sqrt(R * R + k * k * (R * R - r0 * r0)); exit_v = 0; in_pipe = 0; bad = 0; rmax = 0 }
-  /^#/ { next }
-  { t = $1; bodies = $2; r = sqrt($10 * $10 + $11 * $11); z = $12; v = $13; tl = $14
+  /^#/ { header(); next }
+  { t = field("time"); bodies = field("bodies"); x = field("x1"); y = field("y1"); r = sqrt(x * x + y * y)
+    z = field("z1"); v = field("v1"); tl = field("liggghts_time")
+    r_max = field("r_max"); z_min = field("z_min"); z_max = field("z_max")
     if (bodies != 1) { print "FAIL: " bodies " bodies at t = " t; bad = 1; exit }
-    if ($7 >= root_r || $8 <= zf || $9 >= zl) { print "FAIL: a body left the chamber at t = " t " (r " $7 ", z " $8 ".." $9 ")"; bad = 1; exit }
+    if (r_max >= root_r || z_min <= zf || z_max >= zl) { print "FAIL: a body left the chamber at t = " t " (r " r_max ", z " z_min ".." z_max ")"; bad = 1; exit }
     if (!exit_v && r > r0 + rp && r < R - 0.005) {   # inside a pipe: in the bore of the nearest pipe
-      d = atan2($11, $10) - w * tl; d -= (pi / 2) * int(d / (pi / 2)); if (d < 0) d += pi / 2; if (d > pi / 4) d -= pi / 2
+      d = atan2(y, x) - w * tl; d -= (pi / 2) * int(d / (pi / 2)); if (d < 0) d += pi / 2; if (d > pi / 4) d -= pi / 2
       side = r * sin(d)
       if (abs(side) > a - 0.5 * rp || z < 0.5 * rp || z > 2 * a - 0.5 * rp) {
         print "FAIL: outside the bore at t = " t " (r " r ", tangential " side ", z " z ")"; bad = 1; exit }
@@ -39,7 +41,7 @@ awk -v rpm=$rpm -v mu=$mu -v R="$R" -v r0="$r0" -v a="$a" -v tip="$tip" -v root_
     if (!exit_v && r > R + 0.01) { exit_v = v; exit_t = t }
     if (exit_v && r > rmax) { rmax = r; t_rmax = t }
     if (exit_v && t > t_rmax + 0.002 && !after) { after = v } }
-  END { if (bad) exit 1
+  END { if (bad || failed) exit 1
         printf "estimate %.3f m/s (frictionless %.3f), exit speed %.3f m/s at t = %.4f s (%+.1f %%), %d samples in a pipe\n", \
                v_est, w * sqrt(2 * R * R - r0 * r0), exit_v, exit_t, 100 * (exit_v - v_est) / v_est, in_pipe
         printf "farthest r = %.4f m at t = %.4f s (anvil tips at %.3f m), speed 2 ms later %.3f m/s\n", rmax, t_rmax, tip, after

@@ -4,7 +4,7 @@
 # (1 %), contact time (π/2)·√(m*/K_nl)·(1+e) (2 %), peak force v0·√(m*·K_nl) (1 %) and the residual
 # overlap at separation s_max·(1−e²) (1 % of s_max).
 #   collision.sh EXE PARTNER(sphere|primitive|mesh) E_PARTICLE E_PARTNER E1 [E2 ...]
-set -euo pipefail
+source "$(dirname "$0")/../scene_lib.sh"   # by_name: thermo columns by name
 exe=$1 partner=$2 E=$3 Ew=$4
 shift 4
 d=0.02 rho=2700 gap=1e-6
@@ -21,16 +21,16 @@ for e in "$@"; do
   log=$(mktemp)
   "$exe" -in tests/scenes/contact/in.collision -var partner "$partner" -var e "$e" -var E "$E" \
       -var Ew "$Ew" -var dt "$dt" -var steps "$steps" -var gap $gap -log none -echo none > "$log"
-  if ! awk -v e="$e" -v ms="$mstar" -v k="$knl" -v v0="$vrel" -v dt="$dt" -v p="$partner" '
-    /^ *Step / { on = 1; next }
+  if ! awk -v e="$e" -v ms="$mstar" -v k="$knl" -v v0="$vrel" -v dt="$dt" -v p="$partner" "$by_name"'
+    /^ *Step / { header(); on = 1; next }
     /^Loop time/ { on = 0 }
-    on && NF == 5 {
-      n++; fn = $2; if (n == 1) { v1 = $3; v2 = $4 }
+    on && $1 ~ /^[0-9]+$/ {
+      n++; fn = field("fn"); s = field("overlap"); if (n == 1) { v1 = field("vz1"); v2 = field("vz2") }
       if (fn > 0) { steps++; if (fn > peak) peak = fn; touched = 1 }
-      if ($5 > smax) smax = $5
-      if (touched && fn == 0 && !ended) { ended = 1; residual = $5 }
-      vf1 = $3; vf2 = $4 }
-    END {
+      if (s > smax) smax = s
+      if (touched && fn == 0 && !ended) { ended = 1; residual = s }
+      vf1 = field("vz1"); vf2 = field("vz2") }
+    END { if (failed) exit 1
       pi = atan2(0, -1)
       want_e = e; got_e = (vf1 - vf2) / (v2 - v1)
       want_t = pi / 2 * sqrt(ms / k) * (1 + e); got_t = steps * dt

@@ -9,19 +9,19 @@
 # t_c = π·√(m/(E·d)) (m* = m/2, K_nl = E·d/2), so collisions = Σ_steps (pairs in contact)·dt/t_c;
 # wall collisions come on top and are not counted.
 #   gas.sh EXE
-set -euo pipefail
+source "$(dirname "$0")/../scene_lib.sh"   # by_name: thermo columns by name
 exe=$1
 dt=7.5e-7 steps=160000
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 "$exe" -in tests/scenes/contact/in.gas -var dt $dt -var steps $steps -var every 1000 \
     -var seed 32452843 -log none -echo none > "$log"
-awk -v dt=$dt -v steps=$steps '
-  /^ *Step .*Atoms .*KinEng/ { on = 1; next } /^Loop time/ { on = 0 }
-  on && NF == 7 { n++; if (n == 1) e0 = $6
-    dev = $6 / e0 - 1; if (dev < 0) dev = -dev; if (dev > worst) worst = dev
-    dip = 1 - ($3 + $4) / e0; sum += dip; if (dip > deepest) deepest = dip; pairs = $7 }
-  END {
+awk -v dt=$dt -v steps=$steps "$by_name"'
+  /^ *Step / { header(); on = ("energy" in col); next } /^Loop time/ { on = 0 }   # the run of the gas
+  on && $1 ~ /^[0-9]+$/ { n++; energy = field("energy"); if (n == 1) e0 = energy
+    dev = energy / e0 - 1; if (dev < 0) dev = -dev; if (dev > worst) worst = dev
+    dip = 1 - (field("KinEng") + field("rke")) / e0; sum += dip; if (dip > deepest) deepest = dip; pairs = field("pairs") }
+  END { if (failed) exit 1
     if (n < 100) { print "no thermo output"; exit 1 }
     pi = atan2(0, -1); m = 2700 * pi * 0.004^3 / 6; tc = pi * sqrt(m / (2.48e8 * 0.004))
     collisions = pairs * steps * dt / tc; mean = sum / n

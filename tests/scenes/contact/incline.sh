@@ -7,7 +7,7 @@
 #   slide  tanθ = 0.7 (> μ_s, below the tipping limit 3): it slides with acceleration
 #          g·(sinθ − μ_d·cosθ), 2 % (least-squares slope of v(t) over the hold phase).
 #   incline.sh EXE stick|slide
-set -euo pipefail
+source "$(dirname "$0")/../scene_lib.sh"   # by_name: thermo columns by name
 exe=$1 mode=$2
 mus=0.5 mud=0.2 g=9.81 dt=2e-6 nsettle=10000 nramp=5000 nhold=15000
 tan=0.3
@@ -18,11 +18,11 @@ trap 'rm -f "$log"' EXIT
     -var nsettle $nsettle -var nramp $nramp -var nhold $nhold -log none -echo none > "$log"
 # Body of flat4.multisphere: 4 spheres r = 4 mm (volume 4·(4/3)πr³, 2700 kg/m³), E = 1e7 Pa for
 # block and floor: K_nl = 1/(1/(E L) + 1/(E L)) = E·L/2, L = (6V/π)^(1/3).
-awk -v mode="$mode" -v tan=$tan -v mud=$mud -v g=$g -v nsettle=$nsettle '
-  /^ *Step / { run++; on = 1; next } /^Loop time/ { on = 0 }
-  on && run == 2 && NF == 6 { x0 = $3 }           # settled position: last output of the settle run
-  on && run == 4 && NF == 6 { n++; t[n] = $2; x[n] = $3; v[n] = $4 }
-  END {
+awk -v mode="$mode" -v tan=$tan -v mud=$mud -v g=$g -v nsettle=$nsettle "$by_name"'
+  /^ *Step / { run++; header(); on = 1; next } /^Loop time/ { on = 0 }
+  on && run == 2 && $1 ~ /^[0-9]+$/ { x0 = field("x") }           # settled position: last output of the settle run
+  on && run == 4 && $1 ~ /^[0-9]+$/ { n++; t[n] = field("t"); x[n] = field("x"); v[n] = field("vx") }
+  END { if (failed) exit 1
     if (n < 100) { print "no thermo output"; exit 1 }
     pi = atan2(0, -1); r = 0.004; V = 4 * 4 / 3 * pi * r^3; M = 2700 * V
     L = (6 * V / pi)^(1 / 3); Kt = 1e7 * L / 2

@@ -15,6 +15,7 @@
 # Template volumes are sums of sphere volumes (the templates' spheres touch but do not overlap).
 #   multisphere.sh EXE E1 [E2 ...]
 set -euo pipefail
+source "$(dirname "$0")/../scene_lib.sh"   # by_name: thermo columns by name
 exe=$1
 shift
 here=tests/scenes/contact
@@ -39,10 +40,11 @@ run_body() {  # body e -> "m_expected n_touch tc_expected log"
   "$exe" -in $here/in.multisphere -var kind $kind -var body "$body" -var nspheres "$nspheres" \
       -var d "$L" -var e "$e" -var dt "$dt" -var steps "$steps" -var zc "$zc" -log none -echo none > "$log"
   # Measured: restitution sqrt(ke_end/ke_0), rebound direction, spin, contact time, peak force, mass.
-  awk -v dt="$dt" '/^ *Step .*cc\[1\]/ { on = 1; next } /^Loop time/ { on = 0 }
-    on && NF == 5 { n++; if (n == 1) ke0 = $3; if ($2 > 0) { steps++; if ($2 > peak) peak = $2 }
-      if ($4 > spin) spin = $4; ke = $3; vz = $5 }
-    END { if (n < 10) { print "no-output"; exit 1 }
+  awk -v dt="$dt" "$by_name"'/^ *Step / { header(); on = ("cc[1]" in col); next } /^Loop time/ { on = 0 }
+    on && $1 ~ /^[0-9]+$/ { n++; ke = field("ke"); f = field("cc[1]"); if (n == 1) ke0 = ke
+      if (f > 0) { steps++; if (f > peak) peak = f }
+      if (field("erot") > spin) spin = field("erot"); vz = field("vz") }
+    END { if (failed || n < 10) { print "no-output"; exit 1 }
       printf "%.9g %.9g %.9g %.9g %.9g %.9g\n", sqrt(ke / ke0), vz, spin / ke0, steps * dt, peak, 2 * ke0 }' "$log" \
     | { read -r res vz spin t peak mass; echo "$res $vz $spin $t $peak $mass $K $ntouch"; }
 }

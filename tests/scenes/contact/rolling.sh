@@ -8,7 +8,7 @@
 # least-squares slope of v(t), which averages out the undamped oscillation of the sticking
 # tangential spring).
 #   rolling.sh EXE slide|epsd2
-set -euo pipefail
+source "$(dirname "$0")/../scene_lib.sh"   # by_name: thermo columns by name
 exe=$1 mode=$2
 v0=1 mus=0.6 mud=0.4 mur=0.05 g=9.81 R=0.01 dt=5e-6 steps=30000
 rolling="rolling_friction off"
@@ -17,10 +17,10 @@ log=$(mktemp)
 trap 'rm -f "$log"' EXIT
 "$exe" -in tests/scenes/contact/in.rolling -var v0 $v0 -var mus $mus -var mud $mud -var mur $mur \
     -var rolling "$rolling" -var dt $dt -var steps $steps -log none -echo none > "$log"
-awk -v mode="$mode" -v v0=$v0 -v mud=$mud -v mur=$mur -v g=$g -v R=$R '
-  /^ *Step / { on = 1; next } /^Loop time/ { on = 0 }
-  on && NF == 6 { n++; t[n] = $2; x[n] = $3; v[n] = $4; w[n] = $5; z[n] = $6 }
-  END {
+awk -v mode="$mode" -v v0=$v0 -v mud=$mud -v mur=$mur -v g=$g -v R=$R "$by_name"'
+  /^ *Step / { header(); on = 1; next } /^Loop time/ { on = 0 }
+  on && $1 ~ /^[0-9]+$/ { n++; t[n] = field("t"); x[n] = field("x"); v[n] = field("vx"); w[n] = field("wy"); z[n] = field("z") }
+  END { if (failed) exit 1
     if (n < 100) { print "no thermo output"; exit 1 }
     # End of sliding: first zero of the slip velocity v − ω·R, interpolated between outputs.
     for (k = 2; k <= n && !ts; k++) {

@@ -14,10 +14,8 @@
 # CASE drop:   the sphere falls onto the hub from above the rotor: fast holds the mesh during the fall
 #              (steps held > 0), catches up with a forced neighbour rebuild, and the sphere leaves the
 #              rim at the reference's speed within 1 % without leaving the pipe bore.
-set -euo pipefail
+source "$(dirname "$0")/../scene_lib.sh"   # root, fail, by_name (columns of series.txt by name)
 exe=$1 out=$2 case=$3
-root=$(cd "$(dirname "$0")/../../.." && pwd)
-fail() { echo "FAIL: $*"; exit 1; }
 deck=tests/scenes/rotor/in.rotor_pipe
 run() {  # run NAME -var ...
   local name=$1; shift
@@ -28,9 +26,13 @@ run() {  # run NAME -var ...
   grep -h "Loop time" "$out/$name/log.liggghts" | sed "s/^/$name: /"
 }
 # exit NAME: time and horizontal speed at the first sample beyond r = 0.21 m (rim 0.2 m)
-exit_speed() { awk 'NR > 1 && $2 > 0.21 { print $3; exit }' "$out/$1/series.txt"; }
+exit_speed() { awk "$by_name"'/^#/ { header(); next } field("r") > 0.21 { print field("v_h"); exit }' "$out/$1/series.txt"; }
 # mean |wall force| on the sphere while it is in a pipe (0.1 < r < 0.19 m)
-mean_force() { awk 'NR > 1 && $2 > 0.1 && $2 < 0.19 { n++; f += sqrt($7*$7 + $8*$8 + $9*$9) } END { if (n) print f / n }' "$out/$1/series.txt"; }
+mean_force() {
+  awk "$by_name"'/^#/ { header(); next }
+    field("r") > 0.1 && field("r") < 0.19 { n++; f += sqrt(field("fx")^2 + field("fy")^2 + field("fz")^2) }
+    END { if (!failed && n) print f / n }' "$out/$1/series.txt"
+}
 within() {  # within WHAT A B FRACTION
   awk -v w="$1" -v a="$2" -v b="$3" -v f="$4" 'BEGIN { d = (a - b) / b; printf "%s: %.6g vs reference %.6g (%+.4f %%)\n", w, a, b, 100 * d
     if (d < -f || d > f) { print "FAIL: " w " differs by more than " 100 * f " %"; exit 1 } }'
@@ -63,12 +65,19 @@ case $case in
   every1)
     run reference -var rotor reference -var tend 0.004
     run every1 -var rotor every -var every 1 -var tend 0.004
-    paste "$out/reference/series.txt" "$out/every1/series.txt" | awk 'NR > 1 { h = NF / 2
-        for (i = 1; i <= h; i++) { d = $i - $(i + h); if (d < 0) d = -d; a = $i < 0 ? -$i : $i
-          s = (i >= 7 && i <= 10) ? 1e-4 * a + 1e-8 : 1e-12 * (a + 1)   # forces: round-off times stiffness
+    # Row by row, every column of the reference against the same column (by name) of every 1.
+    awk "$by_name"'/^#/ { header(); if (FNR == NR) { split("", names); for (c in col) names[c] = col[c] }
+                          else for (c in names) field(c)
+                          next }
+      FNR == NR { for (c in names) ref[FNR, c] = $col[c]; rows = FNR; next }
+      { for (c in names) { a = ref[FNR, c]; d = field(c) - a; if (d < 0) d = -d; if (a < 0) a = -a
+          s = (c ~ /^(fx|fy|fz|torque_pipes)$/) ? 1e-4 * a + 1e-8 : 1e-12 * (a + 1)   # forces: round-off times stiffness
           if (d / s > m) m = d / s } n++ }
-      END { printf "every 1: %d samples, largest difference to the reference %.3g of the tolerance (positions, speeds 1e-12 (|x| + 1), forces 1e-4 |F| + 1e-8 N)\n", n, m
-            if (n < 100 || m > 1) { print "FAIL: every 1 differs from the reference"; exit 1 } }' ;;
+      END { if (failed) exit 1
+            if (n + 1 != rows) { print "FAIL: " n " samples against " rows - 1 " of the reference"; exit 1 }
+            printf "every 1: %d samples, largest difference to the reference %.3g of the tolerance (positions, speeds 1e-12 (|x| + 1), forces 1e-4 |F| + 1e-8 N)\n", n, m
+            if (n < 100 || m > 1) { print "FAIL: every 1 differs from the reference"; exit 1 } }' \
+      "$out/reference/series.txt" "$out/every1/series.txt" ;;
   lag)
     run reference -var rotor reference -var tend 0.004
     run lag -var rotor fast -var lag 0.05 -var tend 0.004
@@ -87,10 +96,12 @@ case $case in
     within "exit speed after the drop (m/s)" "$vf" "$vr" 0.01
     # In a pipe (0.05 < r < 0.19 m) the centre stays inside the bore: off the pipe axis (turning at
     # omega t) by less than the bore radius 0.025 m less the sphere radius, and above the bore floor.
-    awk 'NR > 1 && $2 > 0.05 && $2 < 0.19 { pi = atan2(0, -1); a = atan2($5, $4) - $11; a -= (pi/2) * int(a / (pi/2)); if (a < 0) a += pi/2
-           if (a > pi/4) a -= pi/2; side = $2 * sin(a); if (side < 0) side = -side
-           if (side > 0.025 - 0.0087 + 1e-4 || $6 < 0.0087 - 1e-4) { print "FAIL: out of the bore at t = " $1 " (side " side ", z " $6 ")"; bad = 1; exit } n++ }
-         END { if (bad) exit 1; if (n < 10) { print "FAIL: only " n " samples in a pipe"; exit 1 } }' "$out/fast/series.txt" ;;
+    awk "$by_name"'/^#/ { header(); next }
+         field("r") > 0.05 && field("r") < 0.19 { pi = atan2(0, -1); a = atan2(field("y"), field("x")) - field("omega_t")
+           a -= (pi/2) * int(a / (pi/2)); if (a < 0) a += pi/2
+           if (a > pi/4) a -= pi/2; side = field("r") * sin(a); if (side < 0) side = -side
+           if (side > 0.025 - 0.0087 + 1e-4 || field("z") < 0.0087 - 1e-4) { print "FAIL: out of the bore at t = " field("t") " (side " side ", z " field("z") ")"; bad = 1; exit } n++ }
+         END { if (bad || failed) exit 1; if (n < 10) { print "FAIL: only " n " samples in a pipe"; exit 1 } }' "$out/fast/series.txt" ;;
   *) fail "case $case is not allowed; use exit, every1, lag or drop" ;;
 esac
 echo "rotor_pipe $case: pass"
