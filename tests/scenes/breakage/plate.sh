@@ -5,7 +5,8 @@
 #   repeat   the particle bounces between two plates (e = 1): damage accumulates over impacts
 #            until it breaks; each event starts from the previous event's fracture energy
 #   break    an impact above the strength breaks at once; mass of bodies + fines = feed mass to
-#            1e-12; momentum of every replacement conserved to 1e-9, no kinetic energy gained;
+#            1e-12; t10 and the fragment masses against the model (check_breakage_products);
+#            momentum of every replacement conserved to 1e-9, no kinetic energy gained;
 #            serial and 2 ranks write the same ledger; crush-post reads it
 #   sphere   the same for a plain sphere atom (nve/sphere) instead of a fed polyhedron
 #   cascade  the breakage goes on in the contact: in the step after the replacement a fragment
@@ -43,6 +44,73 @@ check_mass_balance() {  # sum of the ledger's masses against feed_mass
           exit (rel > 1e-12 || rel < -1e-12) }' "$1"
 }
 
+# The breakage of the fed body (id 1) against the model, independently of the C++ (docs/model.md
+# §3.2, §3.4, §3.5, §3.7; the fix's default parameters, §5.2): t10 = A[1 − exp(−b′ e_c,b/E50b)] from
+# the logged e_c,b and size L, E50 = E∞[1 + (d0/d)^φ], Emax = 4·E50, P the truncated lognormal
+# (σ² = 0.09; erfc to 1.2e-7, Numerical Recipes' erfcc), E50b = P⁻¹(P(e_c,b)/2) by bisection (E50 if
+# e_c,b ≥ Emax), to 1e-6; its fragments (ledger rows with parent 1) and fines (rows with id 1) add up
+# to its mass, the feed mass (1e-12), as many fragments and as much fines mass as the event says;
+# the product follows the linear progeny curve P(x) = min(100, 10·t10·x/L): the mass % passing every
+# fines bin edge at or below L/10 equals P there (1e-6 relative), passing L/10 is within 5 % of t10,
+# and the cumulative % at each fragment's size is within that fragment's own mass % of P (the
+# residue of t10 < 10, which P puts at L, aside). Columns by header name. The event must be the
+# only breakage (its fragments may not break again).
+check_breakage_products() {  # EVENTS LEDGER
+  awk -F, '
+    function erfc(x,   t, z, r) { z = x < 0 ? -x : x; t = 1 / (1 + 0.5 * z)
+      r = t * exp(-z * z - 1.26551223 + t * (1.00002368 + t * (0.37409196 + t * (0.09678418 + \
+          t * (-0.18628806 + t * (0.27886807 + t * (-1.13520398 + t * (1.48851587 + \
+          t * (-0.82215223 + t * 0.17087277)))))))))
+      return x >= 0 ? r : 2 - r }
+    function cdf(e) { if (e <= 0) return 0; if (e >= emax) return 1
+      return 0.5 * erfc(-(log(e * emax / (emax - e)) - log(e50 * emax / (emax - e50))) / sqrt(2 * 0.09)) }
+    function abs(x) { return x < 0 ? -x : x }
+    function curve(x) { return x >= L ? 100 : (10 * t10 * x / L < 100 ? 10 * t10 * x / L : 100) }
+    FNR == 1 { file++ }
+    FNR == 2 { split("", col); for (i = 1; i <= NF; i++) col[$i] = i; next }
+    FNR == 1 && file == 2 { match($0, /feed_mass=[^ ]*/); feed = substr($0, RSTART + 10, RLENGTH - 10) + 0; next }
+    FNR == 1 { next }
+    file == 1 && $col["kind"] == "breakage" { breaks++
+      if ($col["id"] == 1) { ec = $col["e_c"]; L = $col["size"]; t10_log = $col["t10"]; nfrag = $col["fragments"]; fines_log = $col["fines_mass"] } }
+    file == 2 && $col["kind"] == "body" && $col["parent"] == 1 { n++; m[n] = $col["mass"]; d[n] = $col["d_eq"]; bodies += m[n] }
+    file == 2 && $col["kind"] == "fines" && $col["id"] == 1 { k++; fm[k] = $col["mass"]; fd[k] = $col["d_eq"]; fines += fm[k] }
+    END {
+      if (breaks != 1 || L == "") { print "FAIL: want one breakage event, of body 1; got " breaks + 0; exit 1 }
+      bad = 0
+      e50 = 150 * (1 + (0.79e-3 / L)^1.3); emax = 4 * e50
+      if (ec >= emax) e50b = e50
+      else { lo = 0; hi = ec; half = cdf(ec) / 2
+             for (i = 0; i < 200; i++) { mid = (lo + hi) / 2; if (cdf(mid) < half) lo = mid; else hi = mid }
+             e50b = (lo + hi) / 2 }
+      t10 = 63.4 * (1 - exp(-0.033 * ec / e50b))
+      printf "body 1 (L %.4g m) broke at e_c,b %.6g J/kg: E50 %.6g, Emax %.6g, E50b %.6g J/kg: t10 %.8g %% (logged %.8g %%, relative difference %.2g)\n", L, ec, e50, emax, e50b, t10, t10_log, (t10 - t10_log) / t10
+      if (abs(t10 - t10_log) > 1e-6 * t10) { print "FAIL: t10 differs from the model"; bad = 1 }
+      t10 = t10_log
+      total = bodies + fines
+      printf "fragments %d (event: %d) %.10g kg + fines %d rows %.10g kg (event: %.10g kg) = %.12g kg, feed %.12g kg\n", n, nfrag, bodies, k, fines, fines_log, total, feed
+      if (n != nfrag) { print "FAIL: the ledger has " n " fragments of body 1, the event " nfrag; bad = 1 }
+      if (abs(fines - fines_log) > 1e-12 * feed) { print "FAIL: fines mass of the ledger differs from the event"; bad = 1 }
+      if (abs(total - feed) > 1e-12 * feed) { print "FAIL: fragments + fines differ from the parent mass"; bad = 1 }
+      # Passing at each fines bin edge up to L/10 (fines rows: their upper size; every fragment is coarser).
+      for (j = 1; j <= k; j++) if (fd[j] <= L / 10) {
+        below = 0; for (i = 1; i <= k; i++) if (fd[i] <= fd[j] * (1 + 1e-12)) below += fm[i]
+        got = 100 * below / feed; want = curve(fd[j]); edges++
+        if (abs(got - want) > 1e-6 * want) { printf "FAIL: passing %.6g m: %.8g %%, curve %.8g %%\n", fd[j], got, want; bad = 1 } }
+      at = 0; for (i = 1; i <= k; i++) if (fd[i] <= L / 10) at += fm[i]
+      for (i = 1; i <= n; i++) if (d[i] <= L / 10) at += m[i]
+      at *= 100 / feed
+      printf "passing L/10 = %.4g m: %.5g %% (t10 %.5g %%), %d fines edges on the curve\n", L / 10, at, t10, edges
+      if (!edges || abs(at - t10) > 0.05 * t10) { print "FAIL: passing L/10 not within 5 % of t10"; bad = 1 }
+      largest = 0; for (i = 1; i <= n; i++) if (m[i] > m[largest]) largest = i
+      for (i = 1; i <= n; i++) {
+        if (t10 < 10 && i == largest) continue   # the residue: P puts it at L
+        below = fines; for (j = 1; j <= n; j++) if (d[j] <= d[i]) below += m[j]
+        got = 100 * below / feed; want = curve(d[i]); w = 100 * m[i] / feed
+        printf "fragment %.4g m (%.3g %% of the parent): %.4g %% passing, curve %.4g %%\n", d[i], w, got, want
+        if (abs(got - want) > w + 1e-9) { print "FAIL: the fragment is off the progeny curve by more than its own mass"; bad = 1 } }
+      exit bad }' "$1" "$2"
+}
+
 case $case in
 damage)
   "$exe" -in $deck -log none -echo none -var speed 3 -var tend 2e-3 -var out "$work/d" > "$work/log"
@@ -65,6 +133,7 @@ break|sphere)
   "$exe" -in $deck -log none -echo none -var tend 2.5e-4 -var sphere $sphere -var out "$work/s" > "$work/log1"
   grep -q ",breakage," "$work/s/events.csv" || { echo "no breakage at 25.2 m/s"; exit 1; }
   check_mass_balance "$work/s/ledger.csv"
+  check_breakage_products "$work/s/events.csv" "$work/s/ledger.csv"
   # The global vector of the fix (thermo columns dp, dE: LIGGGHTS drops the v_) at the end of the run.
   awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
     on && NF > 5 { dp = $col["dp"]; de = $col["dE"] }
