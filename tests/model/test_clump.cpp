@@ -95,6 +95,8 @@ TEST(Clump, SiblingFragmentsNeverOverlap) {
 TEST(Clump, DeterministicAndBadCountNamed) {
   const ConvexPolyhedron tet = ConvexPolyhedron::from_points({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
   const std::vector<Sphere> a = fill(tet, 6), b = fill(tet, 6);
+  ASSERT_EQ(a.size(), 6u);  // else the loop below could compare nothing, or run past b
+  ASSERT_EQ(b.size(), a.size());
   for (size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].centre, b[i].centre);
     EXPECT_EQ(a[i].radius, b[i].radius);
