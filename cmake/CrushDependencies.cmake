@@ -22,6 +22,15 @@ crush_require(BOOST_MATH_INCLUDE_DIR "Boost.Math" libboost-math-dev)
 add_library(boost::math INTERFACE IMPORTED)
 set_target_properties(boost::math PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${BOOST_MATH_INCLUDE_DIR})
 
+# NLopt (C++ API nlopt.hpp): derivative-free optimisers of the calibration (src/model/calibration).
+find_path(NLOPT_INCLUDE_DIR nlopt.hpp)
+find_library(NLOPT_CXX_LIBRARY nlopt_cxx)
+crush_require(NLOPT_INCLUDE_DIR "NLopt C++ headers (nlopt.hpp)" libnlopt-cxx-dev)
+crush_require(NLOPT_CXX_LIBRARY "NLopt C++ library (libnlopt_cxx)" libnlopt-cxx-dev)
+add_library(nlopt::nlopt_cxx UNKNOWN IMPORTED)
+set_target_properties(nlopt::nlopt_cxx PROPERTIES IMPORTED_LOCATION ${NLOPT_CXX_LIBRARY}
+                      INTERFACE_INCLUDE_DIRECTORIES ${NLOPT_INCLUDE_DIR})
+
 find_package(GTest QUIET)
 crush_require(GTest_FOUND "GoogleTest" libgtest-dev)
 

@@ -3,6 +3,6 @@ file(GLOB CRUSH_TOOL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/crush
 foreach(src ${CRUSH_TOOL_SOURCES})
   get_filename_component(tool ${src} NAME_WE)
   add_executable(${tool} ${src})
-  target_link_libraries(${tool} PRIVATE crush_model CLI11::CLI11 crush_warnings)
+  target_link_libraries(${tool} PRIVATE crush_model CLI11::CLI11 nlohmann_json::nlohmann_json crush_warnings)
   set_target_properties(${tool} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 endforeach()

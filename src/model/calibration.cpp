@@ -1,0 +1,802 @@
+#include "model/calibration.h"
+
+#include "model/body_random.h"
+#include "model/damage.h"
+#include "model/text.h"
+
+#include <Eigen/Dense>
+#include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <boost/math/quadrature/gauss.hpp>
+#include <boost/math/tools/toms748_solve.hpp>
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+namespace crush::calibration {
+namespace {
+
+using tavares::Parameters;
+using tavares::StrengthDistribution;
+using tavares::T10Normalisation;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kZ975 = 1.959963984540054;   // standard normal 97.5 % quantile
+constexpr double kChi2Half = 1.920729410347062;  // χ²₁(0.95) / 2
+
+std::string number(double value) { return number_text(value, 6); }
+
+using Objective = std::function<double(const std::vector<double> &)>;
+
+// Bounded derivative-free minimisation (NLopt); x is the start and becomes the best point.
+double minimise(nlopt::algorithm algorithm, const Objective &f, std::vector<double> &x,
+                const std::vector<double> &lower, const std::vector<double> &upper, int &evaluations,
+                int max_evaluations = 20000) {
+  const unsigned n = static_cast<unsigned>(x.size());
+  struct Context {
+    const Objective *f;
+    int *evaluations;
+    unsigned n;
+  } context{&f, &evaluations, n};
+  nlopt::opt opt(algorithm, n);
+  opt.set_lower_bounds(lower);
+  opt.set_upper_bounds(upper);
+  opt.set_min_objective(
+      [](unsigned dim, const double *point, double *, void *data) {
+        auto *c = static_cast<Context *>(data);
+        ++*c->evaluations;
+        const double value = (*c->f)(std::vector<double>(point, point + dim));
+        return std::isfinite(value) ? value : 1e300;
+      },
+      &context);
+  opt.set_xtol_rel(1e-10);
+  opt.set_ftol_abs(1e-11);
+  opt.set_maxeval(max_evaluations);
+  std::vector<double> step(n);
+  for (unsigned i = 0; i < n; ++i)
+    step[i] = std::max(1e-6, std::min(0.1 * (upper[i] - lower[i]), 0.3));
+  opt.set_initial_step(step);
+  for (unsigned i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
+  double best = f(x);
+  try {
+    opt.optimize(x, best);
+  } catch (const nlopt::roundoff_limited &) {
+    // x holds the best point found; precision is limited by rounding, not a failure.
+  }
+  return f(x);
+}
+
+// ---- strength: transformed coordinates θ (free of the positivity constraints) ----
+
+double to_theta(int index, double value) {
+  switch (index) {
+    case kEInf: return std::log(value);
+    case kD0: return std::log(value);
+    case kPhi: return value;
+    case kSigma2: return std::log(value);
+    default: return std::log(value - 1.0);
+  }
+}
+
+double from_theta(int index, double theta) {
+  switch (index) {
+    case kEInf: return std::exp(theta);
+    case kD0: return std::exp(theta);
+    case kPhi: return theta;
+    case kSigma2: return std::exp(theta);
+    default: return 1.0 + std::exp(theta);
+  }
+}
+
+void set_strength(Parameters &p, int index, double value) {
+  switch (index) {
+    case kEInf: p.e_inf = value; break;
+    case kD0: p.d0 = value; break;
+    case kPhi: p.phi = value; break;
+    case kSigma2: p.sigma2 = value; break;
+    default: p.emax_ratio = value; break;
+  }
+}
+
+double get_strength(const Parameters &p, int index) {
+  switch (index) {
+    case kEInf: return p.e_inf;
+    case kD0: return p.d0;
+    case kPhi: return p.phi;
+    case kSigma2: return p.sigma2;
+    default: return p.emax_ratio;
+  }
+}
+
+// −ℓ with a finite penalty for energies at or above Emax (so that the optimiser can walk back).
+double strength_objective(const Parameters &p, const std::vector<StrengthRecord> &data) {
+  double sum = 0.0;
+  for (const StrengthRecord &r : data) {
+    const double e50 = tavares::e50_of_size(p, r.size);
+    const double emax = p.emax_ratio * e50;
+    if (r.energy >= emax) {
+      sum += 1e6 * (1.0 + r.energy / emax);
+      continue;
+    }
+    const StrengthDistribution s(e50, p.emax_ratio, p.sigma2);
+    const double density = s.pdf(r.energy);
+    sum -= density > 0.0 ? std::log(density) : -745.0;
+  }
+  return sum;
+}
+
+double median_of(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+double student_t975(int dof) {
+  if (dof < 1) return kNaN;
+  return boost::math::quantile(boost::math::students_t(dof), 0.975);
+}
+
+}  // namespace
+
+double kolmogorov_survival(double lambda) {
+  if (lambda <= 0.0) return 1.0;
+  if (lambda < 0.2) return 1.0;
+  double sum = 0.0;
+  for (int k = 1; k <= 100; ++k) {
+    const double term = std::exp(-2.0 * k * k * lambda * lambda);
+    sum += (k % 2 ? 2.0 : -2.0) * term;
+    if (term < 1e-16) break;
+  }
+  return std::clamp(sum, 0.0, 1.0);
+}
+
+KsResult ks_uniform(std::vector<double> probabilities) {
+  KsResult r;
+  r.n = static_cast<int>(probabilities.size());
+  if (r.n == 0) return r;
+  std::sort(probabilities.begin(), probabilities.end());
+  double d = 0.0;
+  for (int i = 0; i < r.n; ++i) {
+    const double f = probabilities[i];
+    d = std::max({d, (i + 1.0) / r.n - f, f - static_cast<double>(i) / r.n});
+  }
+  r.statistic = d;
+  const double sn = std::sqrt(static_cast<double>(r.n));
+  r.p_value = kolmogorov_survival((sn + 0.12 + 0.11 / sn) * d);
+  return r;
+}
+
+const std::array<std::string, kStrengthParameters> &strength_parameter_names() {
+  static const std::array<std::string, kStrengthParameters> names = {"e_inf", "d0", "phi", "sigma2",
+                                                                     "emax_ratio"};
+  return names;
+}
+
+double strength_log_likelihood(const Parameters &parameters, const std::vector<StrengthRecord> &data) {
+  double sum = 0.0;
+  for (const StrengthRecord &r : data) {
+    const StrengthDistribution s(parameters, r.size);
+    const double density = s.pdf(r.energy);
+    if (!(density > 0.0)) return -std::numeric_limits<double>::infinity();
+    sum += std::log(density);
+  }
+  return sum;
+}
+
+StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const StrengthFitOptions &options) {
+  const auto &names = strength_parameter_names();
+  for (const StrengthRecord &r : data)
+    if (!(r.size > 0.0) || !(r.energy > 0.0) || !std::isfinite(r.size) || !std::isfinite(r.energy))
+      throw std::invalid_argument("strength fit: size and fracture energy must be finite and > 0 (size " +
+                                  number(r.size) + " m, energy " + number(r.energy) + " J/kg" +
+                                  (r.line ? ", line " + std::to_string(r.line) : std::string()) + ")");
+  std::array<std::optional<double>, kStrengthParameters> fixed = options.fixed;
+  for (int i = 0; i < kStrengthParameters; ++i) {
+    if (!fixed[i]) continue;
+    const double v = *fixed[i];
+    const bool ok = i == kD0 || i == kPhi ? v >= 0.0 : (i == kEmaxRatio ? v > 1.0 : v > 0.0);
+    if (!ok || !std::isfinite(v))
+      throw std::invalid_argument("strength fit: fixed " + names[i] + " = " + number(v) +
+                                  " is not allowed (e_inf, sigma2 > 0; d0, phi >= 0; emax_ratio > 1)");
+  }
+  if (fixed[kD0] && *fixed[kD0] == 0.0 && !fixed[kPhi]) fixed[kPhi] = 1.0;  // φ does nothing then
+
+  // Size classes: records of exactly the same size.
+  std::map<double, std::vector<double>> by_size;
+  for (const StrengthRecord &r : data) by_size[r.size].push_back(r.energy);
+  const int size_law_free = !fixed[kEInf] + !fixed[kD0] + !fixed[kPhi];
+  std::vector<int> free;
+  for (int i = 0; i < kStrengthParameters; ++i)
+    if (!fixed[i]) free.push_back(i);
+  const int k = static_cast<int>(free.size());
+  if (static_cast<int>(by_size.size()) < size_law_free)
+    throw std::invalid_argument(
+        "strength fit: " + std::to_string(by_size.size()) + " size class(es) cannot determine " +
+        std::to_string(size_law_free) +
+        " free parameters of E50(d) = E∞[1 + (d0/d)^φ]; test at least that many sizes or fix some "
+        "of e_inf, d0, phi");
+  if (static_cast<int>(data.size()) < 2 * k + 2)
+    throw std::invalid_argument("strength fit: " + std::to_string(data.size()) +
+                                " particles are too few for " + std::to_string(k) +
+                                " free parameters (at least " + std::to_string(2 * k + 2) + ")");
+
+  double e_lo = data[0].energy, e_hi = data[0].energy;
+  for (const StrengthRecord &r : data) e_lo = std::min(e_lo, r.energy), e_hi = std::max(e_hi, r.energy);
+  const double d_min = by_size.begin()->first, d_max = by_size.rbegin()->first;
+
+  std::vector<double> lower(kStrengthParameters), upper(kStrengthParameters);
+  lower[kEInf] = std::log(e_lo) - 8.0, upper[kEInf] = std::log(e_hi) + 3.0;
+  lower[kD0] = std::log(d_min * 1e-4), upper[kD0] = std::log(d_max * 100.0);
+  lower[kPhi] = 0.05, upper[kPhi] = 8.0;
+  lower[kSigma2] = std::log(1e-5), upper[kSigma2] = std::log(20.0);
+  lower[kEmaxRatio] = std::log(1e-3), upper[kEmaxRatio] = std::log(1e4);
+
+  Parameters p;  // limestone defaults for anything not fitted
+  for (int i = 0; i < kStrengthParameters; ++i)
+    if (fixed[i]) set_strength(p, i, *fixed[i]);
+
+  StrengthFit fit;
+  const auto full = [&](const std::vector<double> &theta) {
+    Parameters q = p;
+    for (int j = 0; j < k; ++j) set_strength(q, free[j], from_theta(free[j], theta[j]));
+    return q;
+  };
+  const Objective objective = [&](const std::vector<double> &theta) {
+    return strength_objective(full(theta), data);
+  };
+  std::vector<double> lb, ub;
+  for (int i : free) lb.push_back(lower[i]), ub.push_back(upper[i]);
+
+  // Starting points: size law through the class medians of the largest class, a few (d0, φ), then
+  // Emax/E50 above the largest observed E/E50 and σ² from the spread of ln E*.
+  const double median_largest = median_of(by_size.rbegin()->second);
+  std::vector<double> d0_starts = {0.1 * d_min, d_min, std::sqrt(d_min * d_max)};
+  std::vector<double> phi_starts = {0.7, 1.5, 3.0};
+  if (fixed[kD0]) d0_starts = {*fixed[kD0]};
+  if (fixed[kPhi]) phi_starts = {*fixed[kPhi]};
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<double> best_theta;
+  for (double d0 : d0_starts)
+    for (double phi : phi_starts) {
+      Parameters q = p;
+      q.d0 = d0, q.phi = phi;
+      q.e_inf = fixed[kEInf] ? *fixed[kEInf] : median_largest / (1.0 + std::pow(d0 / d_max, phi));
+      double ratio_max = 1.0;
+      for (const StrengthRecord &r : data)
+        ratio_max = std::max(ratio_max, r.energy / tavares::e50_of_size(q, r.size));
+      q.emax_ratio = fixed[kEmaxRatio] ? *fixed[kEmaxRatio] : std::max(3.0, 1.3 * ratio_max);
+      if (!fixed[kSigma2]) {
+        double ss = 0.0;
+        for (const StrengthRecord &r : data) {
+          const double e50 = tavares::e50_of_size(q, r.size), emax = q.emax_ratio * e50;
+          const double z = std::log(r.energy / e50) + std::log((emax - e50) / (emax - r.energy));
+          ss += z * z;
+        }
+        q.sigma2 = std::clamp(ss / data.size(), 1e-4, 10.0);
+      }
+      std::vector<double> theta;
+      for (int i : free) theta.push_back(to_theta(i, get_strength(q, i)));
+      double value = minimise(nlopt::LN_BOBYQA, objective, theta, lb, ub, fit.evaluations);
+      value = minimise(nlopt::LN_NELDERMEAD, objective, theta, lb, ub, fit.evaluations);
+      if (value < best) best = value, best_theta = theta;
+    }
+  // Polish the best.
+  best = minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
+
+  fit.parameters = full(best_theta);
+  fit.n = static_cast<int>(data.size());
+  fit.free_parameters = k;
+  fit.log_likelihood = strength_log_likelihood(fit.parameters, data);
+  fit.aic = 2.0 * k - 2.0 * fit.log_likelihood;
+
+  // Observed information: central-difference Hessian of −ℓ in θ; covariance its inverse.
+  Eigen::MatrixXd hessian(k, k);
+  const double h = 1e-3;
+  const double f0 = objective(best_theta);
+  for (int a = 0; a < k; ++a)
+    for (int b = a; b < k; ++b) {
+      auto at = [&](double da, double db) {
+        std::vector<double> t = best_theta;
+        t[a] += da, t[b] += db;
+        return objective(t);
+      };
+      const double value = a == b ? (at(h, 0) - 2.0 * f0 + at(-h, 0)) / (h * h)
+                                  : (at(h, h) - at(h, -h) - at(-h, h) + at(-h, -h)) / (4.0 * h * h);
+      hessian(a, b) = hessian(b, a) = value;
+    }
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(hessian);
+  const bool definite = k > 0 && eigen.eigenvalues().minCoeff() > 0.0;
+  const Eigen::MatrixXd covariance = definite ? Eigen::MatrixXd(hessian.inverse()) : Eigen::MatrixXd();
+  if (k > 0 && !definite)
+    fit.notes.push_back("the observed information is not positive definite: no confidence intervals "
+                        "(the data do not determine every free parameter; fix some)");
+
+  for (int i = 0; i < kStrengthParameters; ++i) {
+    Estimate &e = fit.estimates[i];
+    e.name = names[i];
+    e.value = get_strength(fit.parameters, i);
+    e.fixed = static_cast<bool>(fixed[i]);
+    e.low = e.high = e.value;
+  }
+  for (int j = 0; j < k; ++j) {
+    const int i = free[j];
+    Estimate &e = fit.estimates[i];
+    const double span = 1e-6 * (ub[j] - lb[j]);
+    e.at_bound = best_theta[j] - lb[j] < span || ub[j] - best_theta[j] < span;
+    if (e.at_bound)
+      fit.notes.push_back(names[i] + " is at the bound of its search range (" +
+                          number(from_theta(i, best_theta[j] - lb[j] < span ? lb[j] : ub[j])) +
+                          "): its interval is unreliable" +
+                          (i == kEmaxRatio ? std::string("; the data do not show the upper truncation, "
+                                                         "consider fixing emax_ratio")
+                                           : std::string()));
+    if (!definite) {
+      e.low = e.high = kNaN;
+      continue;
+    }
+    const double se = std::sqrt(covariance(j, j));
+    e.low = from_theta(i, best_theta[j] - kZ975 * se);
+    e.high = from_theta(i, best_theta[j] + kZ975 * se);
+  }
+
+  // Goodness of fit: the fitted P(E; d) against each class, and all transforms pooled.
+  std::vector<double> pooled;
+  for (auto &[size, energies] : by_size) {
+    SizeClassFit c;
+    c.size = size;
+    c.n = static_cast<int>(energies.size());
+    c.energies = energies;
+    std::sort(c.energies.begin(), c.energies.end());
+    c.median_data = median_of(energies);
+    const StrengthDistribution s(fit.parameters, size);
+    c.e50_model = s.e50();
+    c.emax_model = s.emax();
+    std::vector<double> u;
+    for (double e : energies) u.push_back(s.cdf(e));
+    pooled.insert(pooled.end(), u.begin(), u.end());
+    c.ks = ks_uniform(u);
+    fit.classes.push_back(std::move(c));
+  }
+  fit.pooled = ks_uniform(pooled);
+  return fit;
+}
+
+// ---- t10 ---------------------------------------------------------------------------------------
+
+T10Terms t10_terms(T10Normalisation norm, const Parameters &strength, const T10Record &record) {
+  T10Terms terms;
+  if (norm == T10Normalisation::dimensional) {
+    terms.weights = {1.0};
+    terms.x = {record.energy};
+    return terms;
+  }
+  if (norm == T10Normalisation::fracture && record.fracture_energy > 0.0) {
+    terms.weights = {1.0};
+    terms.x = {record.energy / record.fracture_energy};
+    return terms;
+  }
+  if (!(record.size > 0.0))
+    throw std::invalid_argument("t10 normalisation " + tavares::to_string(norm) +
+                                " needs the particle size (column size_m)" +
+                                (record.line ? " on line " + std::to_string(record.line) : std::string()));
+  const StrengthDistribution s(strength, record.size);
+  if (norm == T10Normalisation::e50b) {
+    terms.weights = {1.0};
+    terms.x = {record.energy / s.e50b(record.energy)};
+    return terms;
+  }
+  // fracture, no measured fracture energy: E_f ~ P(E | E ≤ e), E_f = P⁻¹(u P(e)), u ~ U(0, 1).
+  const double p = s.cdf(record.energy);
+  if (!(p > 0.0)) {
+    terms.weights = {1.0};
+    terms.x = {1.0};
+    return terms;
+  }
+  using Rule = boost::math::quadrature::gauss<double, 20>;
+  const auto &nodes = Rule::abscissa();
+  const auto &weights = Rule::weights();
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    for (double sign : {-1.0, 1.0}) {
+      const double u = 0.5 * (1.0 + sign * nodes[i]);
+      terms.weights.push_back(0.5 * weights[i]);
+      terms.x.push_back(record.energy / s.quantile(u * p));
+    }
+  return terms;
+}
+
+double t10_model(const T10Terms &terms, double A, double b_prime) {
+  double sum = 0.0;
+  for (std::size_t j = 0; j < terms.x.size(); ++j)
+    sum += terms.weights[j] * -std::expm1(-b_prime * terms.x[j]);
+  return A * sum;
+}
+
+T10Fit fit_t10(const std::vector<T10Record> &data, T10Normalisation norm, const Parameters &strength) {
+  T10Fit fit;
+  fit.norm = norm;
+  fit.n = static_cast<int>(data.size());
+  if (fit.n < 3)
+    throw std::invalid_argument("t10 fit: " + std::to_string(fit.n) +
+                                " (energy, t10) pairs are too few for A and b' (at least 3)");
+  std::vector<T10Terms> terms;
+  std::vector<double> xs;
+  for (const T10Record &r : data) {
+    if (!(r.energy > 0.0) || !(r.t10 >= 0.0 && r.t10 <= 100.0))
+      throw std::invalid_argument("t10 fit: energy must be > 0 and t10 in [0, 100] %" +
+                                  (r.line ? std::string(" (line ") + std::to_string(r.line) + ")" : ""));
+    terms.push_back(t10_terms(norm, strength, r));
+    for (double x : terms.back().x) xs.push_back(x);
+  }
+  const double x_median = median_of(xs);
+  const double lnb_lo = std::log(1e-5 / x_median), lnb_hi = std::log(1e3 / x_median);
+  const auto profile = [&](double b, double &A) {
+    double sy = 0.0, ff = 0.0;
+    for (int i = 0; i < fit.n; ++i) {
+      const double f = t10_model(terms[i], 1.0, b);
+      sy += f * data[i].t10, ff += f * f;
+    }
+    A = std::clamp(ff > 0.0 ? sy / ff : 1.0, 1e-9, 100.0);
+    double rss = 0.0;
+    for (int i = 0; i < fit.n; ++i) {
+      const double r = data[i].t10 - t10_model(terms[i], A, b);
+      rss += r * r;
+    }
+    return rss;
+  };
+  double best = std::numeric_limits<double>::infinity(), best_lnb = 0.0, best_A = 1.0;
+  for (int g = 0; g <= 400; ++g) {
+    const double lnb = lnb_lo + (lnb_hi - lnb_lo) * g / 400.0;
+    double A;
+    const double rss = profile(std::exp(lnb), A);
+    if (rss < best) best = rss, best_lnb = lnb, best_A = A;
+  }
+  const Objective objective = [&](const std::vector<double> &v) {
+    double rss = 0.0;
+    for (int i = 0; i < fit.n; ++i) {
+      const double r = data[i].t10 - t10_model(terms[i], v[0], std::exp(v[1]));
+      rss += r * r;
+    }
+    return rss;
+  };
+  std::vector<double> v = {best_A, best_lnb};
+  int evaluations = 0;
+  fit.rss = minimise(nlopt::LN_BOBYQA, objective, v, {1e-9, lnb_lo}, {100.0, lnb_hi}, evaluations);
+  const double A = v[0], b = std::exp(v[1]);
+
+  double mean = 0.0;
+  for (const T10Record &r : data) mean += r.t10 / fit.n;
+  double tss = 0.0;
+  for (const T10Record &r : data) tss += (r.t10 - mean) * (r.t10 - mean);
+  fit.r2 = tss > 0.0 ? 1.0 - fit.rss / tss : kNaN;
+  fit.rmse = std::sqrt(fit.rss / fit.n);
+  fit.aic = fit.n * std::log(std::max(fit.rss, 1e-300) / fit.n) + 4.0;
+
+  // Covariance s²(JᵀJ)⁻¹, J = ∂t10/∂(A, b′).
+  Eigen::MatrixXd J(fit.n, 2);
+  for (int i = 0; i < fit.n; ++i) {
+    double dA = 0.0, db = 0.0;
+    for (std::size_t j = 0; j < terms[i].x.size(); ++j) {
+      const double x = terms[i].x[j], w = terms[i].weights[j];
+      dA += w * -std::expm1(-b * x);
+      db += w * A * x * std::exp(-b * x);
+    }
+    J(i, 0) = dA, J(i, 1) = db;
+    fit.predicted.push_back(t10_model(terms[i], A, b));
+  }
+  const double s2 = fit.rss / (fit.n - 2);
+  const Eigen::Matrix2d jtj = J.transpose() * J;
+  const double t = student_t975(fit.n - 2);
+  fit.A = {"A", A, kNaN, kNaN, false, A >= 100.0 - 1e-9 || A <= 1e-8};
+  fit.b_prime = {"b_prime", b, kNaN, kNaN, false, v[1] <= lnb_lo + 1e-9 || v[1] >= lnb_hi - 1e-9};
+  if (std::abs(jtj.determinant()) > 1e-300 * std::max(1.0, jtj.norm())) {
+    const Eigen::Matrix2d cov = s2 * jtj.inverse();
+    if (cov(0, 0) >= 0.0 && cov(1, 1) >= 0.0) {
+      fit.A.low = A - t * std::sqrt(cov(0, 0)), fit.A.high = A + t * std::sqrt(cov(0, 0));
+      fit.b_prime.low = b - t * std::sqrt(cov(1, 1)), fit.b_prime.high = b + t * std::sqrt(cov(1, 1));
+    }
+  }
+  if (fit.A.at_bound)
+    fit.notes.push_back("A is at its bound (" + number(A) + " %); A is limited to (0, 100]");
+  if (fit.b_prime.at_bound)
+    fit.notes.push_back("b' is at the bound of its search range: the energies do not reach the curve's knee");
+  return fit;
+}
+
+// ---- damage --------------------------------------------------------------------------------------
+
+std::vector<double> breakage_thresholds(double energy, double gamma, int k_max, double stop) {
+  if (!(energy > 0.0) || !(gamma > 0.0))
+    throw std::invalid_argument("breakage thresholds: energy and gamma must be > 0");
+  std::vector<double> t;
+  if (k_max < 1) return t;
+  t.push_back(energy);
+  const double a = 2.0 * gamma;
+  const double ln_e = std::log(energy);
+  while (static_cast<int>(t.size()) < k_max && t.back() < stop) {
+    // A damage step at e from E gives D with e/E = r(D) = D^(5/2γ)(2γ + 5 − 5D)/(2γ) and
+    // g(E) = E(1 − D) = e(1 − D)/r(D). Solve g(E) = T_prev for s = ln D, then E = e/r(D).
+    const double ln_target = std::log(t.back());
+    const auto ln_r = [&](double s) {
+      const double d = std::exp(s);
+      return 5.0 / a * s + std::log((a + 5.0 - 5.0 * d) / a);
+    };
+    const auto f = [&](double s) { return ln_e + std::log1p(-std::exp(s)) - ln_r(s) - ln_target; };
+    double lo = a / 5.0 * (ln_e - ln_target - 1.0) - 1.0;
+    while (f(lo) <= 0.0) lo *= 2.0;
+    const double hi = std::log1p(-1e-15);
+    std::uintmax_t iterations = 200;
+    const auto bracket = boost::math::tools::toms748_solve(
+        f, lo, hi, f(lo), f(hi), boost::math::tools::eps_tolerance<double>(), iterations);
+    const double s = 0.5 * (bracket.first + bracket.second);
+    t.push_back(energy * std::exp(-ln_r(s)));
+  }
+  return t;
+}
+
+double impacts_probability(const StrengthDistribution &strength, double energy, double gamma, int k) {
+  if (k < 1) return 0.0;
+  const std::vector<double> t = breakage_thresholds(energy, gamma, k, strength.emax());
+  if (static_cast<int>(t.size()) < k) return 0.0;  // every body broke before impact k
+  const double upper = strength.cdf(t[k - 1]);
+  const double lower = k >= 2 ? strength.cdf(t[k - 2]) : 0.0;
+  return std::max(0.0, upper - lower);
+}
+
+int simulate_impacts(double e0, double energy, double gamma, int k_max) {
+  double e = e0;
+  for (int k = 1; k <= k_max; ++k) {
+    if (e <= energy) return k;
+    e = tavares::next_fracture_energy(e, energy, gamma);
+  }
+  return k_max + 1;
+}
+
+namespace {
+
+struct Group {
+  double size, energy;
+  std::map<int, int> counts;  // impacts → particles
+  int n = 0;
+};
+
+std::vector<Group> group_repeated(const std::vector<RepeatedRecord> &data) {
+  std::map<std::pair<double, double>, Group> groups;
+  for (const RepeatedRecord &r : data) {
+    if (!(r.size > 0.0) || !(r.energy > 0.0) || r.impacts < 1)
+      throw std::invalid_argument("gamma fit: size and energy must be > 0 and impacts >= 1" +
+                                  (r.line ? std::string(" (line ") + std::to_string(r.line) + ")" : ""));
+    Group &g = groups[{r.size, r.energy}];
+    g.size = r.size, g.energy = r.energy;
+    ++g.counts[r.impacts];
+    ++g.n;
+  }
+  std::vector<Group> out;
+  for (auto &[key, g] : groups) out.push_back(g);
+  return out;
+}
+
+// Probabilities of breakage at impact 1..k_max, and the tail beyond.
+std::vector<double> impact_distribution(const StrengthDistribution &s, double energy, double gamma,
+                                        int k_max) {
+  const std::vector<double> t = breakage_thresholds(energy, gamma, k_max, s.emax());
+  std::vector<double> p(k_max, 0.0);
+  double previous = 0.0;
+  for (int k = 0; k < k_max; ++k) {
+    const double c = k < static_cast<int>(t.size()) ? s.cdf(t[k]) : 1.0;
+    p[k] = std::max(0.0, c - previous);
+    previous = std::max(previous, c);
+  }
+  return p;
+}
+
+double group_log_likelihood(const Group &g, const Parameters &strength, double gamma) {
+  const StrengthDistribution s(strength, g.size);
+  const int k_max = g.counts.rbegin()->first;
+  const std::vector<double> p = impact_distribution(s, g.energy, gamma, k_max);
+  double sum = 0.0;
+  for (const auto &[k, count] : g.counts) sum += count * std::log(std::max(p[k - 1], 1e-300));
+  return sum;
+}
+
+}  // namespace
+
+double repeated_log_likelihood(double gamma, const Parameters &strength,
+                               const std::vector<RepeatedRecord> &data) {
+  double sum = 0.0;
+  for (const Group &g : group_repeated(data)) sum += group_log_likelihood(g, strength, gamma);
+  return sum;
+}
+
+RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters &strength) {
+  RepeatedFit fit;
+  const std::vector<Group> groups = group_repeated(data);
+  fit.n = static_cast<int>(data.size());
+  if (fit.n < 3) throw std::invalid_argument("gamma fit: at least 3 particles are needed");
+  bool any_repeated = false;
+  for (const Group &g : groups) any_repeated = any_repeated || g.counts.rbegin()->first > 1;
+  if (!any_repeated)
+    throw std::invalid_argument("gamma fit: every particle broke at its first impact, so the data say "
+                                "nothing about damage; test at a lower impact energy");
+  const auto loglik = [&](double ln_gamma) {
+    double sum = 0.0;
+    for (const Group &g : groups) sum += group_log_likelihood(g, strength, std::exp(ln_gamma));
+    return sum;
+  };
+  const double lo = std::log(0.05), hi = std::log(200.0);
+  double best = -std::numeric_limits<double>::infinity(), best_x = 0.0;
+  for (int i = 0; i <= 60; ++i) {
+    const double x = lo + (hi - lo) * i / 60.0;
+    const double l = loglik(x);
+    if (l > best) best = l, best_x = x;
+  }
+  std::vector<double> x = {best_x};
+  int evaluations = 0;
+  const Objective objective = [&](const std::vector<double> &v) { return -loglik(v[0]); };
+  best = -minimise(nlopt::LN_BOBYQA, objective, x, {lo}, {hi}, evaluations, 2000);
+  const double ln_g = x[0];
+  fit.log_likelihood = best;
+  fit.aic = 2.0 - 2.0 * best;
+  fit.gamma = {"gamma", std::exp(ln_g), kNaN, kNaN, false, ln_g <= lo + 1e-9 || ln_g >= hi - 1e-9};
+  // Profile likelihood interval.
+  const double target = best - kChi2Half;
+  const auto side = [&](double end) {
+    const auto f = [&](double v) { return loglik(v) - target; };
+    const double f_end = f(end);
+    if (f_end > 0.0) {
+      fit.notes.push_back("the 95 % interval of gamma reaches the search bound " + number(std::exp(end)));
+      return std::exp(end);
+    }
+    std::uintmax_t iterations = 100;
+    const auto r = boost::math::tools::toms748_solve(f, std::min(ln_g, end), std::max(ln_g, end),
+                                                     end < ln_g ? f_end : f(ln_g), end < ln_g ? f(ln_g) : f_end,
+                                                     boost::math::tools::eps_tolerance<double>(40), iterations);
+    return std::exp(0.5 * (r.first + r.second));
+  };
+  fit.gamma.low = side(lo);
+  fit.gamma.high = side(hi);
+
+  // Goodness of fit per group: observed vs model distribution of the impacts to breakage.
+  double chi2 = 0.0;
+  int cells = 0;
+  for (const Group &g : groups) {
+    const StrengthDistribution s(strength, g.size);
+    const int k_obs = g.counts.rbegin()->first;
+    RepeatedGroup out;
+    out.size = g.size, out.energy = g.energy, out.n = g.n;
+    // Model distribution up to where it is complete (or 10000 impacts).
+    const std::vector<double> t = breakage_thresholds(g.energy, fit.gamma.value, 10000, s.emax());
+    std::vector<double> p;
+    double previous = 0.0, mean = 0.0;
+    for (std::size_t k = 0; k < t.size() || previous < 1.0; ++k) {
+      const double c = k < t.size() ? s.cdf(t[k]) : 1.0;
+      p.push_back(std::max(0.0, c - previous));
+      mean += (k + 1.0) * p.back();
+      previous = std::max(previous, c);
+      if (k >= t.size()) break;
+    }
+    out.mean_model = mean;
+    double sum = 0.0;
+    for (const auto &[k, count] : g.counts) sum += static_cast<double>(k) * count;
+    out.mean_observed = sum / g.n;
+    const int k_plot = std::max(k_obs, std::min<int>(static_cast<int>(p.size()), 2 * k_obs));
+    double cum_o = 0.0, cum_m = 0.0;
+    for (int k = 1; k <= k_plot; ++k) {
+      const auto it = g.counts.find(k);
+      cum_o += it == g.counts.end() ? 0.0 : static_cast<double>(it->second) / g.n;
+      cum_m += k <= static_cast<int>(p.size()) ? p[k - 1] : 0.0;
+      out.observed_cumulative.push_back(cum_o);
+      out.model_cumulative.push_back(std::min(1.0, cum_m));
+    }
+    // Cells k = 1..k_obs and the tail k > k_obs, merged from the left to an expected count ≥ 5.
+    std::vector<double> expected, observed;
+    double tail = 1.0;
+    for (int k = 1; k <= k_obs; ++k) {
+      const double pk = k <= static_cast<int>(p.size()) ? p[k - 1] : 0.0;
+      tail -= pk;
+      expected.push_back(g.n * pk);
+      const auto it = g.counts.find(k);
+      observed.push_back(it == g.counts.end() ? 0.0 : it->second);
+    }
+    expected.push_back(g.n * std::max(0.0, tail));
+    observed.push_back(0.0);
+    std::vector<double> me, mo;
+    double ae = 0.0, ao = 0.0;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      ae += expected[i], ao += observed[i];
+      if (ae >= 5.0) me.push_back(ae), mo.push_back(ao), ae = ao = 0.0;
+    }
+    if (ae > 0.0 || ao > 0.0) {
+      if (me.empty()) me.push_back(ae), mo.push_back(ao);
+      else me.back() += ae, mo.back() += ao;
+    }
+    for (std::size_t i = 0; i < me.size(); ++i)
+      if (me[i] > 0.0) chi2 += (mo[i] - me[i]) * (mo[i] - me[i]) / me[i];
+    cells += static_cast<int>(me.size());
+    fit.groups.push_back(std::move(out));
+  }
+  fit.chi2 = chi2;
+  fit.chi2_dof = cells - static_cast<int>(groups.size()) - 1;
+  fit.chi2_p = fit.chi2_dof > 0 ? boost::math::cdf(boost::math::complement(
+                                      boost::math::chi_squared(fit.chi2_dof), chi2))
+                                : kNaN;
+  if (fit.gamma.at_bound) fit.notes.push_back("gamma is at the bound of its search range [0.05, 200]");
+  fit.notes.push_back("the gamma interval holds the strength parameters fixed at their values");
+  return fit;
+}
+
+// ---- synthetic data ----------------------------------------------------------------------------
+
+namespace {
+
+double normal_draw(BodyRng &rng) {
+  const double u1 = rng.uniform(), u2 = rng.uniform();
+  return std::sqrt(-2.0 * std::log(u1)) * std::cos(2.0 * M_PI * u2);
+}
+
+}  // namespace
+
+std::vector<StrengthRecord> synthetic_strength(const Parameters &parameters,
+                                               const std::vector<double> &sizes, int per_class,
+                                               std::uint64_t seed) {
+  std::vector<StrengthRecord> data;
+  std::uint64_t row = 0;
+  for (double size : sizes) {
+    const StrengthDistribution s(parameters, size);
+    for (int i = 0; i < per_class; ++i, ++row)
+      data.push_back({size, s.quantile(body_quantile(seed, row, 0)), 0});
+  }
+  return data;
+}
+
+std::vector<T10Record> synthetic_t10(const Parameters &strength, T10Normalisation norm, double A,
+                                     double b_prime, const std::vector<double> &sizes,
+                                     const std::vector<double> &energies, int per_cell, double noise,
+                                     std::uint64_t seed) {
+  std::vector<T10Record> data;
+  const std::vector<double> size_list = sizes.empty() ? std::vector<double>{0.0} : sizes;
+  std::uint64_t row = 0;
+  for (double size : size_list)
+    for (double e : energies)
+      for (int i = 0; i < per_cell; ++i, ++row) {
+        BodyRng rng(seed, row, 0, RandomStream::fragments);
+        double x = e;
+        if (norm != T10Normalisation::dimensional) {
+          const StrengthDistribution s(strength, size);
+          if (norm == T10Normalisation::e50b) {
+            x = e / s.e50b(e);
+          } else {
+            const double p = s.cdf(e);
+            x = p > 0.0 ? e / s.quantile(rng.uniform() * p) : 1.0;
+          }
+        }
+        const double t = A * -std::expm1(-b_prime * x) + noise * normal_draw(rng);
+        data.push_back({e, std::clamp(t, 0.0, 100.0), size, 0.0, 0});
+      }
+  return data;
+}
+
+std::vector<RepeatedRecord> synthetic_repeated(const Parameters &strength, double gamma,
+                                               const std::vector<double> &sizes,
+                                               const std::vector<double> &energy_factors,
+                                               int per_group, std::uint64_t seed) {
+  std::vector<RepeatedRecord> data;
+  std::uint64_t row = 0;
+  for (double size : sizes) {
+    const StrengthDistribution s(strength, size);
+    for (double factor : energy_factors) {
+      const double e = factor * s.e50();
+      for (int i = 0; i < per_group; ++i, ++row) {
+        const double e0 = s.quantile(body_quantile(seed, row, 0));
+        data.push_back({size, e, simulate_impacts(e0, e, gamma), 0});
+      }
+    }
+  }
+  return data;
+}
+
+}  // namespace crush::calibration
