@@ -134,12 +134,28 @@ crush_contact_expect(dt_error
   "ERROR: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 1)
 # The contact energy per atom of fix crush/contact (f_ID[1]) = ½(F_n² + |F_t|²)/K_i' (docs/model.md
 # §2.4) from LIGGGHTS's own force on the atom, and f_ID[2] = the normal force: head-on and oblique
-# on a primitive wall, oblique on a mesh wall and across its triangles' edge, oblique sphere pair.
-foreach(case head oblique mesh mesh_edge pair)
+# on a primitive wall, oblique on a mesh wall and across its triangles' edge, oblique sphere pair,
+# serially and on 2 ranks with one sphere on each.
+foreach(case head oblique mesh mesh_edge pair pair_mpi)
   add_test(NAME contact.energy.${case}
-           COMMAND ${SCENES}/contact/contact_energy.sh ${CRUSH_EXE} ${case}
+           COMMAND ${SCENES}/contact/contact_energy.sh ${CRUSH_EXE} ${case} ${CMAKE_SOURCE_DIR}/scripts/mpirun
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+set_tests_properties(contact.energy.pair_mpi PROPERTIES PROCESSORS 2)
+# Energy budget of a head-on collision without breakage (docs/model.md §8): kinetic = kinetic +
+# elastic + dissipated at every step within 1 %, dissipated = (1 - e^2) KE_0 within 1 %; a sphere
+# pair and a mesh wall, e = 1 and 0.5, and the pair as a ghost pair on 2 ranks.
+foreach(partner sphere mesh)
+  foreach(e 1 0.5)
+    add_test(NAME contact.energy_budget.${partner}.e${e}
+             COMMAND ${SCENES}/contact/energy_budget.sh ${CRUSH_EXE} ${partner} ${e}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  endforeach()
+endforeach()
+add_test(NAME contact.energy_budget.sphere.np2
+         COMMAND ${SCENES}/contact/energy_budget.sh ${CRUSH_EXE} sphere 0.5 ${CMAKE_SOURCE_DIR}/scripts/mpirun
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(contact.energy_budget.sphere.np2 PROPERTIES PROCESSORS 2)
 # (end of the contact checks)
 
 # Scene checks (meshes, rotary impact, impact plate and stream decks), short runs of the decks in
@@ -171,6 +187,17 @@ add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCEN
 # anvils, breakage, ledger mass balance.
 add_test(NAME scene.rotary_breakage
          COMMAND ${SCENES}/scene_rotary_breakage.sh ${CRUSH_EXE} ${SCENE_OUT}/rotary_breakage)
+# The energy budget of the decks closes within 1 % at every row of the time series (docs/model.md
+# §8): the plate deck (25.2 m/s, shape 5, seed 1; breakage takes energy out of the contacts:
+# e_fracture >= 0) and the rotary scene's quick preset.
+add_test(NAME scene.energy_budget.impact_plate
+         COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.plate
+                 input/impact_plate/in.impact_plate 0.01 positive -var speed 25.2 -var shape 5
+                 -var seed 1 -var series_dt 2e-6 -var dump_dt 1)
+add_test(NAME scene.energy_budget.rotary
+         COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.rotary
+                 input/rotary_impact/in.rotary_impact 0.01 any -var fast 1 -var seed 1 -var tend 0.22
+                 -var dump_dt 1 -var progress_dt 0.01)
 # The rotary scene serially and on 2 ranks: the same energies and rotor work.
 add_test(NAME scene.rotary_serial_vs_mpi
          COMMAND ${SCENES}/scene_rotary_mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/rotary_mpi)

@@ -52,10 +52,10 @@ class ContactEnergyTally {
            double dt) const {
     if (!fix_ || !sidata.computeflag) return;
     const bool step = sidata.shearupdate;
-    if (sidata.is_wall && sidata.v_j) {
+    if (sidata.is_wall && step && sidata.v_j) {
       const double *v = sidata.v_j, *force = i_forces.delta_F;
       const double power = force[0] * v[0] + force[1] * v[1] + force[2] * v[2];
-      if (step) fix_->add_wall_work(dt * power);
+      fix_->add_wall_work(dt * power);
       fix_->add_wall_half_step(0.5 * dt * power);
     }
     const double *f = t.force;
@@ -74,32 +74,31 @@ class ContactEnergyTally {
                   fn, sidata.en, sidata.deltan);
 
     // Energy budget. Approach speed v_n > 0 while the surfaces close; the tangential force on i
-    // works against the relative slip v_t (v_i − v_j at the contact).
+    // works against the relative slip v_t (v_i − v_j at the contact). This step's force takes
+    // −½·dt·F·v_rel out of the relative motion in the second half of this step's velocity update;
+    // fix crush/contact books the first half of the next one from the forces held per atom.
     const double approach = -sidata.vn;
-    const double *vt = t.velocity, *fp = t.previous;
+    const double *vt = t.velocity;
     const double elastic_n = scale * 0.5 * sidata.Fn * sidata.Fn / hand_over_.unloading_stiffness(history);
     const double elastic_t = t.stiffness > 0.0 ? scale * 0.5 * ft_square / t.stiffness : 0.0;
     const double half_n = scale * 0.5 * sidata.Fn * approach * dt;
     const double half_t = -scale * 0.5 * (f[0] * vt[0] + f[1] * vt[1] + f[2] * vt[2]) * dt;
-    const auto dot = [](const double *a, const double *b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; };
-    const double before_n = scale * 0.5 * hand_over_.previous_normal_force(history) * approach * dt;
-    const double before_t = -scale * 0.5 * (fp[0] * vt[0] + fp[1] * vt[1] + fp[2] * vt[2]) * dt;
     // A contact at first touch deeper than two steps of approach did not get there by closing: it
     // was created overlapping (a fragment placed in its parent's contact, docs/model.md §3.6).
     const bool created = step && hand_over_.first_touch(history) &&
                          sidata.deltan > 2.0 * std::max(approach, 0.0) * dt;
     const double weight = sidata.is_wall || j_owned ? 1.0 : 0.5;
-    fix_->add_budget(weight, elastic_n, elastic_t, step ? before_n + half_n : 0.0,
-                     step ? before_t + half_t : 0.0, created);
-    // What the other side of the contact takes of its power (the wall's share is in the wall work).
-    const double *fi = i_forces.delta_F, *ti = i_forces.delta_torque;
-    if (sidata.is_wall) {
-      fix_->hold(sidata.i, elastic_n, elastic_t, fi, ti, sidata.v_j ? -dot(fi, sidata.v_j) : 0.0);
-    } else {
-      const double *fj = j_forces.delta_F, *tj = j_forces.delta_torque;
-      fix_->hold(sidata.i, elastic_n, elastic_t, fi, ti, dot(fj, sidata.v_j) + dot(tj, sidata.omega_j));
-      if (j_owned)
-        fix_->hold(sidata.j, elastic_n, elastic_t, fj, tj, dot(fi, sidata.v_i) + dot(ti, sidata.omega_i));
+    fix_->add_budget(weight, elastic_n, elastic_t, step ? half_n : 0.0, step ? half_t : 0.0, created);
+
+    const double *en = sidata.en;
+    const double normal_i[3] = {fn * en[0], fn * en[1], fn * en[2]};
+    const double tangential_i[3] = {scale * f[0], scale * f[1], scale * f[2]};
+    fix_->hold(sidata.i, elastic_n, elastic_t, normal_i, tangential_i, i_forces.delta_torque,
+               sidata.is_wall ? sidata.v_j : nullptr);
+    if (j_owned) {
+      const double normal_j[3] = {-normal_i[0], -normal_i[1], -normal_i[2]};
+      const double tangential_j[3] = {-f[0], -f[1], -f[2]};
+      fix_->hold(sidata.j, elastic_n, elastic_t, normal_j, tangential_j, j_forces.delta_torque, nullptr);
     }
   }
 

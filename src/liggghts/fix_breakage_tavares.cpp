@@ -444,7 +444,7 @@ void FixBreakageTavares::remove_atoms_of(const std::vector<long long> &ids) {
   int i = 0;
   while (i < atom->nlocal) {
     if (body_ids[i] > 0.0 && doomed.count(std::llround(body_ids[i]))) {
-      if (contact_) contact_->drop_contacts_of(i, atom->v[i], atom->omega[i], update->dt);
+      if (contact_) contact_->drop_contacts_of(i);  // its contacts' stored energy is lost
       atom->avec->copy(atom->nlocal - 1, i, 1);
       atom->nlocal--;
     } else {

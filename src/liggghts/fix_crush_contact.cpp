@@ -78,7 +78,29 @@ FixCrushContact::~FixCrushContact() {
   memory->destroy(held_);
 }
 
-int FixCrushContact::setmask() { return FixConst::PRE_FORCE | FixConst::END_OF_STEP; }
+int FixCrushContact::setmask() {
+  return FixConst::PRE_FORCE | FixConst::END_OF_STEP | FixConst::POST_INTEGRATE;
+}
+
+// The first half of the velocity update has applied the contact forces of the last force pass:
+// their work on the bodies at the velocities now (docs/model.md §8).
+void FixCrushContact::post_integrate() {
+  const double half_dt = 0.5 * update->dt;
+  double **v = atom->v, **omega = atom->omega;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    double *h = held_[i];
+    double normal = 0.0, tangential = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      normal += h[2 + k] * v[i][k];
+      tangential += h[5 + k] * v[i][k] + h[8 + k] * omega[i][k];
+    }
+    h[13] = -half_dt * (normal - h[11]);
+    h[14] = -half_dt * (tangential - h[12]);
+    budget_[0] += h[13];
+    budget_[1] += h[14];
+    wall_trapezoid_ += half_dt * (h[11] + h[12]);
+  }
+}
 
 void FixCrushContact::init() {
   if (!atom->rmass_flag || !atom->density_flag)
@@ -94,7 +116,6 @@ void FixCrushContact::clear_step() {
     for (int k = 0; k < kHeld; ++k) held_[i][k] = 0.0;
   }
   elastic_[0] = elastic_[1] = 0.0;
-  wall_half_step_ = 0.0;
 }
 
 void FixCrushContact::setup_pre_force(int) {
@@ -217,9 +238,9 @@ double FixCrushContact::compute_vector(int n) {
   if (n == 2) return critical_time_;
   if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;
   if (n == 11) {
-    double half = 0.0;
-    MPI_Allreduce(&wall_half_step_, &half, 1, MPI_DOUBLE, MPI_SUM, world);
-    return half;
+    double total = 0.0;
+    MPI_Allreduce(&wall_trapezoid_, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+    return total;
   }
   if (n >= 5) {
     const double *b = budget_;
@@ -264,22 +285,23 @@ void FixCrushContact::copy_arrays(int i, int j, int) {
 // tangential) summed over the ranks, written by rank 0; read back by rank 0 alone, so that the sum
 // over the ranks of any run that reads it is the same.
 void FixCrushContact::write_restart(FILE *fp) {
-  const double local[7] = {wall_work_, budget_[0], budget_[1], budget_[2],
-                           budget_[3], budget_[4], budget_[5]};
-  double total[7];
-  MPI_Allreduce(local, total, 7, MPI_DOUBLE, MPI_SUM, world);
+  const double local[8] = {wall_work_, budget_[0], budget_[1], budget_[2],
+                           budget_[3], budget_[4], budget_[5], wall_trapezoid_};
+  double total[8];
+  MPI_Allreduce(local, total, 8, MPI_DOUBLE, MPI_SUM, world);
   if (comm->me != 0) return;
   const int bytes = sizeof total;
   fwrite(&bytes, sizeof(int), 1, fp);
-  fwrite(total, sizeof(double), 7, fp);
+  fwrite(total, sizeof(double), 8, fp);
 }
 
 void FixCrushContact::restart(char *buf) {
-  double total[7];
+  double total[8];
   std::memcpy(total, buf, sizeof total);
   const bool mine = comm->me == 0;
   wall_work_ = mine ? total[0] : 0.0;
   for (int k = 0; k < 6; ++k) budget_[k] = mine ? total[k + 1] : 0.0;
+  wall_trapezoid_ = mine ? total[7] : 0.0;
 }
 
 double FixCrushContact::memory_usage() { return (6.0 + kHeld) * atom->nmax * sizeof(double); }

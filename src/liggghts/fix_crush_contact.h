@@ -19,13 +19,15 @@
 //   8  dissipated by friction, W_t + C_t − L_t − E_t
 //   9  created: stored energy of contacts that began already overlapping (C = C_n + C_t; a fragment
 //      placed in its parent's contact by fix breakage/tavares)
-//  10  lost: stored energy of the contacts of removed atoms (L = L_n + L_t; broken bodies)
-//  11  work the contact forces took out of the bodies' motion, W = W_n + W_t, with
-//      W_n = Σ_steps ½(F_n,prev + F_n)·v_n·dt (v_n the approach speed), W_t = −Σ ½(F_t,prev + F_t)·v_t·dt,
-//      and, for contacts of removed atoms, the half step they still worked on the bodies
-//  12  the half step of f_ID[5] that the velocity update has not applied yet, ½·dt·Σ F·v_wall over
-//      this step's wall contacts: f_ID[5] − f_ID[12] is the walls' work as the bodies have it at the
-//      end of the step (the trapezoidal sum that matches W)
+//  10  lost: stored energy of the contacts of removed atoms, with the work their forces did in the
+//      half update before the removal (L = L_n + L_t; broken bodies)
+//  11  work the contact forces took out of the bodies' motion, W = W_n + W_t, as the velocity-Verlet
+//      update applies them: each step's force acts in the second half of its step's update and the
+//      first half of the next one, so W = Σ_steps −½·dt·F·(v_rel now + v_rel half a step later)
+//      (F the contact force on a body, v_rel its velocity at the contact relative to the partner)
+//  12  the walls' work the same way, Σ ½·dt·F·v_wall in the step of the force and again in the next
+//      step's first half update (with the wall velocity of the force's step); f_ID[5] is the plain
+//      sum Σ dt·F·v_wall, ahead of it by the half step still to come
 // so that W + C − L = E + D_n + D_t at every step; the net energy breakage took out of the contacts
 // is L − C. Cumulative terms are kept in restart files with the wall work.
 // t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
@@ -51,6 +53,7 @@ class FixCrushContact : public Fix {
   int setmask() override;
   void init() override;
   void setup_pre_force(int vflag) override;
+  void post_integrate() override;
   void end_of_step() override;
   void pre_force(int vflag) override;
   double compute_vector(int n) override;
@@ -75,11 +78,13 @@ class FixCrushContact : public Fix {
   // Called by crush::glue::ContactEnergyTally for a wall contact of a time step (not at setup):
   // F·v_wall·dt.
   void add_wall_work(double work) { wall_work_ += work; }
-  // Called by crush::glue::ContactEnergyTally for every wall contact of a force pass: ½·dt·F·v_wall.
-  void add_wall_half_step(double work) { wall_half_step_ += work; }
+  // Called by crush::glue::ContactEnergyTally for a wall contact of a time step: ½·dt·F·v_wall, the
+  // second half of the step's trapezoidal wall work (the first half comes in post_integrate).
+  void add_wall_half_step(double work) { wall_trapezoid_ += work; }
   // Called by crush::glue::ContactEnergyTally for every contact (weight ½ for a pair with a ghost,
-  // which two ranks compute): the elastic energy stored now (normal, tangential), the work of this
-  // step (0 in setup passes) and whether the contact was created overlapping in this step.
+  // which two ranks compute): the elastic energy stored now (normal, tangential), the work the
+  // contact's force of this step takes out of the relative motion in the second half of the velocity
+  // update, −½·dt·F·v_rel (0 in setup passes), and whether the contact was created overlapping.
   void add_budget(double weight, double elastic_n, double elastic_t, double work_n, double work_t,
                   bool created) {
     elastic_[0] += weight * elastic_n;
@@ -92,34 +97,33 @@ class FixCrushContact : public Fix {
     }
   }
   // Called by crush::glue::ContactEnergyTally for an owned atom in contact: the whole stored
-  // energy of the contact (normal, tangential), the contact's force and torque on the atom, and
-  // the power of the contact's force on the other side at this step (−F·v_wall for a wall,
-  // F_j·v_j + T_j·ω_j for a partner atom): if the atom vanishes before the next step, the half
-  // step of work the contact still does on the bodies is known from them (drop_contacts_of).
-  void hold(int i, double elastic_n, double elastic_t, const double force[3],
-            const double torque[3], double partner_power) {
+  // energy of the contact (normal, tangential), the contact's normal and tangential force and its
+  // torque on the atom, and the wall's velocity at the contact (null for a pair). The first half
+  // of the next velocity update applies these forces (post_integrate books their work).
+  void hold(int i, double elastic_n, double elastic_t, const double normal_force[3],
+            const double tangential_force[3], const double torque[3], const double *wall_velocity) {
     double *h = held_[i];
     h[0] += elastic_n;
     h[1] += elastic_t;
     for (int k = 0; k < 3; ++k) {
-      h[2 + k] += force[k];
-      h[5 + k] += torque[k];
+      h[2 + k] += normal_force[k];
+      h[5 + k] += tangential_force[k];
+      h[8 + k] += torque[k];
     }
-    h[8] += partner_power;
+    if (wall_velocity) {
+      const double *v = wall_velocity;
+      h[11] += normal_force[0] * v[0] + normal_force[1] * v[1] + normal_force[2] * v[2];
+      h[12] += tangential_force[0] * v[0] + tangential_force[1] * v[1] + tangential_force[2] * v[2];
+    }
   }
   // fix breakage/tavares removes owned atom i (a broken body), after the first half of the
-  // velocity update of the step: its contacts vanish with their stored energy. Books it as lost
-  // (each contact once per removed atom: a contact between two atoms removed in the same step
-  // counts twice), and the half step of work the contacts did on the bodies in this step's first
-  // velocity half-update, −½·dt·(F·v + T·ω + partner power), with the atom's velocity now.
-  void drop_contacts_of(int i, const double velocity[3], const double omega[3], double dt) {
+  // velocity update of the step: its contacts vanish with their stored energy and the work they
+  // did in that half update. Books both as lost (each contact once per removed atom: a contact
+  // between two atoms removed in the same step counts twice).
+  void drop_contacts_of(int i) {
     double *h = held_[i];
-    double power = h[8];
-    for (int k = 0; k < 3; ++k) power += h[2 + k] * velocity[k] + h[5 + k] * omega[k];
-    const double half = -0.5 * dt * power;
-    budget_[0] += half;
-    budget_[4] += h[0] + half;
-    budget_[5] += h[1];
+    budget_[4] += h[0] + h[13];
+    budget_[5] += h[1] + h[14];
     for (int k = 0; k < kHeld; ++k) h[k] = 0.0;
   }
   double energy(int i) const { return contact_[i][0]; }
@@ -143,11 +147,14 @@ class FixCrushContact : public Fix {
 
   double **contact_ = nullptr;
   double **largest_ = nullptr;  // per atom: normal toward the partner and overlap, largest contact
-  static constexpr int kHeld = 9;
-  double **held_ = nullptr;  // per atom: of its contacts, stored energy n, t, force, torque, partner power
+  // Per atom, of its contacts at the last force pass: stored energy n, t; normal force, tangential
+  // force, torque (3 each); their power on the walls F_n·v_wall, F_t·v_wall; and the work they took
+  // in the first half of this step's velocity update, n, t (post_integrate).
+  static constexpr int kHeld = 15;
+  double **held_ = nullptr;
   double wall_work_ = 0.0;  // this rank's share
   double elastic_[2] = {0.0, 0.0};  // this rank's share of the stored energy now: n, t
-  double wall_half_step_ = 0.0;     // this rank's ½·dt·Σ F·v_wall of this step's wall contacts
+  double wall_trapezoid_ = 0.0;     // this rank's share of the trapezoidal wall work
   // This rank's share, cumulative: work n, t; created n, t; lost n, t.
   double budget_[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   void clear_step();
