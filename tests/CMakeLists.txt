@@ -72,6 +72,7 @@ foreach(partner sphere primitive mesh)
   endforeach()
 endforeach()
 add_subdirectory(post)
+add_subdirectory(calibration)
 
 # Contact model, further checks (tests/scenes/contact/*.sh; each says what it asserts).
 # Multisphere bodies: restitution of the equivalent plain sphere, stiffness from the body size.
