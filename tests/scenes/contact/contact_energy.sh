@@ -10,9 +10,11 @@
 #   mesh_edge  the same across the edge between the plate's two triangles
 #   pair       limestone sphere (20 mm) on a steel sphere (12 mm, 7800 kg/m³), oblique: each atom
 #              gets ½|F|²/K' with its own spring
-#   contact_energy.sh EXE CASE
+#   pair_mpi   the same on 2 ranks, one sphere on each (the pair with a ghost partner counts once)
+#   contact_energy.sh EXE CASE [MPIRUN]
 set -euo pipefail
-exe=$1 case=$2
+exe=$1 case=$2 mpirun=${3:-}
+run=("$exe")
 E=1.54e10 E2=2.4e11 soft=0.1 d=0.02 d2=0.012 rho2=7800 e=0.5 dt=1e-7 steps=700
 partner=primitive kind=0 vx=0 x0=0 y0=0 tangential=0
 case $case in
@@ -21,13 +23,17 @@ case $case in
   mesh) partner=mesh kind=1 vx=1 x0=-0.01 y0=0.005 tangential=1 ;;
   mesh_edge) partner=mesh kind=1 vx=1 x0=-2e-5 y0=0 tangential=1 ;;
   pair) partner=sphere kind=2 vx=1 tangential=1 ;;
+  pair_mpi) partner=sphere kind=2 vx=1 tangential=1; run=("$mpirun" -np 2 "$exe") ;;
   *) echo "unknown case $case"; exit 2 ;;
 esac
 log=$(mktemp)
 trap 'rm -f "$log"' EXIT
-"$exe" -in tests/scenes/contact/in.contact_energy -var kind $kind -var E $E -var E2 $E2 \
+"${run[@]}" -in tests/scenes/contact/in.contact_energy -var kind $kind -var E $E -var E2 $E2 \
     -var e $e -var mus 0.5 -var mud 0.3 -var soft $soft -var d $d -var d2 $d2 -var rho2 $rho2 \
     -var vx $vx -var x0 $x0 -var y0 $y0 -var dt $dt -var steps $steps -log none -echo none > "$log"
+if [[ $case == pair_mpi ]] && ! grep -q "1 by 1 by 2 MPI processor grid" "$log"; then
+  echo "FAIL: the 2-rank run did not split the box between the spheres"; exit 1
+fi
 awk -v E=$E -v E2=$E2 -v f=$soft -v d=$d -v d2=$d2 -v p=$partner -v c=$case -v tangential=$tangential '
   function rel(a, b) { return (a - b) / (b > 0 ? b : 1e-300) }
   function abs(x) { return x < 0 ? -x : x }
