@@ -756,7 +756,7 @@ std::vector<StrengthRecord> synthetic_strength(const Parameters &parameters,
 std::vector<T10Record> synthetic_t10(const Parameters &strength, T10Normalisation norm, double A,
                                      double b_prime, const std::vector<double> &sizes,
                                      const std::vector<double> &energies, int per_cell, double noise,
-                                     std::uint64_t seed) {
+                                     std::uint64_t seed, bool record_fracture_energy) {
   std::vector<T10Record> data;
   const std::vector<double> size_list = sizes.empty() ? std::vector<double>{0.0} : sizes;
   std::uint64_t row = 0;
@@ -764,18 +764,19 @@ std::vector<T10Record> synthetic_t10(const Parameters &strength, T10Normalisatio
     for (double e : energies)
       for (int i = 0; i < per_cell; ++i, ++row) {
         BodyRng rng(seed, row, 0, RandomStream::fragments);
-        double x = e;
+        double x = e, fracture_energy = 0.0;
         if (norm != T10Normalisation::dimensional) {
           const StrengthDistribution s(strength, size);
           if (norm == T10Normalisation::e50b) {
             x = e / s.e50b(e);
           } else {
             const double p = s.cdf(e);
-            x = p > 0.0 ? e / s.quantile(rng.uniform() * p) : 1.0;
+            fracture_energy = p > 0.0 ? s.quantile(rng.uniform() * p) : e;
+            x = e / fracture_energy;
           }
         }
         const double t = A * -std::expm1(-b_prime * x) + noise * normal_draw(rng);
-        data.push_back({e, std::clamp(t, 0.0, 100.0), size, 0.0, 0});
+        data.push_back({e, std::clamp(t, 0.0, 100.0), size, record_fracture_energy ? fracture_energy : 0.0, 0});
       }
   return data;
 }

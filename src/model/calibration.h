@@ -195,12 +195,14 @@ std::vector<StrengthRecord> synthetic_strength(const tavares::Parameters &parame
                                                std::uint64_t seed);
 // `per_cell` particles per (size, energy): t10 of the normalisation `norm` (A, b′) plus normal noise
 // of standard deviation `noise` (%), clamped to [0, 100]. With `fracture` each particle's own E_f
-// is drawn from P(E | E ≤ e) (the bodies that break at e); sizes may be empty for dimensional.
+// is drawn from P(E | E ≤ e) (the bodies that break at e), and written to the record's
+// fracture_energy when record_fracture_energy (as an impact load cell measures it); sizes may be
+// empty for dimensional.
 std::vector<T10Record> synthetic_t10(const tavares::Parameters &strength,
                                      tavares::T10Normalisation norm, double A, double b_prime,
                                      const std::vector<double> &sizes,
                                      const std::vector<double> &energies, int per_cell, double noise,
-                                     std::uint64_t seed);
+                                     std::uint64_t seed, bool record_fracture_energy = false);
 // `per_group` particles per (size, energy/E50(size)) pair: E0 = P⁻¹(u; d), then impacts at e until
 // breakage by the damage law (simulate_impacts). energy_factors multiply E50(d).
 std::vector<RepeatedRecord> synthetic_repeated(const tavares::Parameters &strength, double gamma,

@@ -150,12 +150,30 @@ TEST(CalibrationT10, TheGeneratingNormalisationFitsBest) {
     const auto data = synthetic_t10(strength, truth, 63.4, b, sizes, energies, 5, 1.0, 31);
     SCOPED_TRACE(tavares::to_string(truth));
     const T10Fit right = fit_t10(data, truth, strength);
-    for (const T10Normalisation other :
-         {T10Normalisation::e50b, T10Normalisation::fracture, T10Normalisation::dimensional}) {
-      if (other == truth) continue;
-      EXPECT_LT(right.aic, fit_t10(data, other, strength).aic - 2.0) << tavares::to_string(other);
+    // Normalised against dimensional: the size dependence of Ê separates them clearly. (e50b
+    // against fracture: see the next test.)
+    for (const T10Normalisation other : {T10Normalisation::e50b, T10Normalisation::fracture, T10Normalisation::dimensional}) {
+      if (other == truth || (truth != T10Normalisation::dimensional && other != T10Normalisation::dimensional)) continue;
+      EXPECT_LT(right.aic, fit_t10(data, other, strength).aic - 100.0) << tavares::to_string(other);
     }
   }
+}
+
+// From (e, t10) alone, e50b and fracture are nearly the same model (the median strength of the
+// bodies that break at e against the average over them) and cannot be told apart; with each
+// particle's measured fracture energy (an impact load cell), fracture is found.
+TEST(CalibrationT10, MeasuredFractureEnergiesRevealTheFractureNormalisation) {
+  const Parameters strength;
+  const std::vector<double> sizes = {1e-3, 2e-3, 8e-3, 32e-3};
+  const std::vector<double> energies = {300, 600, 1200, 2500, 5000, 10000};
+  const auto data = synthetic_t10(strength, T10Normalisation::fracture, 63.4, 0.033, sizes, energies, 5, 1.0,
+                                  33, true);
+  const T10Fit right = fit_t10(data, T10Normalisation::fracture, strength);
+  expect_covers(right.A, 63.4);
+  expect_covers(right.b_prime, 0.033);
+  EXPECT_NEAR(right.rmse, 1.0, 0.2);
+  EXPECT_LT(right.aic, fit_t10(data, T10Normalisation::e50b, strength).aic - 10.0);
+  EXPECT_LT(right.aic, fit_t10(data, T10Normalisation::dimensional, strength).aic - 10.0);
 }
 
 TEST(CalibrationT10, TermsNeedASizeAndUseAMeasuredFractureEnergy) {
