@@ -1,11 +1,14 @@
 // crush-post plot: PNG and SVG figures drawn by gnuplot (pngcairo and svg terminals) from data
 // files written beside them: number histogram, mass distribution, cumulative passing (log size) of a
-// ledger; eta and t10 against rpm / V / C with 95 % error bars for a batch.
+// ledger; eta and t10 against rpm / V / C with 95 % error bars for a batch; the energy budget of a
+// run over time from its timeseries.txt (docs/model.md §8).
 #include "post/post.h"
 
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -127,20 +130,94 @@ std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups) {
   return figures;
 }
 
+// The energy budget of a run (docs/model.md §8) from the time series the decks write: a header row
+// "# name(unit) name ..." and rows of numbers; columns are found by name. Top: the terms (J/kg of
+// feed) against time; bottom: energy_residual. At most about 4000 rows are plotted (evenly thinned).
+Figure energy_figure(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("plot --energy: cannot read " + path);
+  std::map<std::string, size_t> column;
+  std::vector<std::vector<double>> rows;
+  std::string line;
+  for (int number = 1; std::getline(in, line); ++number) {
+    std::istringstream words(line);
+    if (!line.empty() && line[0] == '#') {
+      if (!column.empty()) continue;
+      std::string word;
+      words >> word;  // '#'
+      for (size_t i = 0; words >> word; ++i) column[word.substr(0, word.find('('))] = i;
+      continue;
+    }
+    std::vector<double> values;
+    for (std::string word; words >> word;) {
+      char *end = nullptr;
+      values.push_back(std::strtod(word.c_str(), &end));
+      if (*end != '\0') throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number: " + word);
+    }
+    if (!values.empty()) rows.push_back(std::move(values));
+  }
+  const std::vector<std::pair<std::string, std::string>> terms = {
+      {"e_input", "input"},           {"e_kinetic", "kinetic"},   {"e_potential", "potential"},
+      {"e_elastic", "elastic stored"}, {"e_hysteresis", "normal hysteresis"}, {"e_friction", "friction"},
+      {"e_fracture", "fracture (lost - created)"}, {"e_fines", "fines"}, {"e_walls", "work of the walls"}};
+  std::vector<size_t> at;
+  for (const std::string &name : {std::string("time"), std::string("energy_residual")}) {
+    if (!column.count(name)) throw std::runtime_error(path + ": no column " + name + " (a deck's timeseries.txt)");
+    at.push_back(column.at(name));
+  }
+  for (const auto &[name, label] : terms) {
+    if (!column.count(name)) throw std::runtime_error(path + ": no column " + name + " (a deck's timeseries.txt)");
+    at.push_back(column.at(name));
+  }
+  if (rows.empty()) throw std::runtime_error(path + ": no rows");
+  std::string data = "# time_ms energy_residual";
+  for (const auto &[name, label] : terms) data += " " + name + "(J/kg)";
+  data += "\n";
+  const size_t stride = std::max<size_t>(1, rows.size() / 4000);
+  for (size_t r = 0; r < rows.size(); ++r) {
+    if (r % stride != 0 && r + 1 != rows.size()) continue;
+    for (size_t k = 0; k < at.size(); ++k) {
+      if (at[k] >= rows[r].size())
+        throw std::runtime_error(path + ": row " + std::to_string(r + 1) + " has too few columns");
+      const double v = rows[r][at[k]];
+      data += format(k ? " %.9g" : "%.9g", k == 0 ? 1e3 * v : v);
+    }
+    data += "\n";
+  }
+  std::string plot = "plot ";
+  for (size_t k = 0; k < terms.size(); ++k)
+    plot += (k ? ", " : "") + std::string("'energy_budget.dat' using 1:") + std::to_string(k + 3) +
+            " with lines lw " + (k == 0 ? "3 dt 2" : "2") + " title " + quoted(terms[k].second);
+  const std::string commands =
+      "set multiplot layout 2,1 title " + quoted("energy budget: " + path) + " noenhanced\n"
+      "set lmargin at screen 0.1\nset rmargin at screen 0.7\nset autoscale xfix\n"
+      "set size 1,0.68\nset origin 0,0.32\nset grid\nset key at screen 0.99, screen 0.9 right top\n"
+      "set ylabel 'J/kg of feed'\n"
+      "set format x ''\n" + plot + "\n"
+      "set size 1,0.32\nset origin 0,0\nset format x '%g'\nset xlabel 'time (ms)'\n"
+      "set ylabel 'residual'\nset logscale y\nset format y '10^{%L}'\nset key off\n"
+      "plot 'energy_budget.dat' using 1:($2 > 0 ? $2 : 1e-16) with lines lw 2 title 'energy residual'\n"
+      "unset logscale y\nunset multiplot\n";
+  return {"energy_budget", data, commands};
+}
+
 }  // namespace
 
 void setup_plot(CLI::App &app) {
   struct Options {
     std::vector<std::string> inputs;
     bool batch = false;
+    std::string energy;
     MeasureOptions measure;
     std::string out;
     std::vector<std::string> formats = {"png", "svg"};
   };
   auto o = std::make_shared<Options>();
   CLI::App *cmd = app.add_subcommand("plot", "PNG and SVG figures (gnuplot) of a ledger or, with --batch, of run folders");
-  cmd->add_option("INPUT", o->inputs, "ledger.csv, or run folders with --batch")->required();
+  cmd->add_option("INPUT", o->inputs, "ledger.csv, or run folders with --batch");
   cmd->add_flag("--batch", o->batch, "INPUT are run folders: plot eta and t10 against rpm, V and C");
+  cmd->add_option("--energy", o->energy,
+                  "a run's timeseries.txt: plot its energy budget over time (energy_budget.png/svg)");
   add_measure_options(*cmd, o->measure);
   cmd->add_option("--out", o->out, "folder for the figures, their data and gnuplot scripts")->required();
   cmd->add_option("--format", o->formats, "png, svg or both (comma-separated)")
@@ -150,15 +227,22 @@ void setup_plot(CLI::App &app) {
   cmd->callback([o] {
     const ProductOptions options = o->measure.product_options();
     std::vector<Figure> figures;
-    if (o->batch) {
-      figures = batch_figures(collect_batch(o->inputs, options, {}));
-      if (figures.empty()) throw std::runtime_error("plot --batch: no run has an rpm, V or C header key");
+    if (!o->energy.empty()) figures.push_back(energy_figure(o->energy));
+    if (o->inputs.empty() && !o->energy.empty()) {
+      // the energy budget alone
+    } else if (o->inputs.empty()) {
+      throw std::runtime_error("plot: give a ledger, run folders with --batch, or --energy TIMESERIES");
+    } else if (o->batch) {
+      std::vector<Figure> batch = batch_figures(collect_batch(o->inputs, options, {}));
+      if (batch.empty()) throw std::runtime_error("plot --batch: no run has an rpm, V or C header key");
+      figures.insert(figures.end(), batch.begin(), batch.end());
     } else {
       if (o->inputs.size() != 1)
         throw std::runtime_error("plot: give one ledger (or run folders with --batch), given " +
                                  std::to_string(o->inputs.size()));
       const Product p = compute_product(read_ledger(o->inputs[0]), options);
-      figures = product_figures(p, o->inputs[0]);
+      std::vector<Figure> product = product_figures(p, o->inputs[0]);
+      figures.insert(figures.end(), product.begin(), product.end());
     }
     std::filesystem::create_directories(o->out);
     for (const Figure &f : figures) {

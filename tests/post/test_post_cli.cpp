@@ -235,6 +235,31 @@ TEST(PostPlot, ProductAndBatchFiguresAreValidPngAndSvg) {
   EXPECT_NE(slurp(dir / "batch/eta_vs_rpm.dat").find("1000 0.5 "), std::string::npos);
 }
 
+// The energy budget over time from a deck's timeseries.txt (columns by name, in any order).
+TEST(PostPlot, EnergyBudgetFigureFromTheTimeSeries) {
+  const fs::path dir = fresh_dir("plot_energy");
+  const std::string header =
+      "# time(s) bodies e_kinetic(J/kg) e_potential(J/kg) e_elastic(J/kg) e_hysteresis(J/kg) "
+      "e_friction(J/kg) e_created(J/kg) e_lost(J/kg) e_fracture(J/kg) e_fines(J/kg) e_walls(J/kg) "
+      "e_input(J/kg) e_accounted(J/kg) energy_residual\n";
+  write(dir / "timeseries.txt", header + "0 1 300 0 0 0 0 0 0 0 0 0 300 300 0\n"
+                                          "1e-4 1 150 0 10 130 5 0 0 0 0 0 300 295 0.0167\n"
+                                          "2e-4 2 30 0 0 250 10 1 6 5 5 0 300 300 1e-6\n");
+  Result r = crush_post("plot --energy " + (dir / "timeseries.txt").string() + " --out " + (dir / "figures").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  expect_png(dir / "figures/energy_budget.png");
+  expect_svg(dir / "figures/energy_budget.svg");
+  // time in ms, then the residual and the terms, input first
+  EXPECT_NE(slurp(dir / "figures/energy_budget.dat").find("\n0.2 1e-06 300 30 0 0 250 10 5 5 0\n"), std::string::npos)
+      << slurp(dir / "figures/energy_budget.dat");
+
+  write(dir / "old.txt", "# time(s) bodies e_mech(J/kg)\n0 1 300\n");
+  r = crush_post("plot --energy " + (dir / "old.txt").string() + " --out " + (dir / "old").string(), dir);
+  EXPECT_NE(r.status, 0);
+  EXPECT_NE(r.err.find("no column energy_residual"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "old"));
+}
+
 TEST(PostEvents, CountsPerGenerationAndEnergyAtBreakage) {
   const fs::path dir = fresh_dir("events");
   const std::string head = "# crush-events v1\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,fines_mass\n";
