@@ -560,8 +560,13 @@ namespace {
 
 struct Group {
   double size, energy;
-  std::map<int, int> counts;  // impacts → particles
+  std::map<int, int> counts;    // impacts to breakage → particles
+  std::map<int, int> survived;  // impacts survived (censored rows) → particles
   int n = 0;
+  int k_max() const {
+    return std::max(counts.empty() ? 0 : counts.rbegin()->first,
+                    survived.empty() ? 0 : survived.rbegin()->first);
+  }
 };
 
 std::vector<Group> group_repeated(const std::vector<RepeatedRecord> &data) {
@@ -572,7 +577,7 @@ std::vector<Group> group_repeated(const std::vector<RepeatedRecord> &data) {
                                   (r.line ? std::string(" (line ") + std::to_string(r.line) + ")" : ""));
     Group &g = groups[{r.size, r.energy}];
     g.size = r.size, g.energy = r.energy;
-    ++g.counts[r.impacts];
+    ++(r.broken ? g.counts : g.survived)[r.impacts];
     ++g.n;
   }
   std::vector<Group> out;
@@ -596,10 +601,17 @@ std::vector<double> impact_distribution(const StrengthDistribution &s, double en
 
 double group_log_likelihood(const Group &g, const Parameters &strength, double gamma) {
   const StrengthDistribution s(strength, g.size);
-  const int k_max = g.counts.rbegin()->first;
-  const std::vector<double> p = impact_distribution(s, g.energy, gamma, k_max);
+  const std::vector<double> p = impact_distribution(s, g.energy, gamma, g.k_max());
   double sum = 0.0;
   for (const auto &[k, count] : g.counts) sum += count * std::log(std::max(p[k - 1], 1e-300));
+  if (!g.survived.empty()) {
+    double cumulative = 0.0;
+    int k = 0;
+    for (const auto &[n, count] : g.survived) {
+      while (k < n) cumulative += p[k++];
+      sum += count * std::log(std::max(1.0 - cumulative, 1e-300));
+    }
+  }
   return sum;
 }
 
@@ -618,7 +630,7 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
   fit.n = static_cast<int>(data.size());
   if (fit.n < 3) throw std::invalid_argument("gamma fit: at least 3 particles are needed");
   bool any_repeated = false;
-  for (const Group &g : groups) any_repeated = any_repeated || g.counts.rbegin()->first > 1;
+  for (const Group &g : groups) any_repeated = any_repeated || g.k_max() > 1 || !g.survived.empty();
   if (!any_repeated)
     throw std::invalid_argument("gamma fit: every particle broke at its first impact, so the data say "
                                 "nothing about damage; test at a lower impact energy");
@@ -662,12 +674,22 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
 
   // Goodness of fit per group: observed vs model distribution of the impacts to breakage.
   double chi2 = 0.0;
-  int cells = 0;
+  int cells = 0, chi2_groups = 0;
   for (const Group &g : groups) {
     const StrengthDistribution s(strength, g.size);
-    const int k_obs = g.counts.rbegin()->first;
+    const int k_broken = g.counts.empty() ? 0 : g.counts.rbegin()->first;
     RepeatedGroup out;
     out.size = g.size, out.energy = g.energy, out.n = g.n;
+    for (const auto &[n, count] : g.survived) out.survived += count;
+    // Censored at one N with every breakage at or before it: the cells are k = 1..N and "whole
+    // after N". Censored otherwise: no χ² cells for this group.
+    const bool one_censoring = g.survived.size() == 1 && k_broken <= g.survived.begin()->first;
+    if (one_censoring) out.censored_at = g.survived.begin()->first;
+    const bool chi2_cells = g.survived.empty() || one_censoring;
+    if (!chi2_cells)
+      fit.notes.push_back("group " + number(g.size) + " m, " + number(g.energy) +
+                          " J/kg: censored at several impact counts, left out of the chi2 test");
+    const int k_obs = one_censoring ? out.censored_at : std::max(k_broken, 1);
     // Model distribution up to where it is complete (or 10000 impacts).
     const std::vector<double> t = breakage_thresholds(g.energy, fit.gamma.value, 10000, s.emax());
     std::vector<double> p;
@@ -679,11 +701,21 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
       previous = std::max(previous, c);
       if (k >= t.size()) break;
     }
-    out.mean_model = mean;
     double sum = 0.0;
     for (const auto &[k, count] : g.counts) sum += static_cast<double>(k) * count;
-    out.mean_observed = sum / g.n;
-    const int k_plot = std::max(k_obs, std::min<int>(static_cast<int>(p.size()), 2 * k_obs));
+    if (one_censoring) {
+      // Means of min(k, N).
+      mean = 0.0;
+      double cumulative = 0.0;
+      for (int k = 1; k <= out.censored_at && k <= static_cast<int>(p.size()); ++k)
+        mean += k * p[k - 1], cumulative += p[k - 1];
+      mean += out.censored_at * std::max(0.0, 1.0 - cumulative);
+      sum += static_cast<double>(out.censored_at) * out.survived;
+    }
+    out.mean_model = mean;
+    out.mean_observed = g.survived.empty() || one_censoring ? sum / g.n : kNaN;
+    const int k_plot = !g.survived.empty() ? g.survived.begin()->first
+                                           : std::max(k_obs, std::min<int>(static_cast<int>(p.size()), 2 * k_obs));
     double cum_o = 0.0, cum_m = 0.0;
     for (int k = 1; k <= k_plot; ++k) {
       const auto it = g.counts.find(k);
@@ -703,7 +735,7 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
       observed.push_back(it == g.counts.end() ? 0.0 : it->second);
     }
     expected.push_back(g.n * std::max(0.0, tail));
-    observed.push_back(0.0);
+    observed.push_back(one_censoring ? out.survived : 0.0);
     std::vector<double> me, mo;
     double ae = 0.0, ao = 0.0;
     for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -714,13 +746,16 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
       if (me.empty()) me.push_back(ae), mo.push_back(ao);
       else me.back() += ae, mo.back() += ao;
     }
-    for (std::size_t i = 0; i < me.size(); ++i)
-      if (me[i] > 0.0) chi2 += (mo[i] - me[i]) * (mo[i] - me[i]) / me[i];
-    cells += static_cast<int>(me.size());
+    if (chi2_cells) {
+      for (std::size_t i = 0; i < me.size(); ++i)
+        if (me[i] > 0.0) chi2 += (mo[i] - me[i]) * (mo[i] - me[i]) / me[i];
+      cells += static_cast<int>(me.size());
+      ++chi2_groups;
+    }
     fit.groups.push_back(std::move(out));
   }
   fit.chi2 = chi2;
-  fit.chi2_dof = cells - static_cast<int>(groups.size()) - 1;
+  fit.chi2_dof = cells - chi2_groups - 1;
   fit.chi2_p = fit.chi2_dof > 0 ? boost::math::cdf(boost::math::complement(
                                       boost::math::chi_squared(fit.chi2_dof), chi2))
                                 : kNaN;
@@ -784,7 +819,7 @@ std::vector<T10Record> synthetic_t10(const Parameters &strength, T10Normalisatio
 std::vector<RepeatedRecord> synthetic_repeated(const Parameters &strength, double gamma,
                                                const std::vector<double> &sizes,
                                                const std::vector<double> &energy_factors,
-                                               int per_group, std::uint64_t seed) {
+                                               int per_group, std::uint64_t seed, int max_impacts) {
   std::vector<RepeatedRecord> data;
   std::uint64_t row = 0;
   for (double size : sizes) {
@@ -793,7 +828,11 @@ std::vector<RepeatedRecord> synthetic_repeated(const Parameters &strength, doubl
       const double e = factor * s.e50();
       for (int i = 0; i < per_group; ++i, ++row) {
         const double e0 = s.quantile(body_quantile(seed, row, 0));
-        data.push_back({size, e, simulate_impacts(e0, e, gamma), 0});
+        const int k = simulate_impacts(e0, e, gamma);
+        if (max_impacts > 0 && k > max_impacts)
+          data.push_back({size, e, max_impacts, 0, false});
+        else
+          data.push_back({size, e, k, 0, true});
       }
     }
   }

@@ -141,8 +141,10 @@ T10Fit fit_t10(const std::vector<T10Record> &data, tavares::T10Normalisation nor
 struct RepeatedRecord {
   double size;    // m
   double energy;  // specific energy of each impact, J/kg
-  int impacts;    // the impact at which the particle broke, ≥ 1
+  int impacts;    // the impact at which the particle broke, ≥ 1; or, when !broken, the number of
+                  // impacts it survived before the test stopped (a censored row)
   int line = 0;
+  bool broken = true;
 };
 
 // Thresholds T_1 = e < T_2 < ... of the initial fracture energy: a body of initial strength E0
@@ -151,7 +153,8 @@ struct RepeatedRecord {
 // values or at the first one ≥ stop (e.g. Emax, above which every body has broken).
 std::vector<double> breakage_thresholds(double energy, double gamma, int k_max, double stop);
 
-// P(break at impact k) = P(T_k) − P(T_{k−1}) (T_0 = 0) for bodies of the given distribution.
+// P(break at impact k) = P(T_k) − P(T_{k−1}) (T_0 = 0) for bodies of the given distribution; a
+// censored particle, whole after N impacts, has likelihood 1 − P(T_N).
 double impacts_probability(const tavares::StrengthDistribution &strength, double energy,
                            double gamma, int k);
 
@@ -162,6 +165,9 @@ int simulate_impacts(double e0, double energy, double gamma, int k_max = 100000)
 struct RepeatedGroup {
   double size = 0.0, energy = 0.0;
   int n = 0;
+  int survived = 0;    // censored rows: particles still whole when the test stopped
+  int censored_at = 0;  // their number of impacts when they all share one, else 0
+  // Mean impacts to breakage; with censored rows at one N, the mean of min(k, N) of both.
   double mean_observed = 0.0, mean_model = 0.0;
   std::vector<double> observed_cumulative;  // fraction broken by impact k = 1..k_max of the group
   std::vector<double> model_cumulative;
@@ -204,11 +210,14 @@ std::vector<T10Record> synthetic_t10(const tavares::Parameters &strength,
                                      const std::vector<double> &energies, int per_cell, double noise,
                                      std::uint64_t seed, bool record_fracture_energy = false);
 // `per_group` particles per (size, energy/E50(size)) pair: E0 = P⁻¹(u; d), then impacts at e until
-// breakage by the damage law (simulate_impacts). energy_factors multiply E50(d).
+// breakage by the damage law (simulate_impacts). energy_factors multiply E50(d). With
+// max_impacts > 0 the test stops there: a particle still whole is a censored row (broken false,
+// impacts = max_impacts).
 std::vector<RepeatedRecord> synthetic_repeated(const tavares::Parameters &strength, double gamma,
                                                const std::vector<double> &sizes,
                                                const std::vector<double> &energy_factors,
-                                               int per_group, std::uint64_t seed);
+                                               int per_group, std::uint64_t seed,
+                                               int max_impacts = 0);
 
 }  // namespace crush::calibration
 

@@ -181,13 +181,16 @@ std::vector<RepeatedRecord> read_repeated(const std::string &path) {
   const Table t = read_table(path,
                              {{{"size_m"}, true, size_allowed, size_range},
                               {{"impact_energy_J_per_kg"}, true, "a specific energy > 0 (J/kg) of every impact", positive},
-                              {{"impacts_to_breakage"}, true, "a whole number >= 1 (the impact at which it broke)",
-                               [](double v) { return v >= 1.0 && v < 1e7; }, true}},
+                              {{"impacts_to_breakage"}, true,
+                               "a whole number >= 1 (the impact at which it broke; with broken 0 the impacts it survived)",
+                               [](double v) { return v >= 1.0 && v < 1e7; }, true},
+                              {{"broken"}, false, "1 (broke at impacts_to_breakage) or 0 (still whole when the test stopped)",
+                               [](double v) { return v == 0.0 || v == 1.0; }, true}},
                              "repeated-impact");
   std::vector<RepeatedRecord> data;
   for (std::size_t i = 0; i < t.rows.size(); ++i)
     data.push_back({t.rows[i].at("size_m"), t.rows[i].at("impact_energy_J_per_kg"),
-                    static_cast<int>(t.rows[i].at("impacts_to_breakage")), t.lines[i]});
+                    static_cast<int>(t.rows[i].at("impacts_to_breakage")), t.lines[i], t.rows[i].at("broken") != 0.0});
   return data;
 }
 
@@ -498,17 +501,20 @@ void run_lab(const LabOptions &o) {
     report << "  log-likelihood " << g(fit.log_likelihood) << ", AIC " << g(fit.aic) << "; Pearson chi2 " << g(fit.chi2) << " on "
            << fit.chi2_dof << " dof, p " << g(fit.chi2_p)
            << (fit.chi2_p < 0.01 ? "  -> the model does NOT describe these data (p < 0.01)" : "") << "\n";
-    report << "    size        e (J/kg)   n    mean impacts: data  model\n";
+    report << "    size        e (J/kg)   n     whole  mean impacts: data  model\n";
     nlohmann::json groups = nlohmann::json::array();
     std::string data;
     std::string plot = "plot ";
     int block = 0;
     for (const RepeatedGroup &gr : fit.groups) {
       char line[200];
-      std::snprintf(line, sizeof line, "    %-10s %9.4g  %4d  %17.3f  %6.3f\n", mm(gr.size).c_str(), gr.energy, gr.n, gr.mean_observed,
-                    gr.mean_model);
+      std::snprintf(line, sizeof line, "    %-10s %9.4g  %4d  %5d  %18s  %6.3f%s\n", mm(gr.size).c_str(), gr.energy, gr.n, gr.survived,
+                    std::isfinite(gr.mean_observed) ? format("%.3f", gr.mean_observed).c_str() : "-", gr.mean_model,
+                    gr.censored_at ? ("   (of min(k, " + std::to_string(gr.censored_at) + "))").c_str() : "");
       report << line;
-      groups.push_back({{"size_m", gr.size}, {"energy_J_per_kg", gr.energy}, {"n", gr.n}, {"mean_impacts_data", gr.mean_observed},
+      groups.push_back({{"size_m", gr.size}, {"energy_J_per_kg", gr.energy}, {"n", gr.n}, {"whole_at_end", gr.survived},
+                        {"censored_at", gr.censored_at},
+                        {"mean_impacts_data", std::isfinite(gr.mean_observed) ? nlohmann::json(gr.mean_observed) : nullptr},
                         {"mean_impacts_model", gr.mean_model}});
       data += "# " + mm(gr.size) + " e " + g(gr.energy) + " J/kg: impact fraction_broken_data fraction_broken_model\n";
       for (std::size_t k = 0; k < gr.observed_cumulative.size(); ++k)
@@ -579,7 +585,7 @@ struct SynthOptions {
   std::uint64_t seed = 1;
   std::string t10_norm = "e50b";
   double A = 63.4, b_prime = 0.033, gamma = 5.0, noise = 1.0;
-  int per_class = 50, per_cell = 5, per_group = 50;
+  int per_class = 50, per_cell = 5, per_group = 50, max_impacts = 0;
 };
 
 void run_synth(const SynthOptions &o) {
@@ -598,9 +604,11 @@ void run_synth(const SynthOptions &o) {
                                           o.per_cell, o.noise, o.seed + 1))
     t += g(r.energy) + "," + format("%.4g", r.t10) + "," + g(r.size) + "\n";
   write_text_atomically(o.out + "/t10.csv", t);
-  std::string r = head + "# gamma " + g(o.gamma) + ", impacts at 0.5 and 0.7 E50(d)\nsize_m,impact_energy_J_per_kg,impacts_to_breakage\n";
-  for (const RepeatedRecord &x : synthetic_repeated(p, o.gamma, {4e-3, 16e-3}, {0.5, 0.7}, o.per_group, o.seed + 2))
-    r += g(x.size) + "," + g(x.energy) + "," + std::to_string(x.impacts) + "\n";
+  std::string r = head + "# gamma " + g(o.gamma) + ", impacts at 0.5 and 0.7 E50(d)" +
+                  (o.max_impacts > 0 ? ", tests stopped after " + std::to_string(o.max_impacts) + " impacts (broken 0: still whole)" : "") +
+                  "\nsize_m,impact_energy_J_per_kg,impacts_to_breakage" + (o.max_impacts > 0 ? ",broken" : "") + "\n";
+  for (const RepeatedRecord &x : synthetic_repeated(p, o.gamma, {4e-3, 16e-3}, {0.5, 0.7}, o.per_group, o.seed + 2, o.max_impacts))
+    r += g(x.size) + "," + g(x.energy) + "," + std::to_string(x.impacts) + (o.max_impacts > 0 ? (x.broken ? ",1" : ",0") : "") + "\n";
   write_text_atomically(o.out + "/repeated.csv", r);
   std::cout << o.out << "/strength.csv\n" << o.out << "/t10.csv\n" << o.out << "/repeated.csv\n";
 }
@@ -616,7 +624,9 @@ int main(int argc, char **argv) {
   CLI::App *cmd = app.add_subcommand("lab", "fit strength, t10 and damage parameters to single-particle laboratory tests");
   cmd->add_option("--strength", lab->strength, "CSV size_m,fracture_energy_J_per_kg: one row per particle tested");
   cmd->add_option("--t10", lab->t10, "CSV e_J_per_kg,t10_percent[,size_m][,fracture_energy_J_per_kg]");
-  cmd->add_option("--repeated", lab->repeated, "CSV size_m,impact_energy_J_per_kg,impacts_to_breakage: one row per particle");
+  cmd->add_option("--repeated", lab->repeated,
+                  "CSV size_m,impact_energy_J_per_kg,impacts_to_breakage[,broken]: one row per particle (broken 0: still whole "
+                  "after that many impacts)");
   cmd->add_option("--set", lab->set,
                   "KEY=VALUE: hold a strength parameter (e_inf, d0, phi, sigma2, emax_ratio) fixed in the strength fit, "
                   "and use it for the t10 and gamma fits without --strength; repeatable");
@@ -643,6 +653,8 @@ int main(int argc, char **argv) {
   sc->add_option("--per-class", synth->per_class, "particles per size class (strength)")->capture_default_str();
   sc->add_option("--per-cell", synth->per_cell, "particles per size and energy (t10)")->capture_default_str();
   sc->add_option("--per-group", synth->per_group, "particles per size and energy (repeated)")->capture_default_str();
+  sc->add_option("--max-impacts", synth->max_impacts, "stop the repeated tests after this many impacts (0: never)")
+      ->capture_default_str();
   sc->callback([synth] { run_synth(*synth); });
 
   try {

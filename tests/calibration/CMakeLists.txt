@@ -14,6 +14,7 @@ set(CRUSH_BAD_CALIBRATION
     "extra_field|--strength|extra_field.csv:2: 3 fields, the header has 2"
     "one_size|--strength|one_size.csv: strength fit: 1 size class(es) cannot determine 3 free parameters"
     "impacts_fraction|--repeated|impacts_fraction.csv:2: field impacts_to_breakage: 2.5 is not allowed. allowed is a whole number >= 1"
+    "broken_value|--repeated|broken_value.csv:3: field broken: 2 is not allowed. allowed is 1 (broke at impacts_to_breakage) or 0"
     "missing_t10|--t10|missing_t10.csv:1: the header lacks the column t10_percent"
     "t10_above_100|--t10|t10_above_100.csv:2: field t10_percent: 120 is not allowed. allowed is a percentage in")
 foreach(entry ${CRUSH_BAD_CALIBRATION})

@@ -235,6 +235,27 @@ TEST(CalibrationDamage, RecoversGammaWithinItsInterval) {
   }
 }
 
+// Tests stopped after 4 impacts: the particles still whole are censored rows, with likelihood
+// 1 − P(T_4); γ is still recovered, and the χ² has the "whole after 4" cell.
+TEST(CalibrationDamage, CensoredTestsStillRecoverGamma) {
+  const Parameters strength;
+  const auto data = synthetic_repeated(strength, 5.0, {4e-3, 16e-3}, {0.5, 0.7}, 60, 41, 4);
+  int censored = 0;
+  for (const RepeatedRecord &r : data) censored += !r.broken;
+  ASSERT_GT(censored, 40);  // at 0.5 E50 most particles outlast 4 impacts
+  const RepeatedFit fit = fit_gamma(data, strength);
+  expect_covers(fit.gamma, 5.0);
+  EXPECT_GT(fit.chi2_p, 0.01) << "chi2 " << fit.chi2 << " dof " << fit.chi2_dof;
+  for (const RepeatedGroup &g : fit.groups) {
+    EXPECT_EQ(g.censored_at, 4);
+    EXPECT_NEAR(g.mean_model / g.mean_observed, 1.0, 0.15);  // means of min(k, 4)
+  }
+  // Treating the censored rows as broken at impact 4 would bias γ: it must differ from the fit.
+  std::vector<RepeatedRecord> naive = data;
+  for (RepeatedRecord &r : naive) r.broken = true;
+  EXPECT_GT(std::abs(fit_gamma(naive, strength).gamma.value - fit.gamma.value), 0.05);
+}
+
 TEST(CalibrationDamage, WrongStrengthIsRejectedByTheGoodnessOfFit) {
   // Data from a narrow strength distribution, fitted with the limestone one: no γ explains them.
   Parameters narrow;
