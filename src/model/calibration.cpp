@@ -261,6 +261,13 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
   if (fixed[kPhi]) phi_starts = {*fixed[kPhi]};
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_theta;
+  if (options.start) {
+    for (int i : free) best_theta.push_back(to_theta(i, get_strength(*options.start, i)));
+    for (int j = 0; j < k; ++j) best_theta[j] = std::clamp(best_theta[j], lb[j], ub[j]);
+    minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
+    best = minimise(nlopt::LN_NELDERMEAD, objective, best_theta, lb, ub, fit.evaluations);
+    d0_starts.clear();  // no other starts
+  }
   for (double d0 : d0_starts)
     for (double phi : phi_starts) {
       Parameters q = p;
@@ -364,6 +371,45 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
   }
   fit.pooled = ks_uniform(pooled);
   return fit;
+}
+
+StrengthBootstrap bootstrap_strength(const StrengthFit &fit, const std::vector<StrengthRecord> &data,
+                                     const StrengthFitOptions &options, int replicates,
+                                     std::uint64_t seed) {
+  if (replicates < 10) throw std::invalid_argument("strength bootstrap: at least 10 replicates are needed");
+  StrengthBootstrap out;
+  out.replicates = replicates;
+  StrengthFitOptions replicate_options = options;
+  replicate_options.start = fit.parameters;
+  std::array<std::vector<double>, kStrengthParameters> values;
+  int ks_reached = 0;
+  for (int b = 0; b < replicates; ++b) {
+    std::vector<StrengthRecord> sample = data;
+    for (std::size_t i = 0; i < sample.size(); ++i) {
+      const StrengthDistribution s(fit.parameters, sample[i].size);
+      sample[i].energy = s.quantile(body_quantile(seed, static_cast<std::uint64_t>(b) * data.size() + i, 1));
+    }
+    const StrengthFit f = fit_strength(sample, replicate_options);
+    for (int i = 0; i < kStrengthParameters; ++i) values[i].push_back(f.estimates[i].value);
+    ks_reached += f.pooled.statistic >= fit.pooled.statistic;
+  }
+  out.ks_p = (ks_reached + 1.0) / (replicates + 1.0);
+  for (int i = 0; i < kStrengthParameters; ++i) {
+    Estimate e = fit.estimates[i];
+    if (!e.fixed) {
+      std::vector<double> &v = values[i];
+      std::sort(v.begin(), v.end());
+      const auto percentile = [&](double q) {
+        const double at = q * (v.size() - 1);
+        const std::size_t lo = static_cast<std::size_t>(std::floor(at));
+        const std::size_t hi = std::min(lo + 1, v.size() - 1);
+        return v[lo] + (at - lo) * (v[hi] - v[lo]);
+      };
+      e.low = percentile(0.025), e.high = percentile(0.975);
+    }
+    out.estimates[i] = e;
+  }
+  return out;
 }
 
 // ---- t10 ---------------------------------------------------------------------------------------

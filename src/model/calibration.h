@@ -61,6 +61,9 @@ struct StrengthFitOptions {
   // Values held fixed (not fitted), by StrengthIndex. d0 = 0 needs φ fixed too (it then does
   // nothing); it is fixed automatically.
   std::array<std::optional<double>, kStrengthParameters> fixed;
+  // Start the search from these values only, instead of the 9 starting points (the bootstrap
+  // starts each replicate from the original fit).
+  std::optional<tavares::Parameters> start;
 };
 
 struct SizeClassFit {
@@ -95,6 +98,20 @@ double strength_log_likelihood(const tavares::Parameters &parameters,
 // sizes ≤ 0).
 StrengthFit fit_strength(const std::vector<StrengthRecord> &data,
                          const StrengthFitOptions &options = {});
+
+// Parametric bootstrap of a strength fit: `replicates` data sets of the same design (the same size
+// of every particle) drawn from the fitted parameters (seed fixed), each fitted again with the same
+// options; the 2.5 and 97.5 % percentiles of each free parameter. Also the fraction of replicates
+// whose pooled KS statistic reaches the observed one: a goodness-of-fit p-value that accounts for
+// the fitted parameters (unlike the asymptotic one).
+struct StrengthBootstrap {
+  int replicates = 0;
+  std::array<Estimate, kStrengthParameters> estimates;  // value: the original fit; low/high: percentiles
+  double ks_p = 1.0;
+};
+StrengthBootstrap bootstrap_strength(const StrengthFit &fit, const std::vector<StrengthRecord> &data,
+                                     const StrengthFitOptions &options, int replicates,
+                                     std::uint64_t seed);
 
 // ---- t10 ---------------------------------------------------------------------------------------
 

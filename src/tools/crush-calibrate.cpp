@@ -264,6 +264,8 @@ struct LabOptions {
   std::string strength, t10, repeated, out;
   std::vector<std::string> set;
   double t10_size = 0.0;
+  int bootstrap = 0;
+  std::uint64_t seed = 1;
   std::vector<std::string> formats = {"png", "svg"};
   bool no_plots = false;
 };
@@ -357,10 +359,25 @@ void run_lab(const LabOptions &o) {
     for (const std::string &n : fit.notes) report << "  note: " << n << "\n";
     nlohmann::json params;
     for (int i = 0; i < kStrengthParameters; ++i) params[names[i]] = estimate_json(fit.estimates[i]);
+    nlohmann::json boot_json = nullptr;
+    if (o.bootstrap > 0) {
+      const StrengthBootstrap boot = bootstrap_strength(fit, strength_data, fit_options, o.bootstrap, o.seed);
+      report << "  parametric bootstrap, " << boot.replicates << " replicates (seed " << o.seed << "), 95 % percentile intervals:\n";
+      nlohmann::json bp;
+      for (int i = 0; i < kStrengthParameters; ++i) {
+        const Estimate &e = boot.estimates[i];
+        if (e.fixed) continue;
+        report << "    " << names[i] << std::string(12 - names[i].size(), ' ') << "[" << g(e.low) << ", " << g(e.high) << "]\n";
+        bp[names[i]] = {e.low, e.high};
+      }
+      report << "    pooled KS p (bootstrap, accounts for the fitted parameters) " << g(boot.ks_p)
+             << (boot.ks_p < 0.01 ? "  -> the model does NOT describe these data" : "") << "\n";
+      boot_json = {{"replicates", boot.replicates}, {"seed", o.seed}, {"ci95", bp}, {"ks_p", boot.ks_p}};
+    }
     j["strength"] = {{"parameters", params}, {"log_likelihood", fit.log_likelihood}, {"aic", fit.aic}, {"n", fit.n},
                      {"free_parameters", fit.free_parameters}, {"classes", classes},
                      {"ks_pooled", {{"n", fit.pooled.n}, {"D", fit.pooled.statistic}, {"p", fit.pooled.p_value}}},
-                     {"notes", fit.notes}};
+                     {"bootstrap", boot_json}, {"notes", fit.notes}};
 
     // Figures: cumulative distribution per class; E50 against size.
     std::string data, plot = "plot ";
@@ -631,6 +648,10 @@ int main(int argc, char **argv) {
                   "KEY=VALUE: hold a strength parameter (e_inf, d0, phi, sigma2, emax_ratio) fixed in the strength fit, "
                   "and use it for the t10 and gamma fits without --strength; repeatable");
   cmd->add_option("--t10-size", lab->t10_size, "size (m) of t10 rows without size_m")->check(CLI::PositiveNumber);
+  cmd->add_option("--bootstrap", lab->bootstrap,
+                  "also a parametric bootstrap of the strength fit with N replicates (percentile intervals, KS p)")
+      ->check(CLI::Range(10, 100000));
+  cmd->add_option("--seed", lab->seed, "seed of the bootstrap draws")->capture_default_str();
   cmd->add_option("--out", lab->out, "folder for fit.json, breakage.in and the plots");
   cmd->add_option("--format", lab->formats, "png, svg or both (comma-separated)")
       ->delimiter(',')

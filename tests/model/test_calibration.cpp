@@ -81,6 +81,27 @@ TEST(CalibrationStrength, IntervalsCoverTheTruthOverSeeds) {
     EXPECT_GE(covered[i], 15) << strength_parameter_names()[i] << " covered " << covered[i] << "/" << runs;
 }
 
+TEST(CalibrationStrength, ParametricBootstrapIntervalsAndKs) {
+  const Parameters truth;
+  const auto data = synthetic_strength(truth, kSizes, 50, 13);
+  const StrengthFit fit = fit_strength(data);
+  const StrengthBootstrap boot = bootstrap_strength(fit, data, {}, 40, 99);
+  EXPECT_EQ(boot.replicates, 40);
+  for (int i = 0; i < kStrengthParameters; ++i) {
+    const Estimate &e = boot.estimates[i];
+    EXPECT_LT(e.low, e.high) << e.name;
+    EXPECT_EQ(e.value, fit.estimates[i].value);
+  }
+  expect_covers(boot.estimates[kEInf], truth.e_inf);
+  expect_covers(boot.estimates[kD0], truth.d0);
+  expect_covers(boot.estimates[kPhi], truth.phi);
+  expect_covers(boot.estimates[kSigma2], truth.sigma2);
+  expect_covers(boot.estimates[kEmaxRatio], truth.emax_ratio);
+  EXPECT_GT(boot.ks_p, 0.05);
+  // The same seed gives the same intervals.
+  EXPECT_EQ(bootstrap_strength(fit, data, {}, 40, 99).estimates[kSigma2].low, boot.estimates[kSigma2].low);
+}
+
 TEST(CalibrationStrength, WrongModelIsRejectedByTheGoodnessOfFit) {
   // Two populations per size, weak and strong (E50 × 0.4 and × 2.5, σ² = 0.02 each): bimodal, not
   // a truncated lognormal.
