@@ -810,6 +810,54 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
   return fit;
 }
 
+Estimate bootstrap_gamma(const RepeatedFit &fit, const std::vector<RepeatedRecord> &data,
+                         const Parameters &strength, const std::vector<StrengthRecord> *strength_data,
+                         const StrengthFitOptions &strength_options, int replicates, std::uint64_t seed) {
+  if (replicates < 10) throw std::invalid_argument("gamma bootstrap: at least 10 replicates are needed");
+  // The stop of each (size, energy) group: its one censoring count, else none.
+  std::map<std::pair<double, double>, int> stop;
+  for (const RepeatedGroup &g : fit.groups) stop[{g.size, g.energy}] = g.censored_at;
+  StrengthFitOptions options = strength_options;
+  options.start = strength;
+  std::vector<double> values;
+  for (int b = 0; b < replicates; ++b) {
+    Parameters strength_b = strength;
+    if (strength_data) {
+      std::vector<StrengthRecord> sample = *strength_data;
+      for (std::size_t i = 0; i < sample.size(); ++i)
+        sample[i].energy = StrengthDistribution(strength, sample[i].size)
+                               .quantile(body_quantile(seed, static_cast<std::uint64_t>(b) * sample.size() + i, 2));
+      strength_b = fit_strength(sample, options).parameters;
+    }
+    std::vector<RepeatedRecord> sample = data;
+    for (std::size_t i = 0; i < sample.size(); ++i) {
+      RepeatedRecord &r = sample[i];
+      const double e0 = StrengthDistribution(strength, r.size)
+                            .quantile(body_quantile(seed, static_cast<std::uint64_t>(b) * sample.size() + i, 3));
+      const int k = simulate_impacts(e0, r.energy, fit.gamma.value);
+      const int n_stop = stop[{r.size, r.energy}];
+      r.broken = !(n_stop > 0 && k > n_stop);
+      r.impacts = r.broken ? k : n_stop;
+    }
+    try {
+      values.push_back(fit_gamma(sample, strength_b).gamma.value);
+    } catch (const std::invalid_argument &) {
+      // a replicate in which every particle broke at once says nothing about γ: left out
+    }
+  }
+  if (values.size() < 10) throw std::invalid_argument("gamma bootstrap: too few replicates could be fitted");
+  std::sort(values.begin(), values.end());
+  const auto percentile = [&](double q) {
+    const double at = q * (values.size() - 1);
+    const std::size_t lo = static_cast<std::size_t>(std::floor(at));
+    const std::size_t hi = std::min(lo + 1, values.size() - 1);
+    return values[lo] + (at - lo) * (values[hi] - values[lo]);
+  };
+  Estimate e = fit.gamma;
+  e.low = percentile(0.025), e.high = percentile(0.975);
+  return e;
+}
+
 // ---- synthetic data ----------------------------------------------------------------------------
 
 namespace {

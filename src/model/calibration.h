@@ -204,6 +204,18 @@ struct RepeatedFit {
   std::vector<std::string> notes;
 };
 
+// Parametric bootstrap of γ: `replicates` repeated-impact data sets of the same design (each
+// particle's size and energy, the same stop after N impacts for a group censored at one N) drawn
+// from the strength parameters and γ̂, each fitted again. With strength_data, every replicate also
+// draws a strength data set of that design from the strength parameters and refits them first (with
+// strength_options), so the interval includes the uncertainty of the strength fit; without it the
+// strength is held. Returns γ̂ with the 2.5–97.5 % percentiles.
+Estimate bootstrap_gamma(const RepeatedFit &fit, const std::vector<RepeatedRecord> &data,
+                         const tavares::Parameters &strength,
+                         const std::vector<StrengthRecord> *strength_data,
+                         const StrengthFitOptions &strength_options, int replicates,
+                         std::uint64_t seed);
+
 double repeated_log_likelihood(double gamma, const tavares::Parameters &strength,
                                const std::vector<RepeatedRecord> &data);
 RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const tavares::Parameters &strength);

@@ -515,6 +515,17 @@ void run_lab(const LabOptions &o) {
     report << "\nDamage exponent from impacts to breakage (" << o.repeated << ": " << fit.n << " particles), maximum likelihood;"
            << " strength: " << strength_source << ":\n";
     report << "  gamma       " << estimate_text(fit.gamma) << " (profile likelihood)\n";
+    nlohmann::json gamma_boot = nullptr;
+    if (o.bootstrap > 0) {
+      const bool joint = !strength_data.empty();
+      const Estimate b = bootstrap_gamma(fit, repeated_data, strength, joint ? &strength_data : nullptr, fit_options,
+                                         o.bootstrap, o.seed);
+      report << "  gamma       parametric bootstrap, " << o.bootstrap << " replicates (seed " << o.seed << "): 95 % ["
+             << g(b.low) << ", " << g(b.high) << "]"
+             << (joint ? ", the strength refitted in every replicate\n" : ", the strength held\n");
+      gamma_boot = {{"replicates", o.bootstrap}, {"seed", o.seed}, {"ci95", {b.low, b.high}},
+                    {"strength_refitted", joint}};
+    }
     report << "  log-likelihood " << g(fit.log_likelihood) << ", AIC " << g(fit.aic) << "; Pearson chi2 " << g(fit.chi2) << " on "
            << fit.chi2_dof << " dof, p " << g(fit.chi2_p)
            << (fit.chi2_p < 0.01 ? "  -> the model does NOT describe these data (p < 0.01)" : "") << "\n";
@@ -550,7 +561,8 @@ void run_lab(const LabOptions &o) {
                            "set yrange [0:1.02]\nset key outside right\n" + plot + "\n"});
     j["damage"] = {{"gamma", estimate_json(fit.gamma)}, {"log_likelihood", fit.log_likelihood}, {"aic", fit.aic}, {"n", fit.n},
                    {"chi2", fit.chi2}, {"chi2_dof", fit.chi2_dof}, {"chi2_p", std::isfinite(fit.chi2_p) ? nlohmann::json(fit.chi2_p) : nullptr},
-                   {"groups", groups}, {"strength_source", strength_source}, {"notes", fit.notes}};
+                   {"groups", groups}, {"strength_source", strength_source}, {"bootstrap", gamma_boot},
+                   {"notes", fit.notes}};
   }
   std::cout << report.str();
 
@@ -649,7 +661,8 @@ int main(int argc, char **argv) {
                   "and use it for the t10 and gamma fits without --strength; repeatable");
   cmd->add_option("--t10-size", lab->t10_size, "size (m) of t10 rows without size_m")->check(CLI::PositiveNumber);
   cmd->add_option("--bootstrap", lab->bootstrap,
-                  "also a parametric bootstrap of the strength fit with N replicates (percentile intervals, KS p)")
+                  "also a parametric bootstrap with N replicates: strength (percentile intervals, KS p) and gamma (with "
+                  "the strength refitted in every replicate when --strength is given)")
       ->check(CLI::Range(10, 100000));
   cmd->add_option("--seed", lab->seed, "seed of the bootstrap draws")->capture_default_str();
   cmd->add_option("--out", lab->out, "folder for fit.json, breakage.in and the plots");

@@ -277,6 +277,23 @@ TEST(CalibrationDamage, CensoredTestsStillRecoverGamma) {
   EXPECT_GT(std::abs(fit_gamma(naive, strength).gamma.value - fit.gamma.value), 0.05);
 }
 
+// The bootstrap with the strength refitted in every replicate is wider than with the strength held,
+// and both hold the truth.
+TEST(CalibrationDamage, BootstrapIncludesTheStrengthUncertainty) {
+  const Parameters truth;
+  const auto strength_data = synthetic_strength(truth, kSizes, 50, 51);
+  const StrengthFit sfit = fit_strength(strength_data);
+  const auto data = synthetic_repeated(truth, 5.0, {4e-3, 16e-3}, {0.5, 0.7}, 50, 52);
+  const RepeatedFit fit = fit_gamma(data, sfit.parameters);
+  const Estimate held = bootstrap_gamma(fit, data, sfit.parameters, nullptr, {}, 40, 7);
+  const Estimate joint = bootstrap_gamma(fit, data, sfit.parameters, &strength_data, {}, 40, 7);
+  expect_covers(held, 5.0);
+  expect_covers(joint, 5.0);
+  EXPECT_GT(joint.high - joint.low, held.high - held.low);
+  // The held bootstrap agrees with the profile-likelihood interval to about a third of its width.
+  EXPECT_NEAR(held.high - held.low, fit.gamma.high - fit.gamma.low, 0.35 * (fit.gamma.high - fit.gamma.low));
+}
+
 TEST(CalibrationDamage, WrongStrengthIsRejectedByTheGoodnessOfFit) {
   // Data from a narrow strength distribution, fitted with the limestone one: no γ explains them.
   Parameters narrow;
