@@ -433,10 +433,9 @@ void run_lab(const LabOptions &o) {
     nlohmann::json fits = nlohmann::json::array();
     std::vector<T10Fit> all;
     for (const T10Normalisation norm : {T10Normalisation::e50b, T10Normalisation::fracture, T10Normalisation::dimensional}) {
-      const bool needs_size = norm == T10Normalisation::e50b || (norm == T10Normalisation::fracture && !sizes);
+      // e50b needs every row's size; fracture a size or a measured fracture energy on every row.
       if (norm != T10Normalisation::dimensional && (norm == T10Normalisation::e50b ? !all_sizes : !sizes)) {
         report << "  " << crush::tavares::to_string(norm) << ": not fitted, it needs size_m on every row (or --t10-size)\n";
-        (void)needs_size;
         continue;
       }
       T10Fit fit;
