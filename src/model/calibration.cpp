@@ -261,7 +261,8 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
   if (fixed[kPhi]) phi_starts = {*fixed[kPhi]};
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_theta;
-  if (options.start) {
+  if (k == 0) d0_starts.clear();  // nothing to fit: the fixed values are evaluated as they are
+  if (options.start && k > 0) {
     for (int i : free) best_theta.push_back(to_theta(i, get_strength(*options.start, i)));
     for (int j = 0; j < k; ++j) best_theta[j] = std::clamp(best_theta[j], lb[j], ub[j]);
     minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
@@ -293,7 +294,7 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
       if (value < best) best = value, best_theta = theta;
     }
   // Polish the best.
-  best = minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
+  if (k > 0) best = minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
 
   fit.parameters = full(best_theta);
   fit.n = static_cast<int>(data.size());
@@ -316,8 +317,8 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
                                   : (at(h, h) - at(h, -h) - at(-h, h) + at(-h, -h)) / (4.0 * h * h);
       hessian(a, b) = hessian(b, a) = value;
     }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(hessian);
-  const bool definite = k > 0 && eigen.eigenvalues().minCoeff() > 0.0;
+  const bool definite =
+      k > 0 && Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hessian).eigenvalues().minCoeff() > 0.0;
   const Eigen::MatrixXd covariance = definite ? Eigen::MatrixXd(hessian.inverse()) : Eigen::MatrixXd();
   if (k > 0 && !definite)
     fit.notes.push_back("the observed information is not positive definite: no confidence intervals "

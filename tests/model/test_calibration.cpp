@@ -135,6 +135,13 @@ TEST(CalibrationStrength, FixedParametersAndTooFewSizes) {
   EXPECT_EQ(fit.estimates[kD0].value, truth.d0);
   expect_covers(fit.estimates[kEInf], truth.e_inf);
   expect_covers(fit.estimates[kSigma2], truth.sigma2);
+  // Everything fixed: the goodness of fit of given parameters.
+  StrengthFitOptions all;
+  all.fixed = {truth.e_inf, truth.d0, truth.phi, truth.sigma2, truth.emax_ratio};
+  const StrengthFit given = fit_strength(one_size, all);
+  EXPECT_EQ(given.free_parameters, 0);
+  EXPECT_DOUBLE_EQ(given.log_likelihood, strength_log_likelihood(truth, one_size));
+  EXPECT_GT(given.pooled.p_value, 0.05);
   options.fixed[kSigma2] = -1.0;
   EXPECT_THROW(fit_strength(one_size, options), std::invalid_argument);
 }
