@@ -525,9 +525,12 @@ void run_lab(const LabOptions &o) {
       gamma_boot = {{"replicates", o.bootstrap}, {"seed", o.seed}, {"ci95", {b.low, b.high}},
                     {"strength_refitted", joint}};
     }
-    report << "  log-likelihood " << g(fit.log_likelihood) << ", AIC " << g(fit.aic) << "; Pearson chi2 " << g(fit.chi2) << " on "
-           << fit.chi2_dof << " dof, p " << g(fit.chi2_p)
-           << (fit.chi2_p < 0.01 ? "  -> the model does NOT describe these data (p < 0.01)" : "") << "\n";
+    report << "  log-likelihood " << g(fit.log_likelihood) << ", AIC " << g(fit.aic) << "; ";
+    if (fit.chi2_dof > 0)
+      report << "Pearson chi2 " << g(fit.chi2) << " on " << fit.chi2_dof << " dof, p " << g(fit.chi2_p)
+             << (fit.chi2_p < 0.01 ? "  -> the model does NOT describe these data (p < 0.01)" : "") << "\n";
+    else
+      report << "no Pearson chi2: too few cells with an expected count >= 5 (test more particles)\n";
     report << "    size        e (J/kg)   n     whole  mean impacts: data  model\n";
     nlohmann::json groups = nlohmann::json::array();
     std::string data;
