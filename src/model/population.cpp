@@ -164,8 +164,15 @@ BreakageReport Population::break_body(long long id, const Pose &pose, const Body
     return Eigen::Vector3d(pose.rotation.transpose() * (x - pose.centre));
   };
   breaking.impact = to_body(contact.point);
+  // In a fixed order (largest force first), whichever rank reported which sphere.
+  std::vector<HeldContact> held_contacts = contact.held;
+  std::sort(held_contacts.begin(), held_contacts.end(), [](const HeldContact &a, const HeldContact &b) {
+    if (a.force != b.force) return a.force > b.force;
+    return std::lexicographical_compare(a.point.data(), a.point.data() + 3, b.point.data(),
+                                        b.point.data() + 3);
+  });
   double largest = 0.0;
-  for (const HeldContact &held : contact.held) {
+  for (const HeldContact &held : held_contacts) {
     HeldContact c = held;
     c.point = to_body(held.point);
     c.normal = pose.rotation.transpose() * held.normal;
