@@ -402,7 +402,7 @@ void run_lab(const LabOptions &o) {
                        "set title 'Fracture energy distribution per size class: data and fitted model' noenhanced\n"
                        "set xlabel 'specific fracture energy (J/kg)'\nset ylabel 'cumulative fraction broken'\n"
                        "set logscale x\nset grid\nset yrange [0:1]\nset key outside right\n" + plot + "\n"});
-    std::string e50 = "# size_m median_J_per_kg (data)\n";
+    std::string e50 = "# size_mm median_J_per_kg (data)\n";
     for (const SizeClassFit &c : fit.classes) e50 += g(c.size * 1e3) + " " + g(c.median_data) + "\n";
     e50 += "\n\n# size_mm E50_model_J_per_kg\n";
     const double d_lo = fit.classes.front().size * 0.7, d_hi = fit.classes.back().size * 1.4;
