@@ -66,12 +66,15 @@ class ContactEnergyTally {
     // en points from the partner (j or the wall) to i.
     const double toward_j[3] = {-sidata.en[0], -sidata.en[1], -sidata.en[2]};
     const bool j_owned = !sidata.is_wall && sidata.j < nlocal;
+    // The overlap at which a fresh contact (on the loading branch) carries this contact's force:
+    // the overlap itself while loading, less while unloading.
+    const double loaded = sidata.kn > 0.0 ? std::min(sidata.deltan, sidata.Fn / sidata.kn) : sidata.deltan;
     fix_->tally(sidata.i, crush::contact::contact_energy_share(fn, ft, hand_over_.spring_i(history)),
-                fn, toward_j, sidata.deltan);
+                fn, toward_j, sidata.deltan, loaded);
     if (j_owned)
       fix_->tally(sidata.j,
                   crush::contact::contact_energy_share(fn, ft, hand_over_.spring_j(history, sidata.kn)),
-                  fn, sidata.en, sidata.deltan);
+                  fn, sidata.en, sidata.deltan, loaded);
 
     // Energy budget. Approach speed v_n > 0 while the surfaces close; the tangential force on i
     // works against the relative slip v_t (v_i − v_j at the contact). This step's force takes

@@ -74,7 +74,7 @@ struct ContactMessage {
 // A sphere's largest contact, as its rank has it.
 struct HeldMessage {
   long long id;
-  double point[3], normal[3], overlap, radius, force;
+  double point[3], normal[3], overlap, loaded_overlap, radius, force;
 };
 
 // A body as its owner rank has it.
@@ -299,30 +299,33 @@ std::map<long long, crush::tavares::BodyContact> FixBreakageTavares::gather_cont
   return merged;
 }
 
-// The geometry of the largest contact of every sphere of these bodies (deepest point, normal
-// toward the partner, overlap), added to their contacts.
+// The geometry of the contacts of every sphere of these bodies (deepest point, normal toward the
+// partner, overlap, loaded overlap, force), added to their contacts.
 void FixBreakageTavares::gather_held_contacts(
     const std::vector<long long> &ids, std::map<long long, crush::tavares::BodyContact> &contacts) {
   const std::set<long long> wanted(ids.begin(), ids.end());
   std::vector<HeldMessage> held;
   const double *body_ids = body_id_->vector_atom;
   for (int i = 0; i < atom->nlocal; ++i) {
-    const double force = contact_->largest_normal_force(i);
-    if (body_ids[i] <= 0.0 || force <= 0.0 || !wanted.count(std::llround(body_ids[i]))) continue;
-    HeldMessage h{std::llround(body_ids[i]), {}, {}, contact_->largest_contact_overlap(i),
-                  atom->radius[i], force};
-    const double *n = contact_->largest_contact_normal(i);
-    for (int k = 0; k < 3; ++k) {
-      h.normal[k] = n[k];
-      h.point[k] = atom->x[i][k] + atom->radius[i] * n[k];
+    if (body_ids[i] <= 0.0 || !wanted.count(std::llround(body_ids[i]))) continue;
+    for (int k = 0; k < contact_->contact_count(i); ++k) {
+      const double *c = contact_->contact_slot(i, k);
+      if (c[FixCrushContact::kForce] <= 0.0) continue;
+      HeldMessage h{std::llround(body_ids[i]), {}, {}, c[FixCrushContact::kOverlap],
+                    c[FixCrushContact::kLoaded], atom->radius[i], c[FixCrushContact::kForce]};
+      for (int d = 0; d < 3; ++d) {
+        h.normal[d] = c[d];
+        h.point[d] = atom->x[i][d] + atom->radius[i] * c[d];
+      }
+      held.push_back(h);
     }
-    held.push_back(h);
   }
   for (const HeldMessage &h : gather_everywhere(held, world)) {
     crush::tavares::HeldContact c;
     c.point = Eigen::Vector3d(h.point);
     c.normal = Eigen::Vector3d(h.normal);
     c.overlap = h.overlap;
+    c.loaded_overlap = h.loaded_overlap;
     c.radius = h.radius;
     c.force = h.force;
     contacts[h.id].held.push_back(c);

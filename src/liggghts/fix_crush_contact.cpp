@@ -53,6 +53,7 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, n
   atom->add_callback(0);
   for (int i = 0; i < atom->nmax; ++i) {
     contact_[i][0] = contact_[i][1] = 0.0;
+    contacts_[i][0] = 0.0;
     for (int k = 0; k < kHeld; ++k) held_[i][k] = 0.0;
   }
 }
@@ -74,7 +75,7 @@ void FixCrushContact::read_arguments(const std::vector<std::string> &words) {
 FixCrushContact::~FixCrushContact() {
   atom->delete_callback(id, 0);
   memory->destroy(contact_);
-  memory->destroy(largest_);
+  memory->destroy(contacts_);
   memory->destroy(held_);
 }
 
@@ -113,6 +114,7 @@ void FixCrushContact::init() {
 void FixCrushContact::clear_step() {
   for (int i = 0; i < atom->nlocal; ++i) {
     contact_[i][0] = contact_[i][1] = 0.0;
+    contacts_[i][0] = 0.0;
     for (int k = 0; k < kHeld; ++k) held_[i][k] = 0.0;
   }
   elastic_[0] = elastic_[1] = 0.0;
@@ -269,7 +271,7 @@ double FixCrushContact::compute_vector(int n) {
 
 void FixCrushContact::grow_arrays(int nmax) {
   memory->grow(contact_, nmax, 2, "crush/contact:contact");
-  memory->grow(largest_, nmax, 4, "crush/contact:largest");
+  memory->grow(contacts_, nmax, 1 + kContactSlots * kSlotSize, "crush/contact:contacts");
   memory->grow(held_, nmax, kHeld, "crush/contact:held");
   array_atom = contact_;
 }
@@ -277,7 +279,7 @@ void FixCrushContact::grow_arrays(int nmax) {
 void FixCrushContact::copy_arrays(int i, int j, int) {
   contact_[j][0] = contact_[i][0];
   contact_[j][1] = contact_[i][1];
-  for (int k = 0; k < 4; ++k) largest_[j][k] = largest_[i][k];
+  for (int k = 0; k < 1 + kContactSlots * kSlotSize; ++k) contacts_[j][k] = contacts_[i][k];
   for (int k = 0; k < kHeld; ++k) held_[j][k] = held_[i][k];
 }
 
@@ -304,6 +306,8 @@ void FixCrushContact::restart(char *buf) {
   wall_trapezoid_ = mine ? total[7] : 0.0;
 }
 
-double FixCrushContact::memory_usage() { return (6.0 + kHeld) * atom->nmax * sizeof(double); }
+double FixCrushContact::memory_usage() {
+  return (3.0 + kContactSlots * kSlotSize + kHeld) * atom->nmax * sizeof(double);
+}
 
 }  // namespace LAMMPS_NS

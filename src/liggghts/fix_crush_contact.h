@@ -64,16 +64,28 @@ class FixCrushContact : public Fix {
   void restart(char *buf) override;
 
   // Called by crush::glue::ContactEnergyTally for an owned atom i in contact: its share of the
-  // contact energy, the normal force, the unit normal from the sphere toward its partner and the
-  // overlap (m).
+  // contact energy, the normal force, the unit normal from the sphere toward its partner, the
+  // overlap and the loaded overlap (at which a fresh contact carries this force; m). The geometry
+  // of its kContactSlots contacts with the largest forces is kept.
   void tally(int i, double energy, double normal_force, const double toward_partner[3],
-             double overlap) {
+             double overlap, double loaded_overlap) {
     contact_[i][0] += energy;
-    if (normal_force > contact_[i][1]) {
-      contact_[i][1] = normal_force;
-      for (int k = 0; k < 3; ++k) largest_[i][k] = toward_partner[k];
-      largest_[i][3] = overlap;
+    contact_[i][1] = std::max(contact_[i][1], normal_force);
+    double *slots = contacts_[i];
+    int n = static_cast<int>(slots[0]), at = n;
+    if (n == kContactSlots) {  // full: replace the weakest if this one is stronger
+      at = 0;
+      for (int k = 1; k < n; ++k)
+        if (slot(slots, k)[kForce] < slot(slots, at)[kForce]) at = k;
+      if (slot(slots, at)[kForce] >= normal_force) return;
+    } else {
+      slots[0] = n + 1;
     }
+    double *s = slot(slots, at);
+    for (int k = 0; k < 3; ++k) s[k] = toward_partner[k];
+    s[kOverlap] = overlap;
+    s[kLoaded] = loaded_overlap;
+    s[kForce] = normal_force;
   }
   // Called by crush::glue::ContactEnergyTally for a wall contact of a time step (not at setup):
   // F·v_wall·dt.
@@ -128,10 +140,11 @@ class FixCrushContact : public Fix {
   }
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }
-  // Of the contact with the largest normal force (valid while that force is > 0): the unit normal
-  // from the sphere toward its partner and the overlap (m).
-  const double *largest_contact_normal(int i) const { return largest_[i]; }
-  double largest_contact_overlap(int i) const { return largest_[i][3]; }
+  // The contacts of atom i in this step (at most kContactSlots, those with the largest forces):
+  // each the unit normal toward the partner (0..2), overlap, loaded overlap and normal force.
+  static constexpr int kContactSlots = 4, kOverlap = 3, kLoaded = 4, kForce = 5, kSlotSize = 6;
+  int contact_count(int i) const { return static_cast<int>(contacts_[i][0]); }
+  const double *contact_slot(int i, int k) const { return contacts_[i] + 1 + kSlotSize * k; }
 
   enum class DtAction { warn, error, none, adapt };
 
@@ -146,7 +159,8 @@ class FixCrushContact : public Fix {
   double lightest_body(double &density, int &type) const;
 
   double **contact_ = nullptr;
-  double **largest_ = nullptr;  // per atom: normal toward the partner and overlap, largest contact
+  static double *slot(double *slots, int k) { return slots + 1 + kSlotSize * k; }
+  double **contacts_ = nullptr;  // per atom: count, then kContactSlots slots of kSlotSize
   // Per atom, of its contacts at the last force pass: stored energy n, t; normal force, tangential
   // force, torque (3 each); their power on the walls F_n·v_wall, F_t·v_wall; and the work they took
   // in the first half of this step's velocity update, n, t (post_integrate).

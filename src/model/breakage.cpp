@@ -101,30 +101,37 @@ double reaching_radius(const ConvexPolyhedron &shape, const Eigen::Vector3d &q,
   return r;
 }
 
-// Candidate deepest points of a contact: q and three rings in its contact disc, the circle of
-// radius √(2 r δ) where the carrying sphere cuts the partner's surface, at q's depth.
+// The overlap a contact's holder starts with: the loaded overlap, at which its fresh contact
+// carries the parent's force (never more than the overlap itself).
+double holder_overlap(const HeldContact &c) { return std::clamp(c.loaded_overlap, 0.0, c.overlap); }
+
+// Candidate deepest points of a contact: the centre and three rings of its contact disc, the
+// circle of radius √(2 r δ) where the carrying sphere cuts the partner's surface, all at the
+// holder's depth below that surface (the partner's surface lies at q − δ·n).
 std::vector<Eigen::Vector3d> contact_disc(const HeldContact &c) {
   const double a = std::sqrt(2.0 * c.radius * c.overlap);
   const Eigen::Vector3d u = c.normal.unitOrthogonal(), v = c.normal.cross(u);
-  std::vector<Eigen::Vector3d> points = {c.point};
+  const Eigen::Vector3d centre = c.point - (c.overlap - holder_overlap(c)) * c.normal;
+  std::vector<Eigen::Vector3d> points = {centre};
   for (const double ring : {a / 3.0, 2.0 * a / 3.0, a})
     for (int k = 0; k < 12; ++k) {
       const double t = 2.0 * M_PI * k / 12.0;
-      points.push_back(c.point + ring * (std::cos(t) * u + std::sin(t) * v));
+      points.push_back(centre + ring * (std::cos(t) * u + std::sin(t) * v));
     }
   return points;
 }
 
 // Each contact goes on with one cell: the one that fits the largest sphere whose deepest point
-// lies in the contact disc at the parent's overlap (at most the carrying sphere's radius, at
-// least twice the overlap so that its centre stays clear of the partner's surface). One holder
-// per contact: its elastic energy ½K_f δ² stays below the parent's ½K δ² (K grows with the size),
-// so the replacement stores no more than the parent did. Contacts without a holder are dropped.
+// lies in the contact disc at the holder's overlap (at most the carrying sphere's radius, at
+// least twice that overlap so that its centre stays clear of the partner's surface). One holder
+// per contact, starting at the loaded overlap: its fresh contact carries at most the parent's
+// force with a smaller stiffness (K grows with the size), so it stores no more than the parent's
+// contact did. Contacts without a holder are dropped.
 void carry_contacts(const std::vector<HeldContact> &contacts, std::vector<FragmentBody> &cells,
                     BreakageOutcome &out) {
   for (const HeldContact &c : contacts) {
     FragmentBody *holder = nullptr;
-    Sphere best{Eigen::Vector3d::Zero(), 2.0 * c.overlap};
+    Sphere best{Eigen::Vector3d::Zero(), 2.0 * holder_overlap(c)};
     for (const Eigen::Vector3d &p : contact_disc(c)) {
       for (FragmentBody &f : cells) {
         const Eigen::Vector3d q = f.axes.transpose() * (p - f.offset);

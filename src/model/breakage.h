@@ -38,6 +38,10 @@ struct HeldContact {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();   // deepest point q of the sphere
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  // unit, from the body toward the partner
   double overlap = 0.0;  // m
+  // The overlap at which a fresh contact, on the loading branch, carries the contact's force now:
+  // the overlap while loading, less while unloading (m). The fragment that carries the contact on
+  // starts there, so it stores no more than the parent's contact did.
+  double loaded_overlap = 0.0;
   double radius = 0.0;   // of the sphere that carries it, m
   double force = 0.0;    // normal force, N
 };

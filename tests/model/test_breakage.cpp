@@ -176,6 +176,7 @@ TEST(Breakage, CellFillLeavesNoResolvedCellWithoutABodyAndKeepsClearOfThePartner
   held.normal = {1.0, 0.0, 0.0};
   held.point = {0.012, 0.0, 0.0};
   held.overlap = 5e-5;
+  held.loaded_overlap = 5e-5;
   held.radius = 0.005;
   held.force = 1.0;
   body.contacts = {held};
@@ -254,6 +255,9 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
   Parameters p;
   p.min_size = 1e-3;
   int carried = 0;
+  // Loading (the holder starts at the parent's overlap) and unloading (the force is that of a
+  // fresh contact at 0.4 of the overlap: the holder starts there, storing no more than the parent).
+  for (const double loaded : {1e-4, 4e-5})
   for (long long id = 1; id <= 10; ++id) {
     BreakingBody body = box_body(id, 400.0 + 30.0 * id);
     body.clump = fill_within(body.shape, 8, nullptr);
@@ -265,6 +269,7 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
     held.point = outer->centre + outer->radius * n;
     held.normal = n;
     held.overlap = 1e-4;
+    held.loaded_overlap = loaded;
     held.radius = outer->radius;
     held.force = 1e4;
     body.contacts = {held};
@@ -279,15 +284,16 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
       ++holders;
       const Sphere &s = f.spheres.back();
       const Eigen::Vector3d centre = f.offset + f.axes * s.centre;  // parent frame
-      // Its deepest point lies in the parent's contact disc, at the parent's depth.
+      // Its deepest point lies in the parent's contact disc, at the loaded overlap's depth.
       const Eigen::Vector3d deepest = centre + s.radius * n;
-      EXPECT_NEAR((deepest - held.point).dot(n), 0.0, 1e-12);
-      EXPECT_LE((deepest - held.point).norm(), std::sqrt(2.0 * held.radius * held.overlap) * (1 + 1e-9));
-      EXPECT_GE(s.radius, 2.0 * held.overlap);
+      EXPECT_NEAR((deepest - held.point).dot(n), loaded - held.overlap, 1e-12);
+      EXPECT_LE((deepest - held.point).norm(),
+                std::hypot(std::sqrt(2.0 * held.radius * held.overlap), held.overlap - loaded) * (1 + 1e-9));
+      EXPECT_GE(s.radius, 2.0 * loaded);
       EXPECT_LE(s.radius, outer->radius * (1.0 + 1e-12));
       EXPECT_GE(f.shape.inscribed_radius(s.centre), s.radius * (1.0 - 1e-9));
-      // Against the partner's plane x = q.x − δ: the same overlap δ.
-      EXPECT_NEAR(centre.x() + s.radius - (held.point.x() - held.overlap), held.overlap, 1e-12);
+      // Against the partner's plane x = q.x − δ: the loaded overlap.
+      EXPECT_NEAR(centre.x() + s.radius - (held.point.x() - held.overlap), loaded, 1e-12);
       // No sphere of a sibling overlaps it.
       for (const FragmentBody &g : out.fragments) {
         if (&g == &f) continue;
@@ -297,7 +303,7 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
     }
     EXPECT_EQ(holders, 1);
   }
-  EXPECT_GE(carried, 7);  // most contacts lie in a resolved fragment's cell
+  EXPECT_GE(carried, 14);  // most contacts lie in a resolved fragment's cell
 }
 
 }  // namespace
