@@ -13,7 +13,8 @@
 #            still overlaps the plate by the parent's overlap, the contact energy goes on (no more
 #            than the parent stored: the rest was spent on the breakage), and fragments break again
 #   squeeze  a particle squeezed between a floor and a slowly closing plate breaks again and again
-#            at its contacts (generations >= 3), mass of bodies + fines = feed mass to 1e-12
+#            at its contacts (generations >= 3), mass of bodies + fines = feed mass to 1e-12, and
+#            the energy budget closes within 1 % with breakage taking stored energy out (>= 0)
 #   pair     two fed particles sent at each other rebound with restitution e = 0.5 (within 5 %):
 #            bodies that appear only at the first step still get pair neighbours
 #   restart  a restart written after the breakage, read on 1 and on 2 ranks, continues to the
@@ -185,6 +186,13 @@ squeeze)
   awk -F, 'NR > 2 && $3 == "breakage" { n++; if ($5 > g) g = $5 }
     END { printf "%d breakage events, generations up to %d\n", n, g; exit !(n >= 3 && g >= 3) }' "$work/q/events.csv"
   check_mass_balance "$work/q/ledger.csv"
+  # The budget closes within 1 % at every thermo row once the lid has done work (> 1 mJ).
+  awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
+    on && $1 ~ /^[0-9]+$/ { input = $col["input"]; if (input <= 1e-3) next
+      rows++; r = $col["output"] / input - 1; if (r < 0) r = -r; if (r > worst) worst = r
+      f = $col["fracture"]; if (!(f >= -1e-9)) negative = 1 }
+    END { printf "%d rows: largest energy residual %.3g, last fracture term %.4g J\n", rows, worst, f
+          exit !(rows >= 5 && worst <= 0.01 && !negative) }' "$work/log"
   ;;
 pair)
   "$exe" -in tests/scenes/breakage/in.pair_feed -log none -echo none -var out "$work/pair" > "$work/log"
