@@ -540,7 +540,7 @@ void FixBreakageTavares::break_bodies(
     char line[256];
     std::snprintf(line, sizeof line,
                   "breakage/tavares: step %lld body %lld (generation %d, %.3g mm) broke at %.4g J/kg "
-                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g unresolved (%d pieces above min_size), "
+                  "(strength %.4g): t10 %.3g %%, %d fragments, %.3g g unresolved (%d cells without a body), "
                   "%d of %d contacts carried on\n",
                   static_cast<long long>(update->ntimestep), id, report.generation,
                   report.size * 1e3, report.energy, report.strength, report.t10,
