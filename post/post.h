@@ -3,6 +3,7 @@
 #define CRUSH_POST_POST_H
 
 #include "model/product.h"
+#include "model/process.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -37,9 +38,6 @@ std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 void set_command_line(int argc, char **argv);
 const std::vector<std::string> &command_line();
 
-// Runs a program (searched in PATH) with arguments, in folder cwd when not empty; returns its exit
-// status, or throws naming the program when it cannot be started.
-int run_program(const std::vector<std::string> &argv, const std::string &cwd = "");
 
 // Thrown to end crush-post with a given exit status (e.g. that of a re-run under xvfb-run, which
 // printed its own messages).

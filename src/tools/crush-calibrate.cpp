@@ -5,6 +5,8 @@
 //          fit.json, a breakage.in for the decks and plots of data against model (gnuplot).
 //   synth  writes synthetic laboratory data drawn from given parameters (examples, tests).
 #include "model/calibration.h"
+#include "model/ledger.h"
+#include "model/process.h"
 #include "model/version.h"
 
 #include <CLI/CLI.hpp>
@@ -20,16 +22,15 @@
 #include <memory>
 #include <optional>
 #include <set>
-#include <spawn.h>
 #include <sstream>
 #include <stdexcept>
-#include <sys/wait.h>
 
-extern char **environ;
 
 namespace {
 
 using namespace crush::calibration;
+using crush::run_program;
+using crush::write_text_atomically;
 using crush::tavares::Parameters;
 using crush::tavares::T10Normalisation;
 
@@ -196,30 +197,6 @@ std::vector<RepeatedRecord> read_repeated(const std::string &path) {
 
 // ---- output -------------------------------------------------------------------------------------
 
-void write_text_atomically(const std::string &path, const std::string &text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out || !(out << text) || !out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
-}
-
-int run_program(const std::vector<std::string> &argv, const std::string &cwd) {
-  std::vector<char *> args;
-  for (const std::string &a : argv) args.push_back(const_cast<char *>(a.c_str()));
-  args.push_back(nullptr);
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
-  pid_t pid = 0;
-  const int rc = posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) throw std::runtime_error("cannot run " + argv[0] + " (install gnuplot-nox, or use --no-plots)");
-  int status = 0;
-  if (waitpid(pid, &status, 0) < 0) throw std::runtime_error("lost the process of " + argv[0]);
-  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
 
 struct Figure {
   std::string name, data, commands;  // commands read '<name>.dat'
