@@ -23,6 +23,7 @@
 set -euo pipefail
 exe=$1 post=$2 case=$3
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../scene_lib.sh"  # by_name: thermo columns by header name
 mpirun_cmd=$here/../../../scripts/mpirun
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
@@ -36,6 +37,19 @@ check_damage_rows() {  # every damage row: E_after = E_before (1 - D), D solves 
       if (sqrt((rhs - d)^2) > 1e-10 || sqrt(($9 - $8 * (1 - d))^2) > 1e-12 * $8) {
         print "damage row " NR " inconsistent: ratio " r " D " d " residual " rhs - d; bad = 1 }
     } END { if (!n) { print "no damage event"; exit 1 } print n " damage events consistent"; exit bad }' "$1"
+}
+
+# Thermo rows of a LIGGGHTS log by column name (put "$thermo_rows" in front of an awk program whose
+# rules start with `row &&`): header() at each "Step" line, row set on the numeric lines after it.
+thermo_rows="$by_name"'
+  /^ *Step/ { header(); on = 1; next } /^Loop time/ { on = 0 }
+  { row = on && $1 ~ /^[0-9]+$/ }
+'
+
+# At least MIN_EVENTS breakage events in EVENTS (events.csv), reaching generation MIN_GENERATION.
+check_generations() {
+  awk -F, -v events="$2" -v generation="$3" 'NR > 2 && $3 == "breakage" { n++; if ($5 > g) g = $5 }
+    END { printf "%d breakage events, generations up to %d\n", n, g; exit !(n >= events && g >= generation) }' "$1"
 }
 
 check_mass_balance() {  # sum of the ledger's masses against feed_mass
@@ -136,9 +150,10 @@ break|sphere)
   check_mass_balance "$work/s/ledger.csv"
   check_breakage_products "$work/s/events.csv" "$work/s/ledger.csv"
   # The global vector of the fix (thermo columns dp, dE: LIGGGHTS drops the v_) at the end of the run.
-  awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
-    on && NF > 5 { dp = $col["dp"]; de = $col["dE"] }
-    END { printf "momentum error %.3g, kinetic energy gain %.3g\n", dp, de; exit !(dp <= 1e-9 && de <= 1e-12) }' "$work/log1"
+  awk "$thermo_rows"'
+    row && NF > 5 { dp = field("dp"); de = field("dE") }
+    END { if (failed) exit 1
+          printf "momentum error %.3g, kinetic energy gain %.3g\n", dp, de; exit !(dp <= 1e-9 && de <= 1e-12) }' "$work/log1"
   "$post" product "$work/s/ledger.csv" --json "$work/product.json" > /dev/null
   grep -q '"t10_percent"' "$work/product.json"
   [[ $case == sphere ]] && exit 0
@@ -166,10 +181,11 @@ cascade)
   grep -q "broke at .* [1-9][0-9]* of [0-9]* contacts carried on" "$work/log" ||
     { grep "broke at" "$work/log"; echo "no contact carried on"; exit 1; }
   # Rows of the steps before (N - 1, N: the breakage step) and after the replacement (N + 1).
-  awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
-    on && $1 ~ /^[0-9]+$/ && NF > 5 { step = $1; low[step] = $col["lowest"]; ec[step] = $col["ec"]
-                   if (!broke && $col["breaks"] >= 1) broke = step }
+  awk "$thermo_rows"'
+    row && NF > 5 { step = $1; low[step] = field("lowest"); ec[step] = field("ec")
+                    if (!broke && field("breaks") >= 1) broke = step }
     END {
+      if (failed) exit 1
       if (!broke) { print "no breakage"; exit 1 }
       b = broke; before = low[b]; after = low[b + 1]
       printf "step %d: lowest sphere %.4g m into the plate, next step %.4g m; contact energy %.4g -> %.4g J/kg\n",
@@ -179,19 +195,19 @@ cascade)
       if (!(ec[b + 1] > 0)) { print "no contact energy after the replacement"; exit 1 }
       if (!(ec[b + 1] <= ec[b] + 2 * rate)) { print "the replacement stored more energy than the parent had"; exit 1 }
     }' "$work/log"
-  awk -F, 'NR > 2 && $3 == "breakage" { n++; if ($5 > g) g = $5 } END { printf "%d breakage events, generations up to %d\n", n, g; exit !(n >= 2) }' "$work/c/events.csv"
+  check_generations "$work/c/events.csv" 2 0
   ;;
 squeeze)
   "$exe" -in tests/scenes/breakage/in.squeeze -log none -echo none -var out "$work/q" > "$work/log"
-  awk -F, 'NR > 2 && $3 == "breakage" { n++; if ($5 > g) g = $5 }
-    END { printf "%d breakage events, generations up to %d\n", n, g; exit !(n >= 3 && g >= 3) }' "$work/q/events.csv"
+  check_generations "$work/q/events.csv" 3 3
   check_mass_balance "$work/q/ledger.csv"
   # The budget closes within 1 % at every thermo row once the lid has done work (> 1 mJ).
-  awk '/^ *Step/ { for (i = 1; i <= NF; i++) col[$i] = i; on = 1; next } /^Loop time/ { on = 0 }
-    on && $1 ~ /^[0-9]+$/ { input = $col["input"]; if (input <= 1e-3) next
-      rows++; r = $col["output"] / input - 1; if (r < 0) r = -r; if (r > worst) worst = r
-      f = $col["fracture"]; if (!(f >= -1e-9)) negative = 1 }
-    END { printf "%d rows: largest energy residual %.3g, last fracture term %.4g J\n", rows, worst, f
+  awk "$thermo_rows"'
+    row { input = field("input"); if (input <= 1e-3) next
+      rows++; r = field("output") / input - 1; if (r < 0) r = -r; if (r > worst) worst = r
+      f = field("fracture"); if (!(f >= -1e-9)) negative = 1 }
+    END { if (failed) exit 1
+          printf "%d rows: largest energy residual %.3g, last fracture term %.4g J\n", rows, worst, f
           exit !(rows >= 5 && worst <= 0.01 && !negative) }' "$work/log"
   ;;
 pair)
