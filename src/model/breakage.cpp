@@ -92,7 +92,8 @@ double reaching_radius(const ConvexPolyhedron &shape, const Eigen::Vector3d &q,
                        const Eigen::Vector3d &n, double rmax) {
   double r = rmax;
   const double tolerance = 1e-9 * shape.extents().maxCoeff();
-  for (const Plane &plane : shape.planes()) {
+  for (const Face &face : shape.faces()) {
+    const Plane &plane = face.plane;
     const double gap = -plane.signed_distance(q);
     if (gap < -tolerance) return -1.0;
     const double slope = 1.0 - plane.normal.dot(n);
