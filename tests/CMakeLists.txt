@@ -71,6 +71,18 @@ foreach(partner sphere primitive mesh)
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   endforeach()
 endforeach()
+# An entry "NAME|ARGUMENT|PATTERN" of the bad-input tables below (and of tests/calibration), split
+# into the variables named by name_var, argument_var and pattern_var.
+function(crush_bad_input_entry entry name_var argument_var pattern_var)
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 argument)
+  list(GET parts 2 pattern)
+  set(${name_var} "${name}" PARENT_SCOPE)
+  set(${argument_var} "${argument}" PARENT_SCOPE)
+  set(${pattern_var} "${pattern}" PARENT_SCOPE)
+endfunction()
+
 add_subdirectory(post)
 add_subdirectory(calibration)
 
@@ -244,10 +256,7 @@ set(CRUSH_BAD_BREAKAGE
     "feed_spheres_fraction|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl density 2700 position 0 0 0 spheres 2.5|keyword spheres: '2.5' is not an integer. allowed is an integer from 1 to"
     "feed_bad_file|fix b all breakage/tavares\ncrush/feed b shape nowhere.stl density 2700 position 0 0 0|cannot read STL file nowhere.stl")
 foreach(entry ${CRUSH_BAD_BREAKAGE})
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 name)
-  list(GET parts 1 line)
-  list(GET parts 2 pattern)
+  crush_bad_input_entry("${entry}" name line pattern)
   set(deck ${CMAKE_CURRENT_BINARY_DIR}/breakage_bad/in.${name})
   file(READ ${SCENES}/breakage/in.bad_input template)
   string(REPLACE "\${fix_line}" "${line}" template "${template}")
@@ -273,10 +282,7 @@ set(CRUSH_BAD_ROTOR
     "pause|omega 1 pause maybe|keyword pause: 'maybe' is not allowed. allowed are yes, no"
     "origin_short|omega 1 origin 0 0|keyword origin needs 3 values")
 foreach(entry ${CRUSH_BAD_ROTOR})
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 name)
-  list(GET parts 1 extra)
-  list(GET parts 2 pattern)
+  crush_bad_input_entry("${entry}" name extra pattern)
   set(deck ${CMAKE_CURRENT_BINARY_DIR}/rotor_bad/in.${name})
   file(READ ${SCENES}/rotor/in.bad_input template)
   string(REPLACE "\${fix_line}" "fix r all crush/rotor mesh m origin 0 0 0 axis 0 0 1 ${extra}" template "${template}")

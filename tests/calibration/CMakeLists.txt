@@ -18,10 +18,7 @@ set(CRUSH_BAD_CALIBRATION
     "missing_t10|--t10|missing_t10.csv:1: the header lacks the column t10_percent"
     "t10_above_100|--t10|t10_above_100.csv:2: field t10_percent: 120 is not allowed. allowed is a percentage in")
 foreach(entry ${CRUSH_BAD_CALIBRATION})
-  string(REPLACE "|" ";" parts "${entry}")
-  list(GET parts 0 name)
-  list(GET parts 1 option)
-  list(GET parts 2 pattern)
+  crush_bad_input_entry("${entry}" name option pattern)
   add_test(NAME calibrate.input.${name}
            COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "${pattern}" lab ${option} ${CAL_DIR}/bad/${name}.csv)
 endforeach()
