@@ -138,9 +138,9 @@ crush_contact_expect(dt_fraction
 crush_contact_expect(dt_fraction_text
   "ERROR: fix crush/contact: keyword dt_fraction: '0.1abc' is not a number; allowed is a number in (0, 1]" 1 1)
 crush_contact_expect(dt_action
-  "ERROR: fix crush/contact: keyword dt_action: 'loud' is not allowed; allowed are warn, error, none, adapt" 1 1)
+  "ERROR: fix crush/contact: keyword dt_action: 'loud' is not allowed; allowed are warn, error, none, adapt, follow" 1 1)
 crush_contact_expect(unknown_keyword
-  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction, dt_action" 1 1)
+  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction, dt_action, travel" 1 1)
 crush_contact_expect(dt_warn
   "WARNING: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 0)
 crush_contact_expect(dt_error

@@ -11,7 +11,6 @@
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_property_global.h"
 #include "force.h"
 #include "pair.h"
 #include "memory.h"
@@ -30,17 +29,29 @@ FixCrushContact::DtAction dt_action_of(const std::string &word) {
   if (word == "warn") return FixCrushContact::DtAction::warn;
   if (word == "error") return FixCrushContact::DtAction::error;
   if (word == "none") return FixCrushContact::DtAction::none;
-  return FixCrushContact::DtAction::adapt;
+  if (word == "adapt") return FixCrushContact::DtAction::adapt;
+  return FixCrushContact::DtAction::follow;
 }
 
 }  // namespace
 
-FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg) : Fix(lmp, narg, arg) {
+FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg)
+    : Fix(lmp, narg, arg), follower_(lmp, {}) {
   try {
     read_arguments(std::vector<std::string>(arg + 3, arg + narg));
   } catch (const std::invalid_argument &e) {
     error->all(FLERR, (std::string("fix crush/contact: ") + e.what()).c_str());
   }
+  if (dt_fraction_ > 0.2) {
+    char message[256];
+    std::snprintf(message, sizeof message,
+                  "fix crush/contact: dt_fraction %g is above 0.2: the stiffest unloading "
+                  "(restitution 0.1) spans fewer than 4 steps, and rebounds depend on the step",
+                  dt_fraction_);
+    error->warning(FLERR, message);
+  }
+  follower_ = crush::glue::ContactFollowingStep(lmp, {dt_fraction_, travel_, 2.0});
+  if (dt_action_ == DtAction::follow) force_reneighbor = 1;  // asks for builds (follow_contacts)
   peratom_flag = 1;
   size_peratom_cols = 2;
   peratom_freq = 1;
@@ -64,9 +75,13 @@ void FixCrushContact::read_arguments(const std::vector<std::string> &words) {
     if (a.keyword() == "dt_fraction") {
       dt_fraction_ = real(a.keyword(), a.value(), Range{0.0, 1.0, true, false});
     } else if (a.keyword() == "dt_action") {
-      dt_action_ = dt_action_of(choice(a.keyword(), a.value(), {"warn", "error", "none", "adapt"}));
+      dt_action_ = dt_action_of(
+          choice(a.keyword(), a.value(), {"warn", "error", "none", "adapt", "follow"}));
+    } else if (a.keyword() == "travel") {
+      travel_ = real(a.keyword(), a.value(), Range{0.0, 1.0, true, false});
     } else {
-      throw std::invalid_argument(unknown_keyword(a.keyword(), {"dt_fraction", "dt_action"}));
+      throw std::invalid_argument(
+          unknown_keyword(a.keyword(), {"dt_fraction", "dt_action", "travel"}));
     }
     a.next(1);
   }
@@ -108,6 +123,7 @@ void FixCrushContact::init() {
     error->all(FLERR, "fix crush/contact needs per-atom mass and density (atom_style sphere or granular)");
   if (update->dt != adapted_dt_) deck_dt_ = update->dt;  // a timestep command since we last set it
   if (update->dt != judged_dt_) lightest_mass_ = -1.0;    // judge the new timestep at setup
+  if (dt_action_ == DtAction::follow) follower_.init("fix crush/contact");
 }
 
 // Per-step values (per atom and the stored energy now) start from zero in every force pass.
@@ -123,12 +139,29 @@ void FixCrushContact::clear_step() {
 void FixCrushContact::setup_pre_force(int) {
   clear_step();
   check_timestep(false);  // reports at the first run, after a timestep command, or a new lightest body
+  if (dt_action_ == DtAction::follow) follower_.neighbours_built();
 }
 
 void FixCrushContact::pre_force(int) {
   clear_step();
   // Bodies appear and disappear only when neighbour lists are rebuilt.
-  if (neighbor->ago == 0) check_timestep(false);
+  if (neighbor->ago != 0) return;
+  check_timestep(false);
+  if (dt_action_ == DtAction::follow) follower_.neighbours_built();
+}
+
+// dt_action follow: the step of the next step from this step's contacts and the free atoms' gaps,
+// rounded down to the deck's dt times a power of 2^(1/4), so that it changes only when a contact
+// begins or ends (every change resets the integrators' step factors).
+void FixCrushContact::follow_contacts() {
+  std::vector<char> in_contact(atom->nlocal);
+  for (int i = 0; i < atom->nlocal; ++i) in_contact[i] = contacts_[i][0] > 0.0;
+  bool rebuild = false;
+  const double ceiling = deck_dt_ > 0.0 ? deck_dt_ : update->dt;
+  const double step = follower_.next_step(ceiling, in_contact, rebuild);
+  const double level = std::ceil(4.0 * std::log2(ceiling / step) - 1e-9);
+  apply_timestep(level > 0.0 ? ceiling * std::exp2(-0.25 * level) : ceiling);
+  if (rebuild) next_reneighbor = update->ntimestep + 1;
 }
 
 double FixCrushContact::lightest_body(double &density, int &type) const {
@@ -171,27 +204,18 @@ void FixCrushContact::expect_body(double mass, double density, int type) {
 }
 
 void FixCrushContact::judge_timestep(double mass, double density, int type, bool at_once) {
-  const int ntypes = atom->ntypes;
-  auto *youngs = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
-      "youngsModulus", "property/global", "peratomtype", ntypes, 0, style, false));
-  auto *restitution = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
-      "coefficientRestitution", "property/global", "peratomtypepair", ntypes, ntypes, style, false));
-  if (!youngs || !restitution) return;  // not a hysteretic/linear deck: nothing to check
-  auto *softening_fix = static_cast<FixPropertyGlobal *>(modify->find_fix_property(
-      "stiffnessSoftening", "property/global", "scalar", 0, 0, style, false));
-  const double softening = softening_fix ? softening_fix->compute_scalar() : 1.0;
-  double e_min = 1.0;
-  for (int j = 0; j < ntypes; ++j) e_min = std::min(e_min, restitution->compute_array(type - 1, j));
-
+  const auto table = crush::glue::CriticalTimeTable::read(lmp, style);
+  if (!table.found) return;  // not a hysteretic/linear deck: nothing to check
   const double size = crush::contact::body_size(mass, density);
-  const double loading =
-      crush::contact::body_stiffness(youngs->compute_vector(type - 1), size, softening);
-  critical_time_ = crush::contact::critical_time(mass, loading / (e_min * e_min));
+  critical_time_ = table.critical_time(mass, density, type);
   double dt = update->dt;
   if (dt_action_ == DtAction::adapt) {
     dt = std::min(deck_dt_ > 0.0 ? deck_dt_ : update->dt, dt_fraction_ * critical_time_);
     if (at_once) apply_timestep(dt);
     else if (dt != update->dt) pending_dt_ = dt;
+  } else if (dt_action_ == DtAction::follow && at_once) {  // a fragment born in its contact
+    dt = std::min(update->dt, dt_fraction_ * critical_time_);
+    apply_timestep(dt);
   }
   const double ratio = dt / critical_time_;
   judged_dt_ = dt;
@@ -202,12 +226,14 @@ void FixCrushContact::judge_timestep(double mass, double density, int type, bool
                   "crush/contact: lightest body m = %g kg, L = %g m: critical time 2*sqrt(m/K_nu) = "
                   "%g s, dt/t_c = %g (allowed %g)%s\n",
                   mass, size, critical_time_, ratio, dt_fraction_,
-                  dt_action_ == DtAction::adapt ? ", timestep adapted" : "");
+                  dt_action_ == DtAction::adapt    ? ", timestep adapted"
+                  : dt_action_ == DtAction::follow ? ", timestep follows the contacts"
+                                                   : "");
     if (screen) fputs(line, screen);
     if (logfile) fputs(line, logfile);
   }
-  if (ratio > dt_fraction_ * (1.0 + 1e-12) && dt_action_ != DtAction::none &&
-      dt_action_ != DtAction::adapt) {
+  if (ratio > dt_fraction_ * (1.0 + 1e-12) &&
+      (dt_action_ == DtAction::warn || dt_action_ == DtAction::error)) {
     char message[256];
     std::snprintf(message, sizeof message,
                   "fix crush/contact: timestep %g s is %g of the critical time %g s, above dt_fraction %g",
@@ -218,6 +244,7 @@ void FixCrushContact::judge_timestep(double mass, double density, int type, bool
 }
 
 void FixCrushContact::end_of_step() {
+  if (dt_action_ == DtAction::follow) follow_contacts();
   if (pending_dt_ > 0.0) apply_timestep(pending_dt_);
   pending_dt_ = -1.0;
 }

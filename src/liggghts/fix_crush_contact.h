@@ -1,7 +1,7 @@
 // fix crush/contact: what the hysteretic/linear contacts deliver to each sphere in this step, and
 // the timestep check of the contact model.
 //
-//   fix ID group crush/contact [dt_fraction F] [dt_action warn|error|none|adapt]
+//   fix ID group crush/contact [dt_fraction F] [dt_action warn|error|none|adapt|follow] [travel T]
 //
 // Per atom (f_ID[1], f_ID[2]): the elastic contact energy ½(F_n² + |F_t|²)/K_i' summed over the
 // sphere's contacts (J, docs/model.md §2.4) and its largest normal contact force (N). Zeroed before
@@ -35,6 +35,12 @@
 // dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
 // fix breakage/tavares announces a lighter fragment (before it exists) and at the end of the step
 // otherwise (pair, fixes and fix multisphere take the new timestep).
+// dt_action follow sets it at the end of every step from the bodies in contact or about to be
+// (crush::glue::ContactFollowingStep): dt_fraction of their own critical time, and for bodies in
+// free flight only what keeps them clear of contact for two steps and their displacement per step
+// below `travel` (default 0.1) of their radius; never above the deck's dt. A lighter fragment
+// announced by fix breakage/tavares lowers the step at once, as with adapt. Mesh walls only.
+// dt_fraction above 0.2 warns: the stiffest unloading then spans fewer than four steps.
 #ifndef CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 #define CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 
@@ -43,6 +49,8 @@
 #include <vector>
 
 #include "fix.h"
+
+#include "liggghts/contact_following_step.h"
 
 namespace LAMMPS_NS {
 
@@ -146,7 +154,7 @@ class FixCrushContact : public Fix {
   int contact_count(int i) const { return static_cast<int>(contacts_[i][0]); }
   const double *contact_slot(int i, int k) const { return contacts_[i] + 1 + kSlotSize * k; }
 
-  enum class DtAction { warn, error, none, adapt };
+  enum class DtAction { warn, error, none, adapt, follow };
 
   // A body of this mass, density and atom type is about to appear (fix breakage/tavares).
   void expect_body(double mass, double density, int type);
@@ -180,6 +188,9 @@ class FixCrushContact : public Fix {
   double adapted_dt_ = -1.0;  // the last timestep this fix set
   double pending_dt_ = -1.0;  // to set at the end of this step
   double judged_dt_ = -1.0;   // the timestep of the last report
+  double travel_ = 0.1;       // follow: largest displacement per step / sphere radius
+  crush::glue::ContactFollowingStep follower_;
+  void follow_contacts();
 };
 
 }  // namespace LAMMPS_NS

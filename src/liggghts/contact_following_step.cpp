@@ -1,0 +1,232 @@
+#include "liggghts/contact_following_step.h"
+
+#include <mpi.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <string>
+
+#include "atom.h"
+#include "container.h"
+#include "error.h"
+#include "fix_mesh_surface.h"
+#include "fix_neighlist_mesh.h"
+#include "fix_property_global.h"
+#include "fix_wall_gran.h"
+#include "force.h"
+#include "modify.h"
+#include "neigh_list.h"
+#include "neighbor.h"
+#include "pair.h"
+#include "tri_mesh.h"
+#include "update.h"
+
+#include "model/contact_law.h"
+
+namespace crush::glue {
+
+namespace {
+
+using LAMMPS_NS::FixPropertyGlobal;
+using NodeVelocity = LAMMPS_NS::MultiVectorContainer<double, 3, 3>;
+constexpr double kNever = std::numeric_limits<double>::infinity();
+
+double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
+
+}  // namespace
+
+CriticalTimeTable CriticalTimeTable::read(LAMMPS_NS::LAMMPS *lmp, const char *caller) {
+  CriticalTimeTable table;
+  const int ntypes = lmp->atom->ntypes;
+  auto *youngs = static_cast<FixPropertyGlobal *>(lmp->modify->find_fix_property(
+      "youngsModulus", "property/global", "peratomtype", ntypes, 0, caller, false));
+  auto *restitution = static_cast<FixPropertyGlobal *>(lmp->modify->find_fix_property(
+      "coefficientRestitution", "property/global", "peratomtypepair", ntypes, ntypes, caller,
+      false));
+  if (!youngs || !restitution) return table;
+  auto *softening = static_cast<FixPropertyGlobal *>(lmp->modify->find_fix_property(
+      "stiffnessSoftening", "property/global", "scalar", 0, 0, caller, false));
+  table.softening = softening ? softening->compute_scalar() : 1.0;
+  for (int i = 0; i < ntypes; ++i) {
+    table.youngs.push_back(youngs->compute_vector(i));
+    double e_min = 1.0;
+    for (int j = 0; j < ntypes; ++j) e_min = std::min(e_min, restitution->compute_array(i, j));
+    table.e_min.push_back(e_min);
+  }
+  table.found = true;
+  return table;
+}
+
+double CriticalTimeTable::critical_time(double mass, double density, int type) const {
+  const double size = contact::body_size(mass, density);
+  const double loading = contact::body_stiffness(youngs[type - 1], size, softening);
+  const double e = e_min[type - 1];
+  return contact::critical_time(mass, loading / (e * e));
+}
+
+void ContactFollowingStep::init(const char *caller) {
+  table_ = CriticalTimeTable::read(lmp_, caller);
+  if (!table_.found)
+    lmp_->error->all(FLERR, (std::string(caller) + ": dt_action follow needs the properties of "
+                                                   "model hysteretic/linear (youngsModulus, "
+                                                   "coefficientRestitution)")
+                                .c_str());
+  gather_meshes();
+}
+
+// The mesh walls of every fix wall/gran; primitive walls keep no neighbour list to read gaps from.
+void ContactFollowingStep::gather_meshes() {
+  meshes_.clear();
+  LAMMPS_NS::Modify *modify = lmp_->modify;
+  for (int f = 0; f < modify->nfix; ++f) {
+    if (std::strncmp(modify->fix[f]->style, "wall/gran", 9) != 0) continue;
+    auto *wall = static_cast<LAMMPS_NS::FixWallGran *>(modify->fix[f]);
+    if (!wall->is_mesh_wall())
+      lmp_->error->all(FLERR, (std::string("fix crush/contact: dt_action follow works with mesh "
+                                           "walls only; fix ") +
+                               wall->id + " is a primitive wall (use a mesh, or dt_action adapt)")
+                                  .c_str());
+    for (int m = 0; m < wall->n_meshes(); ++m) {
+      LAMMPS_NS::FixMeshSurface *mesh = wall->mesh_list()[m];
+      if (std::find(meshes_.begin(), meshes_.end(), mesh) == meshes_.end()) meshes_.push_back(mesh);
+    }
+  }
+}
+
+// The fastest node of any mesh on any rank (m/s): how fast a wall can close a gap.
+double ContactFollowingStep::fastest_mesh_node() const {
+  double fastest = 0.0;
+  for (LAMMPS_NS::FixMeshSurface *fix : meshes_) {
+    LAMMPS_NS::TriMesh *mesh = fix->triMesh();
+    auto *v = mesh->prop().getElementProperty<NodeVelocity>("v");
+    if (!v) continue;
+    const int n = mesh->sizeLocal() + mesh->sizeGhost();
+    for (int t = 0; t < n; ++t)
+      for (int k = 0; k < 3; ++k) fastest = std::max(fastest, norm3((*v)(t)[k]));
+  }
+  double global = 0.0;
+  MPI_Allreduce(&fastest, &global, 1, MPI_DOUBLE, MPI_MAX, lmp_->world);
+  return global;
+}
+
+void ContactFollowingStep::neighbours_built() {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  const int nlocal = atom->nlocal;
+  x_built_.assign(nlocal > 0 ? atom->x[0] : nullptr, nlocal > 0 ? atom->x[0] + 3 * nlocal : nullptr);
+  lists_read_ = false;
+}
+
+// The meshes' lists are rebuilt in their own pre_force, which may come after ours: read them at
+// the end of the step (atoms and elements have not moved since the build).
+void ContactFollowingStep::read_mesh_lists() {
+  lists_read_ = true;
+  near_.clear();
+  const int nlocal = lmp_->atom->nlocal;
+  for (size_t m = 0; m < meshes_.size(); ++m) {
+    LAMMPS_NS::FixNeighlistMesh *list = meshes_[m]->meshNeighlist();
+    if (!list || list->getTotalNumContacts() == 0) continue;
+    LAMMPS_NS::TriMesh *mesh = meshes_[m]->triMesh();
+    const int n = mesh->sizeLocal() + mesh->sizeGhost();
+    for (int t = 0; t < n; ++t)
+      for (const int i : list->get_contact_list(t))
+        if (i < nlocal) near_.push_back({static_cast<int>(m), t, i});
+  }
+  fastest_mesh_ = fastest_mesh_node();
+}
+
+double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &in_contact,
+                                       bool &rebuild) {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v;
+  const double ahead = settings_.lookahead;
+  rebuild = false;
+  if (!lists_read_) read_mesh_lists();
+
+  // Nearest approach per owned atom: the smallest time to contact / lookahead over its partners.
+  std::vector<double> clear(nlocal, kNever);
+  std::vector<char> touching(in_contact.begin(), in_contact.end());
+  touching.resize(nlocal, 0);
+  const auto closer = [&](int i, double limit) {
+    if (i < nlocal) clear[i] = std::min(clear[i], limit);
+  };
+  if (LAMMPS_NS::NeighList *list = lmp_->force->pair ? lmp_->force->pair->list : nullptr) {
+    double *radius = atom->radius;
+    for (int ii = 0; ii < list->inum; ++ii) {
+      const int i = list->ilist[ii];
+      const int *neighbours = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+        const int j = neighbours[jj] & NEIGHMASK;
+        const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+        const double r = norm3(d);
+        const double gap = r - radius[i] - radius[j];
+        if (gap <= 0.0) {
+          if (i < nlocal) touching[i] = 1;
+          if (j < nlocal) touching[j] = 1;
+          continue;
+        }
+        const double closing = -((v[i][0] - v[j][0]) * d[0] + (v[i][1] - v[j][1]) * d[1] +
+                                 (v[i][2] - v[j][2]) * d[2]) / r;
+        if (closing <= 0.0) continue;
+        closer(i, gap / (ahead * closing));
+        closer(j, gap / (ahead * closing));
+      }
+    }
+  }
+
+  for (const NearElement &near : near_) {
+    LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
+    const int i = near.atom;
+    double point[3], bary[3];
+    int sign = 0;
+    const double gap = mesh->resolveTriSphereContactBary(i, near.element, atom->radius[i], x[i],
+                                                         point, bary, sign, false);
+    if (gap <= 0.0) {
+      touching[i] = 1;
+      continue;
+    }
+    double wall_speed = 0.0;
+    if (auto *nodes = mesh->prop().getElementProperty<NodeVelocity>("v"))
+      for (int n = 0; n < 3; ++n) wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[n]));
+    closer(i, gap / (ahead * (norm3(v[i]) + wall_speed)));
+  }
+
+  double fastest_atom = 0.0;
+  for (int i = 0; i < nlocal; ++i) fastest_atom = std::max(fastest_atom, norm3(v[i]));
+  double fastest = 0.0;
+  MPI_Allreduce(&fastest_atom, &fastest, 1, MPI_DOUBLE, MPI_MAX, lmp_->world);
+  fastest = std::max(fastest, fastest_mesh_);
+
+  const double half_skin = 0.5 * lmp_->neighbor->skin;
+  const bool built = static_cast<int>(x_built_.size()) == 3 * nlocal;
+  double step = ceiling;
+  bool bound_limits = false;
+  for (int i = 0; i < nlocal; ++i) {
+    const double t_c = table_.critical_time(atom->rmass[i], atom->density[i], atom->type[i]);
+    const double contact_step = settings_.fraction * t_c;
+    if (touching[i] || !built) {
+      step = std::min(step, contact_step);
+      continue;
+    }
+    const double speed = norm3(v[i]);
+    const double *x0 = &x_built_[3 * i];
+    const double d0[3] = {x[i][0] - x0[0], x[i][1] - x0[1], x[i][2] - x0[2]};
+    const double moved = norm3(d0);
+    double limit = clear[i];
+    const double unlisted = std::max(0.0, half_skin - moved) / (ahead * (speed + fastest));
+    if (unlisted < std::min(limit, ceiling)) bound_limits = true;
+    limit = std::min(limit, unlisted);
+    if (speed > 0.0) limit = std::min(limit, settings_.travel * atom->radius[i] / speed);
+    step = std::min(step, std::max(contact_step, limit));
+  }
+  int local_rebuild = bound_limits ? 1 : 0, any_rebuild = 0;
+  MPI_Allreduce(&local_rebuild, &any_rebuild, 1, MPI_INT, MPI_MAX, lmp_->world);
+  rebuild = any_rebuild != 0;
+  double global = step;
+  MPI_Allreduce(&step, &global, 1, MPI_DOUBLE, MPI_MIN, lmp_->world);
+  return global;
+}
+
+}  // namespace crush::glue

@@ -1,0 +1,86 @@
+// The timestep that follows the contacts (fix crush/contact dt_action follow, docs/model.md §2.5).
+//
+// Every body that is in contact, or could touch something within the next `lookahead` steps, needs
+// dt ≤ fraction·t_c of its own critical time t_c = 2·√(m/K_nu) (against a rigid partner on the
+// unloading branch). A body in free flight needs only that it cannot reach a contact within those
+// steps and that it moves less than `travel` of its radius per step. The step is the smallest
+// such bound over the atoms, never above the deck's timestep.
+//
+// How near a free atom may be to a partner, from what LIGGGHTS already keeps:
+//   - pair partners in the neighbour list: the gap and the closing speed now (every step);
+//   - mesh elements in a mesh's neighbour list: the gap now, closing at most at the atom's speed
+//     plus the element's fastest node (the pairs of atom and element are taken at each build);
+//   - anything else: no closer than skin/2 minus the atom's displacement since the last build
+//     (pairs are listed within the full skin, static meshes within skin/2, moving meshes within
+//     the full skin and rebuilt before a node moves skin/2), closing at most at the atom's speed
+//     plus the fastest atom or mesh node (mesh speeds taken at each build).
+// When that last bound would set the step, a neighbour build is asked for the next step instead.
+#ifndef CRUSH_LIGGGHTS_CONTACT_FOLLOWING_STEP_H
+#define CRUSH_LIGGGHTS_CONTACT_FOLLOWING_STEP_H
+
+#include <vector>
+
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+class FixMeshSurface;
+}
+
+namespace crush::glue {
+
+// Per atom type: Young's modulus and the smallest restitution against any type, with the global
+// stiffness softening: what the critical time of a body needs (docs/model.md §2.5).
+struct CriticalTimeTable {
+  std::vector<double> youngs;         // by type - 1
+  std::vector<double> e_min;          // by type - 1
+  double softening = 1.0;
+  bool found = false;                 // false: not a hysteretic/linear deck
+
+  static CriticalTimeTable read(LAMMPS_NS::LAMMPS *lmp, const char *caller);
+  // t_c = 2·√(m/K_nu), K_nu = E·L·softening / e_min², L the size of a body of mass m, density ρ.
+  double critical_time(double mass, double density, int type) const;
+};
+
+class ContactFollowingStep {
+ public:
+  struct Settings {
+    double fraction = 0.1;   // dt / t_c of the bodies in or near contact
+    double travel = 0.1;     // largest displacement per step / sphere radius
+    double lookahead = 2.0;  // steps a free atom must stay clear of any partner
+  };
+
+  ContactFollowingStep(LAMMPS_NS::LAMMPS *lmp, Settings settings)
+      : lmp_(lmp), settings_(settings) {}
+
+  // Checks the walls (mesh walls only) and reads the critical-time table; call from init().
+  void init(const char *caller);
+  // After a neighbour build (pre_force): the reference positions; the owned atoms listed near
+  // each mesh element are read at the next next_step.
+  void neighbours_built();
+  // The step for the next step, ≤ ceiling: `in_contact[i]` for the owned atoms in contact in this
+  // step's force pass. Sets `rebuild` when the atoms' displacement bound would have set it.
+  double next_step(double ceiling, const std::vector<char> &in_contact, bool &rebuild);
+
+  const CriticalTimeTable &table() const { return table_; }
+
+ private:
+  struct NearElement {
+    int mesh = 0, element = 0, atom = 0;
+  };
+  void gather_meshes();
+  void read_mesh_lists();
+  double fastest_mesh_node() const;
+
+  LAMMPS_NS::LAMMPS *lmp_;
+  Settings settings_;
+  CriticalTimeTable table_;
+  std::vector<LAMMPS_NS::FixMeshSurface *> meshes_;
+  std::vector<double> x_built_;        // per owned atom, 3 each: position at the last build
+  std::vector<NearElement> near_;      // owned atoms in the meshes' neighbour lists
+  double fastest_mesh_ = 0.0;          // fastest mesh node at the last build, m/s
+  bool lists_read_ = false;            // near_ and fastest_mesh_ are of the last build
+};
+
+}  // namespace crush::glue
+
+#endif
