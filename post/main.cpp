@@ -17,6 +17,7 @@ int main(int argc, char **argv) {
   crush::post::setup_plot(app);
   crush::post::setup_events(app);
   crush::post::setup_shapes(app);
+  crush::post::setup_series(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {

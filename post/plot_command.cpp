@@ -1,204 +1,284 @@
 // crush-post plot: PNG and SVG figures drawn by gnuplot (pngcairo and svg terminals) from data
-// files written beside them: number histogram, mass distribution, cumulative passing (log size) of a
-// ledger; eta and t10 against rpm / V / C with 95 % error bars for a batch; the energy budget of a
-// run over time from its timeseries.txt (docs/model.md §8).
+// files written beside them. A ledger gives the cumulative passing curve as the step function it is
+// (through every piece and so through every sieve point), the mass and number distributions in √2
+// size classes on a log axis, and the η bins; a batch gives eta and t10 against rpm / V / C with 95 %
+// intervals clipped to the physical range; --energy the energy budget over time (series_command.cpp).
+#include "post/figure.h"
 #include "post/post.h"
 
 #include <algorithm>
-#include <cstdio>
+#include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <stdexcept>
 
 namespace crush::post {
 namespace {
 
-struct Figure {
-  std::string name;     // file stem in the output folder
-  std::string data;     // contents of <name>.dat
-  std::string commands; // gnuplot commands after terminal/output, reading '<name>.dat'
+std::string number(double v) { return format("%.9g", v); }
+
+// "rotary impact, 1000 rpm, shape 7, seed 1: t10 = 2.31 %, η = 0.205" from the ledger's header keys.
+std::string product_title(const LedgerHeader &h, const Product &p) {
+  std::string scene = h.find("deck").value_or(h.find("rpm") ? "rotary_impact" : "run");
+  std::replace(scene.begin(), scene.end(), '_', ' ');
+  std::string title = scene;
+  if (auto rpm = h.find("rpm")) title += ", " + *rpm + " rpm";
+  if (auto ramp = h.find("ramp"); ramp && *ramp != "0") title += " (ramp " + *ramp + " s)";
+  if (auto speed = h.find("speed")) title += ", " + *speed + " m/s";
+  if (auto shape = h.find("shape")) title += ", shape " + *shape;
+  if (auto particle = h.find("particle"); particle && *particle != "polyhedron") title += " (" + *particle + ")";
+  title += ", seed " + std::to_string(h.seed);
+  return title + format(": t10 = %.3g %%, η = %.3g", p.t10_percent, p.eta);
+}
+
+// Upper size of the unresolved fines (mm): the run's min_size when the header has it, else the
+// largest fines row; 0 without fines.
+double fines_limit_mm(const Ledger &ledger) {
+  if (auto min_size = ledger.header.number("min_size")) return 1e3 * *min_size;
+  double limit = 0.0;
+  for (const LedgerRow &r : ledger.rows)
+    if (r.kind == LedgerKind::fines) limit = std::max(limit, 1e3 * r.d_eq);
+  return limit;
+}
+
+// A shaded band over the fines sizes (below x_mm) with its label, drawn behind the data.
+std::string fines_band(double x_mm) {
+  if (!(x_mm > 0.0)) return "";
+  return "set object 1 rect from graph 0, graph 0 to first " + number(x_mm) +
+         ", graph 1 behind fc rgb '#e8e8e8' fs solid 1.0 noborder\n" + "set label 1 " +
+         gnuplot_string(format("fines < %.3g mm\n(not simulated)", x_mm)) + " at first " + number(x_mm) +
+         ", graph 0.97 right offset -0.5,0 font ',9' tc rgb '#606060'\n";
+}
+
+// Edges of the √2 size classes (mm): the standard sieves 0.85 .. 19 mm (a √2 series) continued by
+// factors of √2 both ways until they hold every piece.
+std::vector<double> root2_edges(double smallest_mm, double largest_mm) {
+  std::vector<double> edges = standard_sieves_mm();
+  while (edges.front() >= smallest_mm * (1.0 - 1e-9) && edges.front() > 1e-3)
+    edges.insert(edges.begin(), edges.front() / std::sqrt(2.0));
+  while (edges.back() < largest_mm * (1.0 - 1e-9)) edges.push_back(edges.back() * std::sqrt(2.0));
+  return edges;
+}
+
+struct Extent {
+  double low = 0.0, high = 0.0;
 };
 
-std::string quoted(const std::string &text) {
-  std::string q = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') q += '\\';
-    q += c;
+// x range of the log-size figures: all pieces, the sieves and the feed size, with a margin.
+Extent size_extent(const Ledger &ledger, const Product &p, SizeDefinition size) {
+  double low = p.feed_size_mm, high = p.feed_size_mm;
+  for (const Piece &piece : ledger_pieces(ledger, size)) {
+    low = std::min(low, piece.size_mm);
+    high = std::max(high, piece.size_mm);
   }
-  return q + "\"";
+  for (const SievePassing &s : p.passing) {
+    low = std::min(low, s.sieve_mm);
+    high = std::max(high, s.sieve_mm);
+  }
+  return {low / 1.5, high * 1.5};
 }
 
-// Writes data and script, runs gnuplot once per format into temporary files, then renames them.
-void draw(const std::string &dir, const Figure &f, const std::vector<std::string> &formats) {
-  std::vector<OutputFile> files = {{dir + "/" + f.name + ".dat", f.data}};
-  std::string script = "# gnuplot script written by crush-post; run in this folder: gnuplot " + f.name + ".gp\n";
-  for (const std::string &fmt : formats) {
-    script += fmt == "png" ? "set terminal pngcairo size 900,600 font 'sans,11'\n"
-                           : "set terminal svg size 900,600 font 'sans,11'\n";
-    script += "set output '" + f.name + "." + fmt + ".tmp'\n" + f.commands + "unset output\n";
+Figure cumulative_figure(const Ledger &ledger, const Product &p, const std::string &title) {
+  const Extent x = size_extent(ledger, p, p.size);
+  // The staircase P(x) = % passing x: 0 below the smallest piece, a rise at every piece size x_i to
+  // the passing at x_i, flat until the next piece (a sieve between x_i and x_(i+1) passes P(x_i)).
+  std::string data = "# sieve_mm passing_percent (the product's sieve table)\n";
+  for (const SievePassing &s : p.passing) data += number(s.sieve_mm) + " " + number(s.percent) + "\n";
+  data += "\n\n# size_mm passing_percent: vertices of the step function P(x) through every piece\n";
+  double level = 0.0;
+  data += number(x.low) + " 0\n";
+  for (const SievePassing &c : p.curve) {
+    data += number(c.sieve_mm) + " " + number(level) + "\n" + number(c.sieve_mm) + " " + number(c.percent) + "\n";
+    level = c.percent;
   }
-  files.push_back({dir + "/" + f.name + ".gp", script});
-  write_outputs(files);
-  if (run_program({"gnuplot", f.name + ".gp"}, dir) != 0)
-    throw std::runtime_error("gnuplot failed on " + dir + "/" + f.name + ".gp");
-  for (const std::string &fmt : formats) {
-    const std::string done = dir + "/" + f.name + "." + fmt;
-    if (std::rename((done + ".tmp").c_str(), done.c_str()) != 0)
-      throw std::runtime_error("gnuplot wrote no " + done);
+  data += number(x.high) + " " + number(level) + "\n";
+  // t10 = P(feed/10) interpolated in log size between the neighbouring piece sizes (docs/model.md §7.3)
+  data += "\n\n# t10: size_mm percent, then the chord of the log-size interpolation that defines it\n";
+  data += number(p.t10_size_mm) + " " + number(p.t10_percent) + "\n";
+  const auto hi = std::find_if(p.curve.begin(), p.curve.end(),
+                               [&](const SievePassing &c) { return c.sieve_mm > p.t10_size_mm; });
+  data += "\n\n";
+  if (hi != p.curve.begin() && hi != p.curve.end()) {
+    const auto lo = hi - 1;
+    data += number(lo->sieve_mm) + " " + number(lo->percent) + "\n" + number(hi->sieve_mm) + " " +
+            number(hi->percent) + "\n";
+  } else {
+    data += "# (t10 size outside the pieces: no chord)\n";
   }
-  // The script writes to .tmp names; leave one that redraws the final files.
-  std::string redraw = script;
-  for (const std::string &fmt : formats) {
-    const std::string from = "." + fmt + ".tmp'", to = "." + fmt + "'";
-    for (size_t at; (at = redraw.find(from)) != std::string::npos;) redraw.replace(at, from.size(), to);
-  }
-  write_outputs({{dir + "/" + f.name + ".gp", redraw}});
-}
-
-std::vector<Figure> product_figures(const Product &p, const std::string &title) {
   const std::string size = to_string(p.size);
-  std::string bins = "# lower_mm upper_mm centre_mm count mass_percent\n";
-  for (const SizeBin &b : p.bins)
-    bins += format("%.9g %.9g %.9g %d %.9g\n", b.lower_mm, b.upper_mm, 0.5 * (b.lower_mm + b.upper_mm), b.count,
-                   b.mass_percent);
-  const std::string common = "set title " + quoted(title) + " noenhanced\nset xlabel " +
-                             quoted("size " + size + " (mm)") + " noenhanced\nset grid\nset key off\n" +
-                             "set style fill solid 0.6 border -1\nset boxwidth " + format("%.9g", p.bin_mm) +
-                             " absolute\nset xrange [0:*]\nset yrange [0:*]\n";
+  std::string commands = "set title " + gnuplot_string(title) + " noenhanced\nset xlabel " +
+                         gnuplot_string("size " + size + " (mm)") + " noenhanced\n" +
+                         "set ylabel 'cumulative mass passing (%)'\nset logscale x\nset grid\n" +
+                         "set xrange [" + number(x.low) + ":" + number(x.high) + "]\nset yrange [0:100]\n" +
+                         "set key right bottom opaque font ',10'\n" + fines_band(fines_limit_mm(ledger));
+  commands += "plot 'cumulative_passing.dat' index 1 using 1:2 with lines lw 2 lc rgb '#1f5fa8' title " +
+              gnuplot_string(format("passing (every piece: %d fragments + fines)", p.count)) +
+              ", '' index 0 using 1:2 with points pt 7 ps 1.3 lc rgb '#c0392b' title 'sieves'";
+  if (hi != p.curve.begin() && hi != p.curve.end())
+    commands += ", '' index 3 using 1:2 with lines dt 2 lc rgb '#27ae60' notitle";
+  commands += ", '' index 2 using 1:2 with points pt 5 ps 1.5 lc rgb '#27ae60' title " +
+              gnuplot_string(format("t10 = %.3g %% at feed size / 10 (log-size interpolation)", p.t10_percent)) + "\n";
+  return {"cumulative_passing", data, commands};
+}
+
+// Mass % (bodies and fines stacked) and number of fragments per √2 class on a log size axis.
+std::vector<Figure> class_figures(const Ledger &ledger, const Product &p, const std::string &title) {
+  const std::vector<Piece> pieces = ledger_pieces(ledger, p.size);
+  double smallest = p.feed_size_mm, largest = 0.0, total = 0.0;
+  for (const Piece &piece : pieces) {
+    smallest = std::min(smallest, piece.size_mm);
+    largest = std::max(largest, piece.size_mm);
+    total += piece.mass_kg;
+  }
+  const std::vector<double> edges = root2_edges(smallest, largest);
+  struct Class {
+    double body_percent = 0.0, fines_percent = 0.0;
+    int count = 0;
+  };
+  std::vector<Class> classes(edges.size());  // class k holds sizes in (edges[k-1], edges[k]]
+  for (const Piece &piece : pieces) {
+    const auto at = std::lower_bound(edges.begin(), edges.end(), piece.size_mm * (1.0 - 1e-9));
+    Class &c = classes[static_cast<std::size_t>(at - edges.begin())];
+    (piece.fines ? c.fines_percent : c.body_percent) += 100.0 * piece.mass_kg / total;
+    if (!piece.fines) ++c.count;
+  }
+  std::string data = "# lower_mm upper_mm centre_mm body_mass_percent fines_mass_percent fragments (√2 classes (lower, upper])\n";
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const double lower = k ? edges[k - 1] : edges[0] / std::sqrt(2.0);
+    data += number(lower) + " " + number(edges[k]) + " " + number(std::sqrt(lower * edges[k])) + " " +
+            number(classes[k].body_percent) + " " + number(classes[k].fines_percent) + " " +
+            std::to_string(classes[k].count) + "\n";
+  }
+  const std::string xrange = "set xrange [" + number(edges.front() / std::sqrt(2.0)) + ":" + number(edges.back()) + "]\n";
+  const std::string common = "set title " + gnuplot_string(title) + " noenhanced\nset xlabel " +
+                             gnuplot_string("size " + to_string(p.size) + " (mm), √2 classes") + " noenhanced\n" +
+                             "set logscale x\nset grid\n" + xrange + "set style fill solid 0.7 border -1\n";
   std::vector<Figure> figures;
-  figures.push_back({"number_histogram", bins,
-                     common + "set ylabel 'number of fragments'\nplot 'number_histogram.dat' using 3:4 with boxes\n"});
-  figures.push_back({"mass_distribution", bins,
-                     common + "set ylabel 'mass (% of feed)'\nplot 'mass_distribution.dat' using 3:5 with boxes\n"});
-  std::string curve = "# sieve_mm passing_percent\n";
-  for (const SievePassing &s : p.passing) curve += format("%.9g %.9g\n", s.sieve_mm, s.percent);
-  curve += "\n\n# size_mm passing_percent (points of the log-interpolated curve at the fragment sizes)\n";
-  for (const SievePassing &c : p.curve) curve += format("%.9g %.9g\n", c.sieve_mm, c.percent);
-  curve += format("\n\n# t10: size_mm percent\n%.9g %.9g\n", p.t10_size_mm, p.t10_percent);
-  figures.push_back({"cumulative_passing", curve,
-                     "set title " + quoted(title) + " noenhanced\nset xlabel " + quoted("size " + size + " (mm)") +
-                         " noenhanced\nset ylabel 'cumulative mass passing (%)'\nset logscale x\nset grid\n"
-                         "set yrange [0:100]\nset key left top\n"
-                         "plot 'cumulative_passing.dat' index 1 using 1:2 with lines lw 2 title 'curve (log-size interpolation)', "
-                         "'' index 0 using 1:2 with points pt 7 ps 1.3 title 'sieves', "
-                         "'' index 2 using 1:2 with points pt 5 ps 1.5 title 't10 at feed size / 10'\n"});
+  figures.push_back({"mass_distribution", data,
+                     common + fines_band(fines_limit_mm(ledger)) +
+                         "set ylabel 'mass (% of the product) per class'\nset yrange [0:*]\nset key left top opaque\n"
+                         "plot 'mass_distribution.dat' using 3:4:1:2:(0):4 with boxxyerror lc rgb '#1f5fa8' title 'fragments', "
+                         "'' using 3:($4+$5):1:2:4:($4+$5) with boxxyerror lc rgb '#aaaaaa' title 'fines (unresolved)'\n"});
+  std::string note;
+  if (p.count == 0) {
+    note = "no resolved fragments: the product is all fines";
+  } else if (p.count < 10) {
+    std::vector<double> sizes;
+    for (const Piece &piece : pieces)
+      if (!piece.fines) sizes.push_back(piece.size_mm);
+    std::sort(sizes.rbegin(), sizes.rend());
+    note = format("%d fragment%s: ", p.count, p.count == 1 ? "" : "s");
+    for (std::size_t i = 0; i < sizes.size(); ++i) note += (i ? ", " : "") + format("%.3g", sizes[i]);
+    note += " mm";
+  } else {
+    note = format("%d fragments, mean %.3g mm, largest %.3g mm", p.count, p.mean_mm, p.largest_mm);
+  }
+  if (p.fines_mass_kg > 0.0) note += format("; fines %.3g %% of the mass", 100.0 * p.fines_mass_kg / total);
+  figures.push_back({"number_histogram", data,
+                     common + "set ylabel 'number of fragments per class'\nset yrange [0:*]\nset offsets 0, 0, 1, 0\n"
+                         "set key off\nset label 2 " + gnuplot_string(note) + " at graph 0.02, graph 0.95 left front noenhanced\n"
+                         "plot 'number_histogram.dat' using 3:6:1:2:(0):6 with boxxyerror lc rgb '#1f5fa8', "
+                         "'' using 3:($6 > 0 ? $6 : 1/0):(sprintf('%d', $6)) with labels offset 0,0.7\n"});
   return figures;
 }
 
+// The bins of η (docs/model.md §7.4): mass % per --bin bin, the maximum continuous interval marked.
+Figure eta_figure(const Product &p, const std::string &title) {
+  std::string data = "# lower_mm upper_mm centre_mm mass_percent in_eta_run\n";
+  for (std::size_t k = 0; k < p.bins.size(); ++k) {
+    const SizeBin &b = p.bins[k];
+    const bool in_run = k >= p.eta_run.first && k < p.eta_run.first + p.eta_run.length;
+    data += number(b.lower_mm) + " " + number(b.upper_mm) + " " + number(0.5 * (b.lower_mm + b.upper_mm)) + " " +
+            number(b.mass_percent) + " " + (in_run ? "1" : "0") + "\n";
+  }
+  const double from = p.eta_run.first * p.bin_mm, to = (p.eta_run.first + p.eta_run.length) * p.bin_mm;
+  return {"eta_bins", data,
+          "set title " + gnuplot_string(title) + " noenhanced\nset xlabel " +
+              gnuplot_string("size " + to_string(p.size) + " (mm), bins of " + number(p.bin_mm) + " mm") +
+              " noenhanced\nset ylabel 'mass (% of the product) per bin'\nset grid\nset xrange [0:*]\n"
+              "set yrange [0:*]\nset style fill solid 0.7 border -1\nset boxwidth " + number(p.bin_mm) +
+              " absolute\nset key left top opaque\n"
+              "plot 'eta_bins.dat' using 3:($5 == 1 ? $4 : 1/0) with boxes lc rgb '#27ae60' title " +
+              gnuplot_string(format("maximum continuous interval %.3g-%.3g mm: η = %.3g", from, to, p.eta)) +
+              ", '' using 3:($5 == 0 ? $4 : 1/0) with boxes lc rgb '#aaaaaa' title 'other bins'\n"};
+}
+
+std::vector<Figure> product_figures(const Ledger &ledger, const Product &p) {
+  const std::string title = product_title(ledger.header, p);
+  std::vector<Figure> figures = {cumulative_figure(ledger, p, title)};
+  for (Figure &f : class_figures(ledger, p, title)) figures.push_back(std::move(f));
+  figures.push_back(eta_figure(p, title));
+  return figures;
+}
+
+// Keys that a series of a batch plot against `axis` is told apart by: the other parameters that vary
+// among the groups, less those that follow from the shape (H, V, C) or make the axis (the shape,
+// when plotting against V or C).
+std::vector<std::string> series_keys(const std::vector<const BatchGroup *> &rows, const std::string &axis) {
+  std::map<std::string, std::set<std::string>> values;
+  for (const BatchGroup *g : rows)
+    for (const auto &[k, v] : g->parameters) values[k].insert(v);
+  const bool shape_axis = axis == "V" || axis == "C";
+  std::vector<std::string> keys;
+  for (const auto &[k, v] : values) {
+    if (k == axis || k == "H" || v.size() < 2) continue;
+    if (shape_axis && k == "shape") continue;
+    if (!shape_axis && (k == "V" || k == "C") && values.count("shape")) continue;
+    keys.push_back(k);
+  }
+  return keys;
+}
+
 std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups) {
+  struct Measure {
+    std::string key, stem, label;
+    double low, high;  // physical range
+  };
+  const std::vector<Measure> measures = {{"eta", "eta", "η", 0.0, 1.0}, {"t10_percent", "t10", "t10 (%)", 0.0, 100.0}};
   std::vector<Figure> figures;
   for (const std::string axis : {"rpm", "V", "C"}) {
     const std::vector<const BatchGroup *> rows = sorted_by(groups, axis);
     if (rows.empty()) continue;
-    for (const auto &[measure, label] : {std::pair<std::string, std::string>{"eta", "eta"},
-                                         {"t10_percent", "t10 (%)"}}) {
-      // One series per combination of the other parameters.
+    const std::vector<std::string> keys = series_keys(rows, axis);
+    for (const Measure &m : measures) {
       std::vector<std::string> series_names;
       std::vector<std::string> blocks;
       for (const BatchGroup *g : rows) {
-        std::string others;
-        for (const auto &[k, v] : g->parameters)
-          if (k != axis) others += (others.empty() ? "" : " ") + k + "=" + v;
-        const auto at = std::find(series_names.begin(), series_names.end(), others);
-        size_t index = at - series_names.begin();
+        std::string name;
+        for (const std::string &k : keys) name += (name.empty() ? "" : " ") + k + "=" + g->parameter(k).value_or("-");
+        const auto at = std::find(series_names.begin(), series_names.end(), name);
+        const std::size_t index = static_cast<std::size_t>(at - series_names.begin());
         if (at == series_names.end()) {
-          series_names.push_back(others);
+          series_names.push_back(name);
           blocks.emplace_back();
         }
-        const Statistic &s = g->measures.at(measure);
-        blocks[index] += *g->parameter(axis) + format(" %.9g %.9g %d\n", s.mean, s.ci95.value_or(0.0), s.n);
+        const Statistic &s = g->measures.at(m.key);
+        const double half = s.ci95.value_or(0.0);
+        blocks[index] += *g->parameter(axis) +
+                         format(" %.9g %.9g %.9g %.9g %d\n", s.mean, std::max(m.low, s.mean - half),
+                                std::min(m.high, s.mean + half), half, s.n);
       }
-      const std::string name = (measure == "eta" ? "eta" : "t10") + std::string("_vs_") + axis;
-      std::string data = "# " + axis + " mean ci95 runs; one block per series\n";
+      const std::string name = m.stem + "_vs_" + axis;
+      std::string data = "# " + axis + " mean low high ci95 runs; low/high: mean ± ci95 clipped to [" +
+                         number(m.low) + ", " + number(m.high) + "]; one block per series\n";
       std::string plot = "plot ";
-      for (size_t i = 0; i < blocks.size(); ++i) {
+      for (std::size_t i = 0; i < blocks.size(); ++i) {
         data += "# series: " + (series_names[i].empty() ? "all" : series_names[i]) + "\n" + blocks[i] + "\n\n";
         plot += (i ? ", " : "") + std::string("'") + name + ".dat' index " + std::to_string(i) +
-                " using 1:2:3 with yerrorlines pt 7 title " + quoted(series_names[i].empty() ? "mean ± 95 % CI" : series_names[i]) +
-                " noenhanced";
+                " using 1:2:3:4 with yerrorlines pt 7 title " +
+                gnuplot_string(series_names[i].empty() ? "mean ± 95 % CI" : series_names[i]) + " noenhanced";
       }
       figures.push_back({name, data,
-                         "set title " + quoted(label + " against " + axis + " (mean ± 95 % CI)") +
-                             " noenhanced\nset xlabel " + quoted(axis) + " noenhanced\nset ylabel " + quoted(label) +
-                             " noenhanced\nset grid\nset key outside right\nset offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08\n" +
+                         "set title " + gnuplot_string(m.label + " against " + axis + " (mean ± 95 % CI over seeds)") +
+                             " noenhanced\nset xlabel " + gnuplot_string(axis) + " noenhanced\nset ylabel " +
+                             gnuplot_string(m.label) + " noenhanced\nset grid\nset key below font ',10'\n" +
+                             "set offsets graph 0.05, graph 0.05, 0, 0\nset yrange [" + number(m.low) + ":*]\n" +
                              plot + "\n"});
     }
   }
   return figures;
-}
-
-// The energy budget of a run (docs/model.md §8) from the time series the decks write: a header row
-// "# name(unit) name ..." and rows of numbers; columns are found by name. Top: the terms (J/kg of
-// feed) against time; bottom: energy_residual. At most about 4000 rows are plotted (evenly thinned).
-Figure energy_figure(const std::string &path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("plot --energy: cannot read " + path);
-  std::map<std::string, size_t> column;
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  for (int number = 1; std::getline(in, line); ++number) {
-    std::istringstream words(line);
-    if (!line.empty() && line[0] == '#') {
-      if (!column.empty()) continue;
-      std::string word;
-      words >> word;  // '#'
-      for (size_t i = 0; words >> word; ++i) column[word.substr(0, word.find('('))] = i;
-      continue;
-    }
-    std::vector<double> values;
-    for (std::string word; words >> word;) {
-      char *end = nullptr;
-      values.push_back(std::strtod(word.c_str(), &end));
-      if (*end != '\0') throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number: " + word);
-    }
-    if (!values.empty()) rows.push_back(std::move(values));
-  }
-  const std::vector<std::pair<std::string, std::string>> terms = {
-      {"e_input", "input"},           {"e_kinetic", "kinetic"},   {"e_potential", "potential"},
-      {"e_elastic", "elastic stored"}, {"e_hysteresis", "normal hysteresis"}, {"e_friction", "friction"},
-      {"e_fracture", "fracture (lost - created)"}, {"e_fines", "fines"}, {"e_walls", "work of the walls"}};
-  std::vector<size_t> at;
-  for (const std::string &name : {std::string("time"), std::string("energy_residual")}) {
-    if (!column.count(name)) throw std::runtime_error(path + ": no column " + name + " (a deck's timeseries.txt)");
-    at.push_back(column.at(name));
-  }
-  for (const auto &[name, label] : terms) {
-    if (!column.count(name)) throw std::runtime_error(path + ": no column " + name + " (a deck's timeseries.txt)");
-    at.push_back(column.at(name));
-  }
-  if (rows.empty()) throw std::runtime_error(path + ": no rows");
-  std::string data = "# time_ms energy_residual";
-  for (const auto &[name, label] : terms) data += " " + name + "(J/kg)";
-  data += "\n";
-  const size_t stride = std::max<size_t>(1, rows.size() / 4000);
-  for (size_t r = 0; r < rows.size(); ++r) {
-    if (r % stride != 0 && r + 1 != rows.size()) continue;
-    for (size_t k = 0; k < at.size(); ++k) {
-      if (at[k] >= rows[r].size())
-        throw std::runtime_error(path + ": row " + std::to_string(r + 1) + " has too few columns");
-      const double v = rows[r][at[k]];
-      data += format(k ? " %.9g" : "%.9g", k == 0 ? 1e3 * v : v);
-    }
-    data += "\n";
-  }
-  std::string plot = "plot ";
-  for (size_t k = 0; k < terms.size(); ++k)
-    plot += (k ? ", " : "") + std::string("'energy_budget.dat' using 1:") + std::to_string(k + 3) +
-            " with lines lw " + (k == 0 ? "3 dt 2" : "2") + " title " + quoted(terms[k].second);
-  const std::string commands =
-      "set multiplot layout 2,1 title " + quoted("energy budget: " + path) + " noenhanced\n"
-      "set lmargin at screen 0.1\nset rmargin at screen 0.7\nset autoscale xfix\n"
-      "set size 1,0.68\nset origin 0,0.32\nset grid\nset key at screen 0.99, screen 0.9 right top\n"
-      "set ylabel 'J/kg of feed'\n"
-      "set format x ''\n" + plot + "\n"
-      "set size 1,0.32\nset origin 0,0\nset format x '%g'\nset xlabel 'time (ms)'\n"
-      "set ylabel 'residual'\nset logscale y\nset format y '10^{%L}'\nset key off\n"
-      "plot 'energy_budget.dat' using 1:($2 > 0 ? $2 : 1e-16) with lines lw 2 title 'energy residual'\n"
-      "unset logscale y\nunset multiplot\n";
-  return {"energy_budget", data, commands};
 }
 
 }  // namespace
@@ -227,7 +307,7 @@ void setup_plot(CLI::App &app) {
   cmd->callback([o] {
     const ProductOptions options = o->measure.product_options();
     std::vector<Figure> figures;
-    if (!o->energy.empty()) figures.push_back(energy_figure(o->energy));
+    if (!o->energy.empty()) figures.push_back(energy_budget_figure(read_named_table(o->energy)));
     if (o->inputs.empty() && !o->energy.empty()) {
       // the energy budget alone
     } else if (o->inputs.empty()) {
@@ -240,15 +320,11 @@ void setup_plot(CLI::App &app) {
       if (o->inputs.size() != 1)
         throw std::runtime_error("plot: give one ledger (or run folders with --batch), given " +
                                  std::to_string(o->inputs.size()));
-      const Product p = compute_product(read_ledger(o->inputs[0]), options);
-      std::vector<Figure> product = product_figures(p, o->inputs[0]);
+      const Ledger ledger = read_ledger(o->inputs[0]);
+      std::vector<Figure> product = product_figures(ledger, compute_product(ledger, options));
       figures.insert(figures.end(), product.begin(), product.end());
     }
-    std::filesystem::create_directories(o->out);
-    for (const Figure &f : figures) {
-      draw(o->out, f, o->formats);
-      for (const std::string &fmt : o->formats) std::cout << o->out << "/" << f.name << "." << fmt << "\n";
-    }
+    draw_all(o->out, figures, o->formats);
   });
 }
 

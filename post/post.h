@@ -81,6 +81,7 @@ void setup_batch(CLI::App &app);
 void setup_plot(CLI::App &app);
 void setup_events(CLI::App &app);
 void setup_shapes(CLI::App &app);
+void setup_series(CLI::App &app);
 
 }  // namespace crush::post
 

@@ -220,7 +220,7 @@ TEST(PostPlot, ProductAndBatchFiguresAreValidPngAndSvg) {
   write(dir / "one" / "ledger.csv", example_ledger());
   Result r = crush_post("plot " + (dir / "one/ledger.csv").string() + " --out " + (dir / "figures").string(), dir);
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char *name : {"number_histogram", "mass_distribution", "cumulative_passing"}) {
+  for (const char *name : {"number_histogram", "mass_distribution", "cumulative_passing", "eta_bins"}) {
     expect_png(dir / "figures" / (std::string(name) + ".png"));
     expect_svg(dir / "figures" / (std::string(name) + ".svg"));
     EXPECT_TRUE(fs::exists(dir / "figures" / (std::string(name) + ".dat")));
@@ -233,6 +233,115 @@ TEST(PostPlot, ProductAndBatchFiguresAreValidPngAndSvg) {
     expect_svg(dir / "batch" / (std::string(name) + ".svg"));
   }
   EXPECT_NE(slurp(dir / "batch/eta_vs_rpm.dat").find("1000 0.5 "), std::string::npos);
+}
+
+// The blocks of a gnuplot data file (separated by two blank lines), each a list of rows of numbers.
+std::vector<std::vector<std::vector<double>>> data_blocks(const fs::path &path) {
+  std::vector<std::vector<std::vector<double>>> blocks(1);
+  std::istringstream in(slurp(path));
+  int blank = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) {
+      if (++blank == 2 && !blocks.back().empty()) blocks.emplace_back();
+      continue;
+    }
+    blank = 0;
+    if (line[0] == '#') continue;
+    std::istringstream words(line);
+    std::vector<double> row;
+    for (double v; words >> v;) row.push_back(v);
+    blocks.back().push_back(row);
+  }
+  if (blocks.back().empty()) blocks.pop_back();
+  return blocks;
+}
+
+// The value of the step function drawn by the vertices (x, y) at x = s: the last horizontal segment
+// [x_i, x_(i+1)] with x_i <= s < x_(i+1).
+double staircase_at(const std::vector<std::vector<double>> &vertices, double s) {
+  double value = std::nan("");
+  for (size_t i = 0; i + 1 < vertices.size(); ++i)
+    if (vertices[i][1] == vertices[i + 1][1] && vertices[i][0] <= s && s < vertices[i + 1][0]) value = vertices[i][1];
+  return value;
+}
+
+// The cumulative curve is the step function through every piece: at every sieve of the product
+// table its value is the sieve's passing (the README ledger: 9.5 mm passes 40 %, a log interpolation
+// between 3.5 and 15.5 mm would draw ~75 %).
+TEST(PostPlot, CumulativeStaircasePassesThroughEverySieveValue) {
+  const fs::path dir = fresh_dir("plot_staircase");
+  write(dir / "ledger.csv", example_ledger());
+  const Result r = crush_post("plot " + (dir / "ledger.csv").string() + " --out " + (dir / "figures").string() +
+                                  " --sieves 0.85,1.18,1.7,2.36,3.35,4.75,6.7,9.5,13.2,19,1.5,0.5,0.3",
+                              dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto blocks = data_blocks(dir / "figures/cumulative_passing.dat");
+  ASSERT_GE(blocks.size(), 3u);
+  const auto &sieves = blocks[0], &stairs = blocks[1];
+  ASSERT_EQ(sieves.size(), 13u);
+  for (const auto &sieve : sieves)
+    EXPECT_NEAR(staircase_at(stairs, sieve[0]), sieve[1], 1e-6) << "sieve " << sieve[0] << " mm";
+  EXPECT_NEAR(staircase_at(stairs, 9.5), 40.0, 1e-6);
+  // every piece size is a rise of the staircase: 0.5 (fines), 1.5, 2.5, 3.5, 15.5 mm
+  for (double x : {0.5, 1.5, 2.5, 3.5, 15.5}) {
+    int rises = 0;
+    for (size_t i = 0; i + 1 < stairs.size(); ++i)
+      if (stairs[i][0] == x && stairs[i + 1][0] == x && stairs[i + 1][1] > stairs[i][1]) ++rises;
+    EXPECT_EQ(rises, 1) << x;
+  }
+  EXPECT_NEAR(stairs.back()[1], 100.0, 1e-9);
+  // t10 point at feed size / 10 = 2 mm, on the chord between 1.5 and 2.5 mm
+  ASSERT_GE(blocks.size(), 4u);
+  EXPECT_NEAR(blocks[2][0][0], 2.0, 1e-9);
+  EXPECT_NEAR(blocks[3][0][0], 1.5, 1e-9);
+  EXPECT_NEAR(blocks[3][1][0], 2.5, 1e-9);
+  // the title names the scene, speed, shape, seed, t10 and eta, not the file
+  const std::string script = slurp(dir / "figures/cumulative_passing.gp");
+  EXPECT_NE(script.find("rotary impact, 1300 rpm, seed 3: t10 = 25.6 %, η = 0.4"), std::string::npos) << script;
+  EXPECT_EQ(script.find("ledger.csv"), std::string::npos);
+  // fines band below the largest fines row (0.5 mm)
+  EXPECT_NE(script.find("to first 0.5, graph 1"), std::string::npos);
+  // √2 classes: the mass per class adds up to 100 %, 60 % of it in (13.2, 19] mm
+  double mass = 0.0, top = 0.0;
+  const auto classes = data_blocks(dir / "figures/mass_distribution.dat")[0];
+  for (const auto &c : classes) {
+    EXPECT_NEAR(c[1] / c[0], std::sqrt(2.0), 0.03) << c[0];
+    mass += c[3] + c[4];
+    if (c[0] == 13.2) top = c[3];
+  }
+  EXPECT_NEAR(mass, 100.0, 1e-6);
+  EXPECT_NEAR(top, 60.0, 1e-6);
+  // four fragments: the histogram names them
+  EXPECT_NE(slurp(dir / "figures/number_histogram.gp").find("4 fragments: 15.5, 3.5, 2.5, 1.5 mm; fines 10 % of the mass"),
+            std::string::npos);
+}
+
+// Batch plots: intervals clipped to [0, 1] for eta, one series per varying parameter, named compactly.
+TEST(PostPlot, BatchIntervalsClippedAndCompactSeries) {
+  const fs::path dir = fresh_dir("plot_batch_clip");
+  const double spread[] = {0.02, 0.5, 0.98};  // mean 0.5, sd 0.48: 0.5 ± 1.19
+  for (int s = 0; s < 3; ++s)
+    write(dir / "runs" / ("a" + std::to_string(s)) / "ledger.csv",
+          ledger_with_eta(spread[s], s + 1, "rpm=1000 shape=5 H=1.07 V=0.92 C=25 particle=polyhedron"));
+  for (int s = 0; s < 2; ++s)
+    write(dir / "runs" / ("b" + std::to_string(s)) / "ledger.csv",
+          ledger_with_eta(0.3, s + 1, "rpm=1000 shape=7 H=1.07 V=0.92 C=10 particle=polyhedron"));
+  const Result r = crush_post("plot --batch " + (dir / "runs").string() + " --out " + (dir / "batch").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rpm = data_blocks(dir / "batch/eta_vs_rpm.dat");
+  ASSERT_EQ(rpm.size(), 2u);  // shape 5 and shape 7
+  for (const auto &block : rpm)
+    for (const auto &row : block) {
+      EXPECT_GE(row[2], 0.0);
+      EXPECT_LE(row[3], 1.0);
+    }
+  const std::string script = slurp(dir / "batch/eta_vs_rpm.gp");
+  EXPECT_NE(script.find("title \"shape=5\""), std::string::npos) << script;
+  EXPECT_EQ(script.find("particle="), std::string::npos) << script;
+  // against C the shapes are the points of one series (V = 0.92 for both)
+  EXPECT_EQ(data_blocks(dir / "batch/eta_vs_C.dat").size(), 1u);
+  expect_png(dir / "batch/eta_vs_C.png");
+  expect_svg(dir / "batch/eta_vs_C.svg");
 }
 
 // The energy budget over time from a deck's timeseries.txt (columns by name, in any order).
@@ -258,6 +367,76 @@ TEST(PostPlot, EnergyBudgetFigureFromTheTimeSeries) {
   EXPECT_NE(r.status, 0);
   EXPECT_NE(r.err.find("no column energy_residual"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir / "old"));
+}
+
+// crush-post series on a run folder: forces (thinning keeps the peak), energies, bodies and events,
+// rotor power from the work of the walls, and the loading cycles' energy spectrum.
+TEST(PostSeries, TimeFiguresFromTheTimeSeriesAndTheEventLog) {
+  const fs::path dir = fresh_dir("series");
+  std::string text =
+      "# time(s) step bodies contact_force(N,sum_over_spheres) largest_normal_force(N) peak_normal_force(N) "
+      "breakage_events e_kinetic(J/kg) e_potential(J/kg) e_elastic(J/kg) e_hysteresis(J/kg) e_friction(J/kg) "
+      "e_created(J/kg) e_lost(J/kg) e_fracture(J/kg) e_fines(J/kg) e_walls(J/kg) e_input(J/kg) e_accounted(J/kg) "
+      "energy_residual\n";
+  // 10000 rows 1e-5 s apart (0.1 s): the walls work at 1000 W/kg for the first 0.05 s, then stop;
+  // one peak of 5000 N at row 4321 that no sampled step saw.
+  for (int i = 0; i < 10000; ++i) {
+    const double t = 1e-5 * i, walls = 1000.0 * std::min(t, 0.05);
+    std::ostringstream row;
+    row.precision(12);
+    row << t << " " << 100 * i << " " << (i < 6000 ? 1 : 5) << " 10 10 " << (i == 4321 ? 5000 : 20) << " "
+        << (i < 6000 ? 0 : 1) << " " << walls << " 0 0 0 0 0 0 0 0 " << walls << " " << walls << " " << walls << " 0\n";
+    text += row.str();
+  }
+  write(dir / "run/timeseries.txt", text);
+  write(dir / "run/events.csv",
+        "# crush-events v1\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,fines_mass\n"
+        "0.01,1000,damage,1,0,0.02,2,200,199,0.005,0,0,0\n"
+        "0.02,2000,damage,1,0,0.02,30,199,150,0.2,0,0,0\n"
+        "0.06,6000,breakage,1,0,0.02,160,150,0,0,3,4,0.0001\n");
+  const Result r = crush_post("series " + (dir / "run").string() + " --out " + (dir / "figures").string() + " --window 10", dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char *name : {"contact_force", "energy_budget", "bodies", "rotor_power", "cycle_energy"}) {
+    expect_png(dir / "figures" / (std::string(name) + ".png"));
+    expect_svg(dir / "figures" / (std::string(name) + ".svg"));
+  }
+  // at most ~4000 rows plotted, the 5000 N peak kept
+  const auto force = data_blocks(dir / "figures/contact_force.dat")[0];
+  EXPECT_LE(force.size(), 4000u);
+  double peak = 0.0;
+  for (const auto &row : force) peak = std::max(peak, row[1]);
+  EXPECT_EQ(peak, 5000.0);
+  // power 1000 W/kg while the walls work, 0 after; work 50 J/kg = 50/3600 kWh/t
+  const auto power = data_blocks(dir / "figures/rotor_power.dat")[0];
+  ASSERT_GE(power.size(), 9u);
+  EXPECT_NEAR(power[1][2], 1000.0, 1e-6);
+  EXPECT_NEAR(power.back()[2], 0.0, 1e-9);
+  EXPECT_NEAR(power.back()[3], 50.0 / 3600.0, 1e-9);
+  // the cycles: 2 and 30 J/kg damage, 160 J/kg breakage, in classes of 10^(1/5)
+  const auto cycles = data_blocks(dir / "figures/cycle_energy.dat")[0];
+  int damage = 0, breakage = 0;
+  for (const auto &c : cycles) {
+    EXPECT_NEAR(c[1] / c[0], std::pow(10.0, 0.2), 1e-7);
+    damage += static_cast<int>(c[3]);
+    breakage += static_cast<int>(c[4]);
+    if (c[3] + c[4] > 0) {
+      EXPECT_TRUE((c[0] <= 2 && 2 < c[1]) || (c[0] <= 30 && 30 < c[1]) || (c[0] <= 160 && 160 < c[1]));
+    }
+  }
+  EXPECT_EQ(damage, 2);
+  EXPECT_EQ(breakage, 1);
+  // the event log's breakages against time
+  const auto events = data_blocks(dir / "figures/bodies.dat");
+  ASSERT_EQ(events.size(), 2u);
+  EXPECT_EQ(events[1].back()[1], 1.0);
+  EXPECT_EQ(events[1].back()[2], 2.0);
+
+  // a time series without the budget columns: named
+  write(dir / "old/timeseries.txt", "# time(s) bodies contact_force(N)\n0 1 0\n1e-5 1 2\n");
+  const Result bad = crush_post("series " + (dir / "old").string() + " --out " + (dir / "old_figures").string(), dir);
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.err.find("no column energy_residual"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(dir / "old_figures"));
 }
 
 TEST(PostEvents, CountsPerGenerationAndEnergyAtBreakage) {
