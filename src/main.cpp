@@ -2,14 +2,13 @@
 // (same command-line switches), serially or under mpirun.
 #include <mpi.h>
 
-#include <csignal>
 #include <cstdio>
 #include <cstring>
 
 #include "input.h"
 #include "lammps.h"
-#include "signal_handling.h"
 
+#include "liggghts/interruption.h"
 #include "liggghts/style_registry.h"
 #include "model/version.h"
 
@@ -29,21 +28,12 @@ void print_project_styles() {
   std::printf("\n");
 }
 
-// The same signal handling as the liggghts executable: SIGINT/SIGTERM stop the run cleanly at the
-// next step (mpirun turns a Ctrl-C into SIGTERM), SIGUSR1 writes a restart.
-void install_signal_handlers() {
-  struct sigaction stop = {}, usr1 = {};
-  stop.sa_handler = LAMMPS_NS::SignalHandler::int_handler;
-  usr1.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
-  sigaction(SIGINT, &stop, nullptr);
-  sigaction(SIGTERM, &stop, nullptr);
-  sigaction(SIGUSR1, &usr1, nullptr);
-}
-
 }  // namespace
 
+// Exit status: 0, 1 after an error (LIGGGHTS's), 128 + N after signal N (SIGTERM, SIGINT: the run
+// stops at the end of its step and writes what it has, see liggghts/interruption.h).
 int main(int argc, char **argv) {
-  install_signal_handlers();
+  crush::glue::install_signal_handlers();
   MPI_Init(&argc, &argv);
 
   int rank = 0;
@@ -51,10 +41,13 @@ int main(int argc, char **argv) {
   if (rank == 0 && asks_for_help(argc, argv)) print_project_styles();
 
   auto *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
+  crush::glue::silence_special_messages(lmp);
   crush::glue::register_styles(lmp);
   lmp->input->file();
+  const int signal = crush::glue::interruption_signal();
+  if (signal) crush::glue::finish_interrupted(lmp, signal);
   delete lmp;
 
   MPI_Finalize();
-  return 0;
+  return signal ? 128 + signal : 0;
 }

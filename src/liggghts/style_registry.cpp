@@ -21,9 +21,11 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include "liggghts/command_crush_check.h"
 #include "liggghts/command_crush_feed.h"
 #include "liggghts/contact_styles.h"
 #include "liggghts/fix_breakage_tavares.h"
+#include "liggghts/fix_crush_checkpoint.h"
 #include "liggghts/fix_crush_contact.h"
 #include "liggghts/fix_crush_rotor.h"
 
@@ -56,6 +58,8 @@ struct FixStyle {
 const FixStyle kFixes[] = {
     {"breakage/tavares", &create_fix<LAMMPS_NS::FixBreakageTavares>,
      "Tavares breakage with cumulative damage; fragments as Voronoi-cell clumps"},
+    {"crush/checkpoint", &create_fix<LAMMPS_NS::FixCrushCheckpoint>,
+     "on SIGTERM/SIGINT: restart file and ledger marked interrupted; clock and kept variables across restarts"},
     {"crush/contact", &create_fix<LAMMPS_NS::FixCrushContact>,
      "per-sphere contact energy and largest normal force; contact timestep check"},
     {"crush/rotor", &create_fix<LAMMPS_NS::FixCrushRotor>,
@@ -69,6 +73,9 @@ struct CommandStyle {
 };
 
 const CommandStyle kCommands[] = {
+    {"crush/check", &crush_check_command,
+     "checks a deck variable (number range, integer, choice, restart file); error names it and what is allowed"},
+    {"crush/error", &crush_error_command, "ends the run with an error message (exit status 1)"},
     {"crush/feed", &crush_feed_command,
      "creates a particle (STL polyhedron as a sphere clump) tracked by fix breakage/tavares"},
 };

@@ -1,0 +1,132 @@
+// Command crush/check: a deck's variable checked before the deck uses it, with an error (exit
+// status 1) naming the deck, the variable, its value and what is allowed. LIGGGHTS's own `if` cannot
+// tell a number from text ("if ${speed} > 0" with speed abc is a syntax error) and `quit` ends with
+// exit status 0, so the decks check their variables with this command instead.
+//
+//   crush/check WHO NAME RULE ...
+//     WHO   the deck or include file asking (starts the message)
+//     NAME  the variable (index, string or equal style; its value now)
+//     RULE  real [min X | above X] [max X | below X] [unit U]   a number, ends closed or open
+//           integer [min A] [max B]                           a decimal integer
+//           choice WORD...                                    one of the words
+//           restart                                           none, or a readable restart file;
+//                                                             defines NAME_given = 0 or 1
+//
+//   crush/check impact_plate speed real above 0 max 200 unit m/s
+//   -> ERROR: impact_plate: variable speed: -25.2 is not allowed; allowed is in (0, 200] m/s
+//
+//   crush/error MESSAGE...
+//     ends the run with "ERROR: MESSAGE" and exit status 1, for conditions `if` can test:
+//     if "${a} > ${b}" then "crush/error 'deck: a must not exceed b'"
+#include "liggghts/command_crush_check.h"
+
+#include <climits>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "error.h"
+#include "input.h"
+#include "lammps.h"
+#include "variable.h"
+
+#include "model/arguments.h"
+
+namespace crush::glue {
+
+namespace {
+
+using crush::args::KeywordArgs;
+using crush::args::Range;
+
+const char *const kUsage =
+    "use crush/check WHO NAME real [min X|above X] [max X|below X] [unit U] | integer [min A] [max B] | "
+    "choice WORD... | restart";
+
+void check_real(const std::string &name, const std::string &value, const std::vector<std::string> &words) {
+  Range range = Range::any();
+  std::string unit;
+  for (KeywordArgs a(words); !a.done(); a.next(1)) {
+    const std::string &key = a.keyword();
+    if (key == "unit") {
+      unit = a.value();
+      continue;
+    }
+    const double x = args::real(key, a.value(), Range::any());
+    if (key == "min" || key == "above") range.lo = x, range.lo_open = key == "above";
+    else if (key == "max" || key == "below") range.hi = x, range.hi_open = key == "below";
+    else throw std::logic_error(args::unknown_keyword(key, {"min", "above", "max", "below", "unit"}));
+  }
+  args::real(name, value, range, unit);
+}
+
+void check_integer(const std::string &name, const std::string &value, const std::vector<std::string> &words) {
+  long long lo = LLONG_MIN, hi = LLONG_MAX;
+  for (KeywordArgs a(words); !a.done(); a.next(1)) {
+    const std::string &key = a.keyword();
+    if (key == "min") lo = args::integer(key, a.value(), LLONG_MIN);
+    else if (key == "max") hi = args::integer(key, a.value(), LLONG_MIN);
+    else throw std::logic_error(args::unknown_keyword(key, {"min", "max"}));
+  }
+  args::integer(name, value, lo, hi);
+}
+
+// none, or a file that can be opened; NAME_given says which.
+void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::string &value) {
+  const bool given = value != "none";
+  if (given) {
+    FILE *f = std::fopen(value.c_str(), "rb");
+    if (!f)
+      throw std::invalid_argument("keyword " + name + ": cannot read '" + value +
+                                  "'; allowed is none or a restart file written by a run (e.g. an interrupted "
+                                  "run's OUT/restart.interrupted)");
+    std::fclose(f);
+  }
+  std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
+  char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
+  lmp->input->variable->set(3, set);
+}
+
+void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  if (narg < 3) throw std::logic_error(kUsage);
+  const std::string who = arg[0], name = arg[1], rule = arg[2];
+  const std::vector<std::string> words(arg + 3, arg + narg);
+  const char *text = lmp->input->variable->retrieve(arg[1]);
+  if (!text) throw std::logic_error("no variable " + name);
+  const std::string value = text;
+  try {
+    if (rule == "real") check_real(name, value, words);
+    else if (rule == "integer") check_integer(name, value, words);
+    else if (rule == "choice") args::choice(name, value, words);
+    else if (rule == "restart") check_restart(lmp, name, value);
+    else throw std::logic_error("unknown rule " + rule + "; " + kUsage);
+  } catch (const std::invalid_argument &e) {
+    // The refusal names "keyword NAME"; here NAME is a deck variable (-var NAME VALUE).
+    std::string message = e.what();
+    if (message.rfind("keyword ", 0) == 0) message.replace(0, 8, "variable ");
+    throw std::invalid_argument(who + ": " + message);
+  }
+}
+
+}  // namespace
+
+void crush_check_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  try {
+    check(lmp, narg, arg);
+  } catch (const std::invalid_argument &e) {
+    lmp->error->all(FLERR, e.what());
+  } catch (const std::exception &e) {
+    lmp->error->all(FLERR, (std::string("crush/check: ") + e.what()).c_str());
+  }
+}
+
+void crush_error_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  std::string message;
+  for (int i = 0; i < narg; ++i) message += (i ? " " : "") + std::string(arg[i]);
+  lmp->error->all(FLERR, message.empty() ? "crush/error" : message.c_str());
+}
+
+}  // namespace crush::glue

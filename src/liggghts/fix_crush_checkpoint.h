@@ -1,0 +1,43 @@
+// fix crush/checkpoint: what an interrupted run leaves behind, and how a restarted one goes on.
+//
+//   fix ID all crush/checkpoint restart FILE [ledger FILE] [tend T] [keep NAME]...
+//
+// When SIGTERM or SIGINT stops the run (liggghts-crush stops at the end of the current step, see
+// src/liggghts/interruption.h), liggghts-crush writes the restart file FILE, adds
+// `interrupted=SIGTERM tend=T` to the header of the ledger FILE (docs/model.md §9.1) and exits with
+// 128 + the signal number. The fix's own restart record carries the simulated time and the values of
+// the equal-style variables named by `keep` (numbers the deck computed once, e.g. the mechanical
+// energy at the start); the same fix defined after read_restart sets LIGGGHTS's clock (thermo
+// keyword time, which read_restart alone restarts from step × dt), the timestep the run had (a
+// deck must then not issue `timestep` again) and those variables again.
+#ifndef CRUSH_LIGGGHTS_FIX_CRUSH_CHECKPOINT_H
+#define CRUSH_LIGGGHTS_FIX_CRUSH_CHECKPOINT_H
+
+#include <string>
+#include <vector>
+
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixCrushCheckpoint : public Fix {
+ public:
+  FixCrushCheckpoint(LAMMPS *lmp, int narg, char **arg);
+  int setmask() override { return 0; }
+  void write_restart(FILE *fp) override;
+  void restart(char *buf) override;
+
+  const std::string &restart_file() const { return restart_file_; }
+  const std::string &ledger_file() const { return ledger_file_; }
+  // tend as the deck gave it (empty: not given).
+  const std::string &tend() const { return tend_; }
+
+ private:
+  std::string restart_file_, ledger_file_;
+  std::string tend_;
+  std::vector<std::string> kept_;
+};
+
+}  // namespace LAMMPS_NS
+
+#endif

@@ -1,0 +1,117 @@
+#include "liggghts/interruption.h"
+
+#include <unistd.h>
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <string>
+
+#include "comm.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "signal_handling.h"
+#include "universe.h"
+#include "update.h"
+
+#include "liggghts/fix_crush_checkpoint.h"
+#include "model/ledger.h"
+#include "model/text.h"
+
+namespace crush::glue {
+
+namespace {
+
+volatile std::sig_atomic_t g_signal = 0;
+
+void write_text(int fd, const char *text) {
+  const ssize_t ignored = write(fd, text, std::strlen(text));
+  (void)ignored;
+}
+
+// Async-signal-safe: flags and write(2) only.
+void stop_handler(int signum) {
+  if (g_signal != 0) {
+    write_text(STDERR_FILENO, "\nliggghts-crush: second signal: quitting now, nothing more written\n");
+    _exit(128 + signum);
+  }
+  g_signal = signum;
+  LAMMPS_NS::SignalHandler::request_quit = true;
+  write_text(STDOUT_FILENO,
+             signum == SIGINT ? "\nliggghts-crush: SIGINT: stopping at the end of this step\n"
+                              : "\nliggghts-crush: SIGTERM: stopping at the end of this step\n");
+}
+
+const char *signal_name(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal"; }
+
+void say(LAMMPS_NS::LAMMPS *lmp, const std::string &line) {
+  if (lmp->comm->me != 0) return;
+  if (lmp->screen) fprintf(lmp->screen, "%s\n", line.c_str());
+  if (lmp->logfile) fprintf(lmp->logfile, "%s\n", line.c_str());
+}
+
+// Adds interrupted=SIGNAL (and tend) to the ledger's header; the rows stay as the fix wrote them.
+std::string mark_ledger(const LAMMPS_NS::FixCrushCheckpoint &fix, int signal) {
+  const std::string &path = fix.ledger_file();
+  if (path.empty()) return "";
+  if (FILE *f = std::fopen(path.c_str(), "r")) std::fclose(f);
+  else return "no ledger " + path + " yet";
+  try {
+    Ledger ledger = read_ledger(path);
+    ledger.header.set("interrupted", signal_name(signal));
+    if (!fix.tend().empty()) ledger.header.set("tend", fix.tend());
+    write_ledger(path, ledger);
+    return "ledger " + path + " marked interrupted";
+  } catch (const std::exception &e) {
+    return std::string("could not mark the ledger: ") + e.what();
+  }
+}
+
+}  // namespace
+
+void install_signal_handlers() {
+  struct sigaction stop = {}, usr1 = {};
+  stop.sa_handler = stop_handler;
+  usr1.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
+  sigaction(SIGINT, &stop, nullptr);
+  sigaction(SIGTERM, &stop, nullptr);
+  sigaction(SIGUSR1, &usr1, nullptr);
+}
+
+int interruption_signal() { return g_signal; }
+
+void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal) {
+  LAMMPS_NS::Update *update = lmp->update;
+  const bool ran = update && update->first_update;
+  std::string where = ran ? "at step " + std::to_string(static_cast<long long>(update->ntimestep)) +
+                                ", time " + number_text(update->get_cur_time(), 6) + " s"
+                          : "during set-up (before the first run)";
+  say(lmp, std::string("liggghts-crush: interrupted by ") + signal_name(signal) + " " + where);
+  for (int i = 0; i < lmp->modify->nfix; ++i) {
+    auto *fix = dynamic_cast<LAMMPS_NS::FixCrushCheckpoint *>(lmp->modify->fix[i]);
+    if (!fix) continue;
+    std::string done;
+    if (ran) {
+      const std::string command = "write_restart " + fix->restart_file();
+      lmp->input->one(command.c_str());
+      done = "restart written to " + fix->restart_file() + " (resume: -var restart " + fix->restart_file() + ")";
+    } else {
+      done = "no restart written (nothing ran yet)";
+    }
+    if (lmp->comm->me == 0) {
+      const std::string marked = mark_ledger(*fix, signal);
+      if (!marked.empty()) done += "; " + marked;
+    }
+    if (!fix->tend().empty()) done += "; tend " + fix->tend() + " s";
+    say(lmp, "liggghts-crush: fix " + std::string(fix->id) + ": " + done);
+  }
+}
+
+void silence_special_messages(LAMMPS_NS::LAMMPS *lmp) {
+  char *version = lmp->universe->version;
+  if (char *at = std::strstr(version, "PUBLIC")) std::memcpy(at, "Public", 6);
+}
+
+}  // namespace crush::glue

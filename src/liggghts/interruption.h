@@ -1,0 +1,33 @@
+// SIGTERM and SIGINT end a liggghts-crush run cleanly and visibly: the run stops at the end of the
+// current step (LIGGGHTS's own stop request, SignalHandler::request_quit, which every run loop and
+// the input reader obey), the fixes write their files as at the end of any run, and then
+// finish_interrupted() writes the restart file and marks the ledger of each fix crush/checkpoint
+// (src/liggghts/fix_crush_checkpoint.h). The process exits with 128 + the signal number, also when
+// the signal came during set-up. A second signal quits at once.
+#ifndef CRUSH_LIGGGHTS_INTERRUPTION_H
+#define CRUSH_LIGGGHTS_INTERRUPTION_H
+
+namespace LAMMPS_NS {
+class LAMMPS;
+}
+
+namespace crush::glue {
+
+// SIGINT, SIGTERM: stop request (above); SIGUSR1: LIGGGHTS's forced restart file.
+void install_signal_handlers();
+
+// The signal that asked the run to stop, 0 if none.
+int interruption_signal();
+
+// Called on every rank after the input has stopped because of a signal: restart files, ledger
+// marks, one line saying what was written.
+void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal);
+
+// LIGGGHTS 3.8.0 sometimes prints a line of freed memory after an error message (its "special
+// messages" return a pointer into a destroyed string, error_special.h); they are made only for a
+// version text with "PUBLIC" in it, so this makes the instance's version text say "Public".
+void silence_special_messages(LAMMPS_NS::LAMMPS *lmp);
+
+}  // namespace crush::glue
+
+#endif
