@@ -3,27 +3,40 @@
 //          A and b′ of every t10 normalisation from (energy, t10) pairs, γ from impacts to
 //          breakage; prints the values with 95 % intervals and the goodness of fit, and writes
 //          fit.json, a breakage.in for the decks and plots of data against model (gnuplot).
+//   dem    fits breakage parameters to the user's impact tests by running the impact plate deck
+//          (several seeds per candidate, runs in parallel processes, cached), for every discrete
+//          model choice given; writes the best fit, residuals per sieve, measured-vs-simulated
+//          curves and breakage.in files.
 //   synth  writes synthetic laboratory data drawn from given parameters (examples, tests).
 #include "model/calibration.h"
+#include "model/calibration_dem.h"
+#include "model/plate_run.h"
 #include "model/ledger.h"
 #include "model/process.h"
 #include "model/version.h"
 
 #include <CLI/CLI.hpp>
+#include <boost/asio/post.hpp>
+#include <boost/asio/thread_pool.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
+#include <unistd.h>
 
 
 namespace {
@@ -586,6 +599,326 @@ void run_lab(const LabOptions &o) {
   }
 }
 
+// ---- dem ------------------------------------------------------------------------------------------
+
+namespace dem = crush::calibration::dem;
+
+struct DemOptions {
+  std::string experiments, out, write_simulated;
+  std::vector<std::string> fit, set, deck_vars;
+  std::vector<std::string> t10_norms = {"e50b"}, progenies = {"linear"}, inherited = {"discount"};
+  int seeds = 3, budget = 30, jobs = 0;
+  double xtol = 0.01, weight_largest = 1.0, weight_broken = 1.0;
+  std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts, deck = "input/impact_plate/in.impact_plate", root = ".";
+  std::vector<std::string> formats = {"png", "svg"};
+  bool no_plots = false;
+};
+
+// liggghts-crush beside this executable (both are built into the build folder).
+std::string default_liggghts() {
+  std::error_code error;
+  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? "liggghts-crush" : (self.parent_path() / "liggghts-crush").string();
+}
+
+std::string seconds_text(double s) { return s < 120 ? format("%.0f s", s) : format("%.1f min", s / 60.0); }
+
+// The runs of a batch on a shared pool of `jobs` worker threads, one liggghts-crush process each.
+class ParallelRunner {
+ public:
+  ParallelRunner(const dem::PlateRunner &runner, int jobs) : runner_(runner), pool_(static_cast<std::size_t>(jobs)) {}
+  ~ParallelRunner() { pool_.join(); }
+  std::vector<dem::RunResult> operator()(const std::vector<dem::RunRequest> &requests, int &cached) {
+    std::vector<std::future<std::pair<dem::RunResult, bool>>> futures;
+    for (const dem::RunRequest &r : requests) {
+      auto task = std::make_shared<std::packaged_task<std::pair<dem::RunResult, bool>()>>([this, r] {
+        bool was_cached = false;
+        dem::RunResult result = runner_.run(r, &was_cached);
+        return std::make_pair(result, was_cached);
+      });
+      futures.push_back(task->get_future());
+      boost::asio::post(pool_, [task] { (*task)(); });
+    }
+    std::vector<dem::RunResult> results;
+    cached = 0;
+    for (auto &f : futures) {
+      auto [result, was_cached] = f.get();  // rethrows a failed run
+      results.push_back(result);
+      cached += was_cached;
+    }
+    return results;
+  }
+
+ private:
+  const dem::PlateRunner &runner_;
+  boost::asio::thread_pool pool_;
+};
+
+std::string values_text(const std::vector<dem::FreeParameter> &free, const std::vector<double> &values) {
+  std::string s;
+  for (std::size_t i = 0; i < free.size(); ++i) s += (i ? ", " : "") + free[i].name + " " + g4(values[i]);
+  return s.empty() ? "(no free parameters)" : s;
+}
+
+void run_dem(const DemOptions &o) {
+  if (o.out.empty()) throw InputError("dem: --out DIR is required (the runs are cached under DIR/runs)");
+  // Everything is read and checked before the first run.
+  std::vector<dem::Experiment> experiments;
+  try {
+    experiments = dem::read_experiments(o.experiments);
+  } catch (const std::invalid_argument &e) {
+    throw InputError(e.what());
+  }
+  Parameters base;
+  for (const std::string &kv : o.set) {
+    const auto eq = kv.find('=');
+    std::size_t used = 0;
+    double value = 0.0;
+    try {
+      if (eq == std::string::npos) throw std::invalid_argument("");
+      value = std::stod(kv.substr(eq + 1), &used);
+      if (used != kv.size() - eq - 1) throw std::invalid_argument("");
+      dem::set_parameter(base, kv.substr(0, eq), value);
+    } catch (const std::exception &e) {
+      std::string allowed;
+      for (const std::string &n : dem::parameter_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+      throw InputError("--set " + kv + ": allowed is KEY=VALUE with KEY one of " + allowed + " and VALUE a number");
+    }
+  }
+  try {
+    base.validate();
+  } catch (const std::invalid_argument &e) {
+    throw InputError(std::string("--set: ") + e.what());
+  }
+  std::vector<dem::FreeParameter> free;
+  std::vector<dem::Variant> variants;
+  dem::PlateDeck deck;
+  try {
+    for (const std::string &f : o.fit) {
+      free.push_back(dem::parse_free_parameter(f));
+      for (std::size_t i = 0; i + 1 < free.size(); ++i)
+        if (free[i].name == free.back().name) throw std::invalid_argument("--fit " + f + ": " + free[i].name + " is given twice");
+    }
+    variants = dem::variants(o.t10_norms, o.progenies, o.inherited);
+    for (const std::string &v : o.deck_vars) deck.vars.push_back(dem::parse_deck_var(v));
+    deck.size = crush::parse_size_definition(o.size);
+  } catch (const std::invalid_argument &e) {
+    throw InputError(e.what());
+  }
+  for (const dem::Variant &v : variants)
+    if (v.progeny == crush::tavares::ProgenyFamily::beta)
+      throw InputError("--progeny beta: the plate deck cannot pass a beta_table to the breakage fix; allowed here are linear, "
+                       "gaudin-schumann");
+  deck.liggghts = o.liggghts.empty() ? default_liggghts() : o.liggghts;
+  deck.deck = o.deck;
+  deck.root = o.root;
+  std::filesystem::create_directories(o.out);
+  std::unique_ptr<dem::PlateRunner> plate;
+  try {
+    plate = std::make_unique<dem::PlateRunner>(deck, experiments, o.out);
+  } catch (const std::invalid_argument &e) {
+    throw InputError(e.what());
+  }
+  const int jobs = o.jobs > 0 ? o.jobs : std::max(1u, std::thread::hardware_concurrency());
+  ParallelRunner parallel(*plate, jobs);
+
+  std::cout << "crush-calibrate dem: " << experiments.size() << " experiment(s) from " << o.experiments << ", " << o.seeds
+            << " seed(s) each, " << variants.size() << " variant(s), up to " << o.budget << " candidates each, " << jobs
+            << " parallel run(s); runs cached under " << o.out << "/runs\n";
+  std::cout << "  objective J: weighted mean of squared differences of % passing (simulated mean over seeds minus measured)"
+            << " at every sieve" << (o.weight_largest > 0 ? ", largest fragment (% of measured)" : "")
+            << (o.weight_broken > 0 ? ", fraction broken (%)" : "") << "; %^2\n";
+  std::cout << "  free: " << (free.empty() ? "none" : "") << std::flush;
+  for (std::size_t i = 0; i < free.size(); ++i)
+    std::cout << (i ? ", " : "") << free[i].name << " in [" << g(free[i].low) << ", " << g(free[i].high) << "]"
+              << (free[i].log_scale ? " (log)" : "");
+  std::cout << "\n";
+
+  std::mutex output;
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  std::map<std::string, int> cached_runs, total_runs;
+  std::map<std::string, std::string> history_text;
+  dem::FitOptions options;
+  options.base = base;
+  options.free = free;
+  options.seeds = o.seeds;
+  options.budget = o.budget;
+  options.xtol = o.xtol;
+  options.algorithm = o.algorithm;
+  options.weights = {o.weight_largest, o.weight_broken};
+
+  std::vector<std::future<dem::Fit>> fits;
+  for (const dem::Variant &variant : variants) {
+    fits.push_back(std::async(std::launch::async, [&, variant] {
+      dem::FitOptions mine = options;
+      int last_cached = 0;
+      double best = std::numeric_limits<double>::infinity();
+      mine.progress = [&](const dem::Variant &v, const dem::Evaluation &ev) {
+        std::lock_guard<std::mutex> lock(output);
+        best = std::min(best, ev.objective);
+        cached_runs[v.tag()] += last_cached;
+        total_runs[v.tag()] += static_cast<int>(experiments.size()) * o.seeds;
+        std::cout << "  [" << v.tag() << "] candidate " << ev.number << "/" << o.budget << ": " << values_text(free, ev.values)
+                  << " -> J " << g4(ev.objective) << " (best " << g4(best) << "); runs " << cached_runs[v.tag()] << " of "
+                  << total_runs[v.tag()] << " cached; " << seconds_text(elapsed()) << "\n"
+                  << std::flush;
+        std::string &h = history_text[v.tag()];
+        if (h.empty()) {
+          h = "candidate";
+          for (const auto &f : free) h += "," + f.name;
+          h += ",objective\n";
+        }
+        h += std::to_string(ev.number);
+        for (const double x : ev.values) h += "," + g(x);
+        h += "," + g(ev.objective) + "\n";
+        write_text_atomically(o.out + "/history_" + v.tag() + ".csv", h);
+      };
+      const dem::BatchRunner runner = [&](const std::vector<dem::RunRequest> &requests) { return parallel(requests, last_cached); };
+      return dem::fit(experiments, variant, mine, runner);
+    }));
+  }
+  std::vector<dem::Fit> results;
+  std::string failure;
+  for (auto &f : fits) {
+    try {
+      results.push_back(f.get());
+    } catch (const std::invalid_argument &e) {
+      failure = e.what();
+    } catch (const std::exception &e) {
+      if (failure.empty()) failure = e.what();
+    }
+  }
+  if (!failure.empty()) throw std::runtime_error(failure);
+  const double wall = elapsed();
+
+  std::vector<std::size_t> order(results.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return results[a].objective < results[b].objective; });
+  const dem::Fit &best = results[order[0]];
+
+  std::ostringstream report;
+  report << "\nDEM fit (" << seconds_text(wall) << " wall time, " << jobs << " parallel run(s)):\n";
+  report << "  variant                                                J (%^2)   RMS (%)  candidates  best values\n";
+  nlohmann::json jv = nlohmann::json::array();
+  for (const std::size_t i : order) {
+    const dem::Fit &f = results[i];
+    char line[300];
+    std::snprintf(line, sizeof line, "  %-52s %9.4g %9.3g %11zu  %s\n", f.variant.label().c_str(), f.objective, std::sqrt(f.objective),
+                  f.history.size(), values_text(free, f.values).c_str());
+    report << line;
+  }
+  report << "  best: " << best.variant.label();
+  if (results.size() > 1) {
+    const double ratio = results[order[1]].objective / std::max(best.objective, 1e-300);
+    report << " (J " << g4(ratio) << "x lower than " << results[order[1]].variant.label() << ")";
+  }
+  report << "\n  stop: " << best.stop << "\n";
+  for (const std::string &n : best.notes) report << "  note: " << n << "\n";
+  report << "\n  residual per sieve of the best fit (simulated mean over " << o.seeds << " seeds - measured):\n";
+  report << "    experiment        sieve_mm  measured_%  simulated_%  sd_%  residual_%  weight\n";
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    const dem::Experiment &x = experiments[e];
+    for (std::size_t k = 0; k < x.sieves.size(); ++k) {
+      char line[200];
+      std::snprintf(line, sizeof line, "    %-16s %9.4g  %10.3f  %11.3f %5.2f  %+10.3f  %6.3g\n", x.name.c_str(), x.sieves[k].size_mm,
+                    x.sieves[k].passing, best.simulated[e].passing[k], best.simulated[e].passing_sd[k], best.residuals.sieve[e][k],
+                    x.sieves[k].weight);
+      report << line;
+    }
+    if (x.largest_mm)
+      report << "    " << x.name << ": largest " << g4(best.simulated[e].largest_mm) << " mm simulated, " << g4(*x.largest_mm)
+             << " mm measured\n";
+    if (x.fraction_broken)
+      report << "    " << x.name << ": fraction broken " << g4(best.simulated[e].fraction_broken) << " simulated, "
+             << g4(*x.fraction_broken) << " measured\n";
+  }
+  std::cout << report.str();
+
+  // fit.json, breakage.in files and the figures.
+  nlohmann::json j;
+  j["tool"] = std::string("crush-calibrate ") + crush::version() + " dem";
+  j["experiments"] = o.experiments;
+  j["seeds"] = o.seeds;
+  j["budget"] = o.budget;
+  j["jobs"] = jobs;
+  j["wall_time_s"] = wall;
+  j["algorithm"] = o.algorithm;
+  j["objective"] = "weighted mean of squared differences of % passing (mean over seeds - measured) per sieve, plus largest "
+                   "fragment (% of measured) and fraction broken (%) terms; %^2";
+  j["deck"] = o.deck;
+  j["deck_vars"] = o.deck_vars;
+  std::vector<std::string> figures;
+  for (const std::size_t i : order) {
+    const dem::Fit &f = results[i];
+    nlohmann::json values, sieves = nlohmann::json::array();
+    for (std::size_t k = 0; k < free.size(); ++k) values[free[k].name] = f.values[k];
+    for (std::size_t e = 0; e < experiments.size(); ++e)
+      for (std::size_t k = 0; k < experiments[e].sieves.size(); ++k)
+        sieves.push_back({{"experiment", experiments[e].name}, {"sieve_mm", experiments[e].sieves[k].size_mm},
+                          {"measured", experiments[e].sieves[k].passing}, {"simulated", f.simulated[e].passing[k]},
+                          {"simulated_sd", f.simulated[e].passing_sd[k]}, {"residual", f.residuals.sieve[e][k]}});
+    jv.push_back({{"variant", f.variant.label()}, {"tag", f.variant.tag()}, {"objective", f.objective}, {"values", values},
+                  {"candidates", f.history.size()}, {"stop", f.stop}, {"notes", f.notes}, {"residuals", sieves}});
+    const std::string in_name = "breakage_" + f.variant.tag() + ".in";
+    std::vector<std::string> header = {"Breakage parameters fitted by crush-calibrate dem (docs/calibration.md) to " + o.experiments,
+                                       f.variant.label() + ": J = " + g4(f.objective) + " %^2 with " + values_text(free, f.values),
+                                       "Include right after input/common/breakage.in (equal-style variables are replaced; t10_norm and",
+                                       "inherited are index variables and count only when defined before input/common/feed.in)."};
+    write_text_atomically(o.out + "/" + in_name, dem::breakage_include(f.parameters, f.variant, header));
+    if (i == order[0]) {
+      header.insert(header.begin() + 1, "the best of " + std::to_string(results.size()) + " variant(s)");
+      write_text_atomically(o.out + "/breakage.in", dem::breakage_include(f.parameters, f.variant, header));
+    }
+    if (o.no_plots) continue;
+    std::string data, plot = "plot ";
+    for (std::size_t e = 0; e < experiments.size(); ++e) {
+      data += "# " + experiments[e].name + ": sieve_mm measured_% simulated_% simulated_sd_%\n";
+      for (std::size_t k = 0; k < experiments[e].sieves.size(); ++k)
+        data += g(experiments[e].sieves[k].size_mm) + " " + g(experiments[e].sieves[k].passing) + " " + g(f.simulated[e].passing[k]) +
+                " " + g(f.simulated[e].passing_sd[k]) + "\n";
+      data += "\n\n";
+      const std::string lc = " lc " + std::to_string(e + 1);
+      plot += std::string(e ? ", " : "") + "'passing_" + f.variant.tag() + ".dat' index " + std::to_string(e) +
+              " using 1:2 with points pt 7 ps 1.2" + lc + " title '" + experiments[e].name + " measured', '' index " + std::to_string(e) +
+              " using 1:3:4 with yerrorlines lw 2" + lc + " title '" + experiments[e].name + " simulated (mean, sd over seeds)'";
+    }
+    const std::string name = "passing_" + f.variant.tag();
+    draw(o.out,
+         {name, data,
+          "set title 'Measured and simulated % passing, " + f.variant.tag() + ", J = " + g4(f.objective) +
+              " %^2' noenhanced\nset xlabel 'sieve (mm)'\nset ylabel 'cumulative mass % passing'\nset logscale x\nset grid\n"
+              "set yrange [0:100]\nset key top left\n" + plot + "\n"},
+         o.formats);
+    for (const std::string &fmt : o.formats) figures.push_back(o.out + "/" + name + "." + fmt);
+  }
+  j["variants"] = jv;
+  j["best"] = best.variant.tag();
+  if (!o.write_simulated.empty()) {
+    // The best fit's simulated product as an experiments file (synthetic measurements).
+    std::string csv = "# simulated by crush-calibrate dem (mean over seeds 1.." + std::to_string(o.seeds) + ") from " + o.experiments +
+                      ", " + best.variant.label() + "\n# " + values_text(free, best.values) + "; set: ";
+    for (const std::string &kv : o.set) csv += kv + " ";
+    csv += "\nexperiment,shape,mass_kg,speed_m_per_s,sieve_mm,passing_percent,weight,largest_mm,fraction_broken\n";
+    for (std::size_t e = 0; e < experiments.size(); ++e) {
+      const dem::Experiment &x = experiments[e];
+      const double mass = x.mass_kg > 0.0 ? x.mass_kg : dem::shape_mass(x.shape);
+      for (std::size_t k = 0; k < x.sieves.size(); ++k) {
+        const bool first = k == 0;
+        csv += x.name + "," + (x.shape ? std::to_string(x.shape) : x.stl) + "," + g(mass) + "," + g(x.speed) + "," + g(x.sieves[k].size_mm) +
+               "," + format("%.4f", best.simulated[e].passing[k]) + "," + g(x.sieves[k].weight) + "," +
+               (first ? g(best.simulated[e].largest_mm) : "") + "," + (first ? g(best.simulated[e].fraction_broken) : "") + "\n";
+      }
+    }
+    write_text_atomically(o.write_simulated, csv);
+    std::cout << o.write_simulated << "\n";
+  }
+  write_text_atomically(o.out + "/fit.json", j.dump(2) + "\n");
+  std::cout << "\n" << o.out << "/fit.json\n" << o.out << "/breakage.in\n";
+  for (const std::size_t i : order) std::cout << o.out << "/breakage_" << results[i].variant.tag() << ".in\n";
+  for (const std::string &f : figures) std::cout << f << "\n";
+}
+
 // ---- synth ------------------------------------------------------------------------------------------
 
 struct SynthOptions {
@@ -651,6 +984,56 @@ int main(int argc, char **argv) {
       ->capture_default_str();
   cmd->add_flag("--no-plots", lab->no_plots, "write fit.json and breakage.in only");
   cmd->callback([lab] { run_lab(*lab); });
+
+  auto demo = std::make_shared<DemOptions>();
+  CLI::App *dc = app.add_subcommand("dem", "fit breakage parameters to impact tests by running the impact plate deck (docs/calibration.md)");
+  dc->add_option("--experiments", demo->experiments, "CSV, one row per sieve of an experiment: " + dem::experiment_columns())
+      ->required();
+  dc->add_option("--out", demo->out, "folder for fit.json, breakage.in, the plots and the run cache (runs/)")->required();
+  dc->add_option("--fit", demo->fit, "NAME=LOW:HIGH[:START]: fit NAME (e_inf, d0, phi, sigma2, emax_ratio, gamma, A, b_prime) "
+                                     "within [LOW, HIGH]; repeatable");
+  dc->add_option("--set", demo->set, "NAME=VALUE: hold a parameter at VALUE (default: the limestone values of docs/model.md); repeatable");
+  dc->add_option("--t10-norm", demo->t10_norms, "t10 normalisations to compare (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"e50b", "fracture", "dimensional"}))
+      ->capture_default_str();
+  dc->add_option("--progeny", demo->progenies, "progeny families to compare (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"linear", "gaudin-schumann", "beta"}))
+      ->capture_default_str();
+  dc->add_option("--inherited", demo->inherited, "inherited contact energy choices to compare (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"discount", "count"}))
+      ->capture_default_str();
+  dc->add_option("--seeds", demo->seeds, "seeds 1..N per experiment and candidate")->check(CLI::Range(1, 400))->capture_default_str();
+  dc->add_option("--budget", demo->budget, "most candidates per variant")->check(CLI::Range(1, 100000))->capture_default_str();
+  dc->add_option("--jobs", demo->jobs, "runs at a time (0: one per core)")->check(CLI::Range(0, 1024))->capture_default_str();
+  dc->add_option("--algorithm", demo->algorithm, "NLopt local derivative-free algorithm")->capture_default_str();
+  dc->add_option("--xtol", demo->xtol, "stop when steps are below this fraction of every search interval")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  dc->add_option("--weight-largest", demo->weight_largest, "weight of the largest-fragment term (when measured)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  dc->add_option("--weight-broken", demo->weight_broken, "weight of the fraction-broken term (when measured)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  dc->add_option("--size", demo->size, "fragment size the sieves see: d_sieve or d_eq")
+      ->check(CLI::IsMember({"d_sieve", "d_eq"}))
+      ->capture_default_str();
+  dc->add_option("--deck-var", demo->deck_vars, "NAME=VALUE: a further -var of the plate deck (e.g. min_size=3e-3); repeatable");
+  dc->add_option("--liggghts", demo->liggghts, "the liggghts-crush executable (default: beside crush-calibrate)");
+  dc->add_option("--deck", demo->deck, "the deck, relative to --root")->capture_default_str();
+  dc->add_option("--root", demo->root, "folder the deck runs in (the repository root)")->capture_default_str();
+  dc->add_option("--format", demo->formats, "png, svg or both (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"png", "svg"}))
+      ->capture_default_str();
+  dc->add_flag("--no-plots", demo->no_plots, "write fit.json and the breakage.in files only");
+  dc->add_option("--write-simulated", demo->write_simulated,
+                 "also write the best fit's simulated product as an experiments file (synthetic measurements; without --fit "
+                 "the --set values are simulated once)");
+  dc->callback([demo] { run_dem(*demo); });
 
   auto synth = std::make_shared<SynthOptions>();
   CLI::App *sc = app.add_subcommand("synth", "write synthetic laboratory data drawn from the limestone parameters (strength.csv, t10.csv, repeated.csv)");

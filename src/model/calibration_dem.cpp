@@ -1,0 +1,547 @@
+#include "model/calibration_dem.h"
+
+#include "model/text.h"
+
+#include <nlopt.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+
+namespace crush::calibration::dem {
+namespace {
+
+using tavares::Parameters;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string number(double value) { return number_text(value, 6); }
+
+std::string trim(const std::string &s) {
+  const auto a = s.find_first_not_of(" \t\r");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
+}
+
+std::vector<std::string> split_csv(const std::string &line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  std::string field;
+  while (std::getline(in, field, ',')) fields.push_back(trim(field));
+  if (!line.empty() && line.back() == ',') fields.push_back("");
+  return fields;
+}
+
+// A numeric column: how its values are checked and described.
+struct NumberColumn {
+  std::string name;
+  std::string allowed;
+  bool (*accepts)(double);
+};
+
+const std::vector<NumberColumn> &number_columns() {
+  static const std::vector<NumberColumn> columns = {
+      {"mass_kg", "a mass in kg in (0, 100] (e.g. 0.009 for 9 g)", [](double v) { return v > 0.0 && v <= 100.0; }},
+      {"size_m", "a volume-equivalent diameter in metres in (0, 1] (e.g. 0.0185 for 18.5 mm)",
+       [](double v) { return v > 0.0 && v <= 1.0; }},
+      {"speed_m_per_s", "an impact speed in m/s in (0, 300]", [](double v) { return v > 0.0 && v <= 300.0; }},
+      {"sieve_mm", "a sieve aperture in mm in (0, 1000]", [](double v) { return v > 0.0 && v <= 1000.0; }},
+      {"passing_percent", "a cumulative mass % passing in [0, 100]", [](double v) { return v >= 0.0 && v <= 100.0; }},
+      {"weight", "a weight >= 0 of the sieve's squared residual", [](double v) { return v >= 0.0 && v < 1e12; }},
+      {"largest_mm", "the largest fragment's sieve size in mm, > 0", [](double v) { return v > 0.0 && v <= 1000.0; }},
+      {"fraction_broken", "the fraction of particles that broke, in [0, 1]", [](double v) { return v >= 0.0 && v <= 1.0; }},
+  };
+  return columns;
+}
+
+const std::vector<std::string> &required_columns() {
+  static const std::vector<std::string> names = {"experiment", "shape", "speed_m_per_s", "sieve_mm", "passing_percent"};
+  return names;
+}
+
+struct RowReader {
+  const std::string &path;
+  int line;
+  std::string where() const { return path + ":" + std::to_string(line) + ": "; }
+  [[noreturn]] void fail(const std::string &field, const std::string &message) const {
+    throw std::invalid_argument(where() + "field " + field + ": " + message);
+  }
+  double number(const NumberColumn &c, const std::string &text) const {
+    double value = 0.0;
+    std::size_t used = 0;
+    bool ok = !text.empty();
+    try {
+      value = std::stod(text, &used);
+    } catch (const std::exception &) {
+      ok = false;
+    }
+    if (!ok || used != text.size() || !std::isfinite(value))
+      fail(c.name, "'" + text + "' is not a number; allowed is " + c.allowed);
+    if (!c.accepts(value)) fail(c.name, text + " is not allowed; allowed is " + c.allowed);
+    return value;
+  }
+};
+
+// Shape field: "1".."7" or a file ending in .stl that can be opened.
+void read_shape(const RowReader &r, const std::string &text, Experiment &e) {
+  const std::string allowed = "allowed is a particle 1..7 of docs/model.md §4 or an STL file (*.stl)";
+  if (text.size() == 1 && text[0] >= '1' && text[0] <= '7') {
+    e.shape = text[0] - '0';
+    return;
+  }
+  const bool stl = text.size() > 4 && (text.substr(text.size() - 4) == ".stl" || text.substr(text.size() - 4) == ".STL");
+  if (!stl) r.fail("shape", "'" + text + "' is not allowed; " + allowed);
+  if (!std::ifstream(text)) r.fail("shape", "cannot read the STL file '" + text + "'");
+  e.shape = 0;
+  e.stl = text;
+}
+
+}  // namespace
+
+double shape_mass(int shape) {
+  static const double masses[] = {0.0088, 0.0069, 0.0055, 0.0162, 0.0090, 0.0077, 0.0076};
+  if (shape < 1 || shape > 7) throw std::invalid_argument("shape " + std::to_string(shape) + ": allowed is 1..7");
+  return masses[shape - 1];
+}
+
+const std::string &experiment_columns() {
+  static const std::string text =
+      "experiment,shape,speed_m_per_s,sieve_mm,passing_percent (required), mass_kg or size_m, weight, largest_mm, "
+      "fraction_broken (optional)";
+  return text;
+}
+
+std::vector<Experiment> read_experiments(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot read the experiments file");
+  std::vector<std::string> header;
+  std::vector<Experiment> experiments;
+  std::map<std::string, std::size_t> index;
+  // Per experiment and per-experiment field: the text first given, and its line.
+  std::map<std::pair<std::size_t, std::string>, std::pair<std::string, int>> first;
+  std::string line;
+  int number_of_line = 0;
+  while (std::getline(in, line)) {
+    ++number_of_line;
+    const std::string t = trim(line);
+    if (t.empty() || t[0] == '#') continue;
+    const std::vector<std::string> fields = split_csv(t);
+    const RowReader r{path, number_of_line};
+    if (header.empty()) {
+      for (const std::string &f : fields) {
+        const bool known = std::find(required_columns().begin(), required_columns().end(), f) != required_columns().end() ||
+                           std::any_of(number_columns().begin(), number_columns().end(),
+                                       [&](const NumberColumn &c) { return c.name == f; });
+        if (!known)
+          throw std::invalid_argument(r.where() + "unknown column '" + f + "' in the header; experiments files have the columns " +
+                                      experiment_columns());
+        if (std::find(header.begin(), header.end(), f) != header.end())
+          throw std::invalid_argument(r.where() + "column '" + f + "' is given twice");
+        header.push_back(f);
+      }
+      for (const std::string &c : required_columns())
+        if (std::find(header.begin(), header.end(), c) == header.end())
+          throw std::invalid_argument(r.where() + "the header lacks the column " + c + "; experiments files have the columns " +
+                                      experiment_columns());
+      if (std::find(header.begin(), header.end(), "mass_kg") != header.end() &&
+          std::find(header.begin(), header.end(), "size_m") != header.end())
+        throw std::invalid_argument(r.where() + "give mass_kg or size_m, not both");
+      continue;
+    }
+    if (fields.size() != header.size())
+      throw std::invalid_argument(r.where() + std::to_string(fields.size()) + " fields, the header has " +
+                                  std::to_string(header.size()));
+    std::map<std::string, std::string> row;
+    for (std::size_t i = 0; i < fields.size(); ++i) row[header[i]] = fields[i];
+    const std::string &name = row["experiment"];
+    if (name.empty()) r.fail("experiment", "empty; allowed is a name for the experiment (its rows share it)");
+    auto [it, added] = index.try_emplace(name, experiments.size());
+    if (added) {
+      Experiment e;
+      e.name = name;
+      e.line = number_of_line;
+      experiments.push_back(e);
+    }
+    Experiment &e = experiments[it->second];
+    // Fields of the experiment: the same text on every row of it (optional numbers may be left
+    // empty on all but one row).
+    for (const std::string key : {"shape", "speed_m_per_s", "mass_kg", "size_m", "largest_mm", "fraction_broken"}) {
+      if (!row.count(key)) continue;
+      const std::string &text = row[key];
+      const auto seen = first.find({it->second, key});
+      if (seen == first.end()) {
+        if (!text.empty() || key == "shape" || key == "speed_m_per_s")
+          first[{it->second, key}] = {text, number_of_line};
+      } else if (!text.empty() && text != seen->second.first) {
+        r.fail(key, "'" + text + "' differs from '" + seen->second.first + "' on line " + std::to_string(seen->second.second) +
+                        " of experiment " + name + "; allowed is one value per experiment");
+      }
+    }
+    if (added) read_shape(r, row["shape"], e);
+    const auto column = [](const std::string &n) {
+      return *std::find_if(number_columns().begin(), number_columns().end(), [&](const NumberColumn &c) { return c.name == n; });
+    };
+    if (added) e.speed = r.number(column("speed_m_per_s"), row["speed_m_per_s"]);
+    if (row.count("mass_kg") && !row["mass_kg"].empty()) e.mass_kg = r.number(column("mass_kg"), row["mass_kg"]);
+    if (row.count("size_m") && !row["size_m"].empty()) {
+      const double d = r.number(column("size_m"), row["size_m"]);
+      e.mass_kg = kLimestoneDensity * M_PI * d * d * d / 6.0;
+    }
+    if (row.count("largest_mm") && !row["largest_mm"].empty()) e.largest_mm = r.number(column("largest_mm"), row["largest_mm"]);
+    if (row.count("fraction_broken") && !row["fraction_broken"].empty())
+      e.fraction_broken = r.number(column("fraction_broken"), row["fraction_broken"]);
+    Sieve s;
+    s.size_mm = r.number(column("sieve_mm"), row["sieve_mm"]);
+    s.passing = r.number(column("passing_percent"), row["passing_percent"]);
+    if (row.count("weight") && !row["weight"].empty()) s.weight = r.number(column("weight"), row["weight"]);
+    s.line = number_of_line;
+    for (const Sieve &other : e.sieves)
+      if (other.size_mm == s.size_mm)
+        r.fail("sieve_mm", row["sieve_mm"] + " mm is given twice for experiment " + name + " (also line " +
+                               std::to_string(other.line) + "); allowed is one row per sieve");
+    e.sieves.push_back(s);
+  }
+  if (header.empty()) throw std::invalid_argument(path + ": no header line; experiments files have the columns " + experiment_columns());
+  if (experiments.empty()) throw std::invalid_argument(path + ": no data rows after the header");
+  for (Experiment &e : experiments) {
+    std::sort(e.sieves.begin(), e.sieves.end(), [](const Sieve &a, const Sieve &b) { return a.size_mm < b.size_mm; });
+    for (std::size_t i = 1; i < e.sieves.size(); ++i)
+      if (e.sieves[i].passing < e.sieves[i - 1].passing)
+        throw std::invalid_argument(path + ":" + std::to_string(e.sieves[i].line) + ": field passing_percent: " +
+                                    number(e.sieves[i].passing) + " at sieve " + number(e.sieves[i].size_mm) + " mm is below " +
+                                    number(e.sieves[i - 1].passing) + " at sieve " + number(e.sieves[i - 1].size_mm) +
+                                    " mm (line " + std::to_string(e.sieves[i - 1].line) +
+                                    "); allowed is a cumulative % passing that does not fall as the sieve grows");
+    if (e.shape == 0 && e.mass_kg == 0.0)
+      throw std::invalid_argument(path + ":" + std::to_string(e.line) + ": field mass_kg: missing for the STL particle of experiment " +
+                                  e.name + "; allowed is a mass_kg or size_m column with a value on one of its rows");
+  }
+  return experiments;
+}
+
+// ---- parameters ------------------------------------------------------------------------------------
+
+const std::vector<std::string> &parameter_names() {
+  static const std::vector<std::string> names = {"e_inf", "d0", "phi", "sigma2", "emax_ratio", "gamma", "A", "b_prime"};
+  return names;
+}
+
+namespace {
+double *parameter_field(Parameters &p, const std::string &name) {
+  if (name == "e_inf") return &p.e_inf;
+  if (name == "d0") return &p.d0;
+  if (name == "phi") return &p.phi;
+  if (name == "sigma2") return &p.sigma2;
+  if (name == "emax_ratio") return &p.emax_ratio;
+  if (name == "gamma") return &p.gamma;
+  if (name == "A") return &p.A;
+  if (name == "b_prime") return &p.b_prime;
+  std::string allowed;
+  for (const std::string &n : parameter_names()) allowed += (allowed.empty() ? "" : ", ") + n;
+  throw std::invalid_argument("unknown parameter '" + name + "'; allowed are " + allowed);
+}
+}  // namespace
+
+double parameter_value(const Parameters &p, const std::string &name) {
+  Parameters copy = p;
+  return *parameter_field(copy, name);
+}
+
+void set_parameter(Parameters &p, const std::string &name, double value) { *parameter_field(p, name) = value; }
+
+double FreeParameter::to_value(double u) const {
+  u = std::clamp(u, 0.0, 1.0);
+  return log_scale ? std::exp(std::log(low) + u * (std::log(high) - std::log(low))) : low + u * (high - low);
+}
+
+double FreeParameter::to_unit(double value) const {
+  const double u = log_scale ? (std::log(value) - std::log(low)) / (std::log(high) - std::log(low)) : (value - low) / (high - low);
+  return std::clamp(u, 0.0, 1.0);
+}
+
+FreeParameter parse_free_parameter(const std::string &text) {
+  const std::string allowed = "allowed is NAME=LOW:HIGH or NAME=LOW:HIGH:START with LOW < HIGH";
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) throw std::invalid_argument("--fit " + text + ": " + allowed);
+  FreeParameter f;
+  f.name = text.substr(0, eq);
+  Parameters probe;
+  try {
+    parameter_value(probe, f.name);
+  } catch (const std::invalid_argument &e) {
+    throw std::invalid_argument("--fit " + text + ": " + e.what());
+  }
+  std::vector<double> values;
+  std::stringstream in(text.substr(eq + 1));
+  std::string part;
+  while (std::getline(in, part, ':')) {
+    std::size_t used = 0;
+    double v = kNaN;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception &) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(v))
+      throw std::invalid_argument("--fit " + text + ": '" + part + "' is not a number; " + allowed);
+    values.push_back(v);
+  }
+  if (values.size() < 2 || values.size() > 3 || !(values[0] < values[1])) throw std::invalid_argument("--fit " + text + ": " + allowed);
+  f.low = values[0];
+  f.high = values[1];
+  // Both ends must be values the model accepts.
+  for (const double v : {f.low, f.high}) {
+    Parameters p;
+    set_parameter(p, f.name, v);
+    try {
+      p.validate();
+    } catch (const std::invalid_argument &e) {
+      throw std::invalid_argument("--fit " + text + ": the interval's end " + number(v) + " is refused: " + e.what());
+    }
+  }
+  if (values.size() == 3) {
+    if (values[2] < f.low || values[2] > f.high)
+      throw std::invalid_argument("--fit " + text + ": START " + number(values[2]) + " is not allowed; allowed is LOW <= START <= HIGH");
+    f.start = values[2];
+  }
+  f.log_scale = f.low > 0.0 && f.high / f.low >= 4.0;
+  return f;
+}
+
+std::string to_string(tavares::InheritedEnergy inherited) {
+  return inherited == tavares::InheritedEnergy::count ? "count" : "discount";
+}
+
+std::string Variant::label() const {
+  return "t10_norm " + tavares::to_string(t10_norm) + ", progeny " + tavares::to_string(progeny) + ", inherited " +
+         dem::to_string(inherited);
+}
+
+std::string Variant::tag() const {
+  return tavares::to_string(t10_norm) + "-" + tavares::to_string(progeny) + "-" + dem::to_string(inherited);
+}
+
+std::vector<Variant> variants(const std::vector<std::string> &t10_norms, const std::vector<std::string> &progenies,
+                              const std::vector<std::string> &inherited) {
+  if (t10_norms.empty() || progenies.empty() || inherited.empty())
+    throw std::invalid_argument("variants: every discrete choice needs at least one value");
+  std::vector<Variant> all;
+  for (const std::string &n : t10_norms)
+    for (const std::string &p : progenies)
+      for (const std::string &i : inherited) {
+        Variant v;
+        v.t10_norm = tavares::parse_t10_normalisation(n);
+        v.progeny = tavares::parse_progeny_family(p);
+        v.inherited = tavares::parse_inherited_energy(i);
+        if (std::none_of(all.begin(), all.end(), [&](const Variant &o) { return o.tag() == v.tag(); })) all.push_back(v);
+      }
+  return all;
+}
+
+std::string breakage_include(const Parameters &p, const Variant &variant, const std::vector<std::string> &header) {
+  std::string text;
+  for (const std::string &h : header) text += "# " + h + "\n";
+  const auto var = [](const std::string &name, double value, const std::string &comment) {
+    char line[160];
+    std::snprintf(line, sizeof line, "variable %-15s equal %.10g%s\n", name.c_str(), value, comment.c_str());
+    return std::string(line);
+  };
+  text += var("tav_sigma2", p.sigma2, "");
+  text += var("tav_Emax_ratio", p.emax_ratio, "");
+  text += var("tav_E_inf", p.e_inf, "   # J/kg");
+  text += var("tav_d0", p.d0, "   # m");
+  text += var("tav_phi", p.phi, "");
+  text += var("tav_gamma", p.gamma, "");
+  text += var("tav_A", p.A, "   # %");
+  text += var("tav_b_prime", p.b_prime, variant.t10_norm == tavares::T10Normalisation::dimensional ? "   # kg/J" : "");
+  // feed.in puts ${t10_norm} into the fix line, so the progeny keyword can follow the word.
+  const std::string norm = tavares::to_string(variant.t10_norm);
+  text += variant.progeny == tavares::ProgenyFamily::linear
+              ? "variable t10_norm        index " + norm + "\n"
+              : "variable t10_norm        index \"" + norm + " progeny " + tavares::to_string(variant.progeny) + "\"" +
+                    "   # the progeny keyword rides on t10_norm into the fix line of input/common/feed.in\n";
+  text += "variable inherited       index " + dem::to_string(variant.inherited) + "\n";
+  return text;
+}
+
+// ---- runs and the objective -------------------------------------------------------------------------
+
+RunResult run_result(const Ledger &ledger, const std::vector<Sieve> &sieves, SizeDefinition size) {
+  const std::vector<Piece> pieces = ledger_pieces(ledger, size);
+  double total = 0.0;
+  for (const Piece &p : pieces) total += p.mass_kg;
+  RunResult r;
+  for (const Sieve &s : sieves) r.passing.push_back(percent_passing(pieces, s.size_mm, total));
+  for (const Piece &p : pieces)
+    if (!p.fines) r.largest_mm = std::max(r.largest_mm, p.size_mm);
+  r.broken = ledger.rows.size() > 1 ||
+             std::any_of(ledger.rows.begin(), ledger.rows.end(), [](const LedgerRow &row) { return row.kind == LedgerKind::fines; });
+  return r;
+}
+
+Simulated mean_of_runs(const std::vector<RunResult> &runs) {
+  Simulated s;
+  s.runs = static_cast<int>(runs.size());
+  if (runs.empty()) return s;
+  const std::size_t n = runs[0].passing.size();
+  s.passing.assign(n, 0.0);
+  s.passing_sd.assign(n, 0.0);
+  for (const RunResult &r : runs) {
+    for (std::size_t i = 0; i < n; ++i) s.passing[i] += r.passing.at(i) / runs.size();
+    s.largest_mm += r.largest_mm / runs.size();
+    s.fraction_broken += (r.broken ? 1.0 : 0.0) / runs.size();
+  }
+  if (runs.size() > 1)
+    for (const RunResult &r : runs)
+      for (std::size_t i = 0; i < n; ++i) s.passing_sd[i] += std::pow(r.passing[i] - s.passing[i], 2) / (runs.size() - 1);
+  for (double &v : s.passing_sd) v = std::sqrt(v);
+  return s;
+}
+
+Residuals residuals(const std::vector<Experiment> &experiments, const std::vector<Simulated> &simulated,
+                    const ObjectiveWeights &weights) {
+  Residuals r;
+  double sum = 0.0, weight = 0.0;
+  for (std::size_t e = 0; e < experiments.size(); ++e) {
+    const Experiment &x = experiments[e];
+    const Simulated &s = simulated.at(e);
+    std::vector<double> per_sieve;
+    for (std::size_t i = 0; i < x.sieves.size(); ++i) {
+      const double d = s.passing.at(i) - x.sieves[i].passing;
+      per_sieve.push_back(d);
+      sum += x.sieves[i].weight * d * d;
+      weight += x.sieves[i].weight;
+    }
+    r.sieve.push_back(per_sieve);
+    r.largest.push_back(kNaN);
+    r.broken.push_back(kNaN);
+    if (x.largest_mm && weights.largest > 0.0) {
+      r.largest.back() = 100.0 * (s.largest_mm - *x.largest_mm) / *x.largest_mm;
+      sum += weights.largest * r.largest.back() * r.largest.back();
+      weight += weights.largest;
+    }
+    if (x.fraction_broken && weights.broken > 0.0) {
+      r.broken.back() = 100.0 * (s.fraction_broken - *x.fraction_broken);
+      sum += weights.broken * r.broken.back() * r.broken.back();
+      weight += weights.broken;
+    }
+  }
+  if (!(weight > 0.0)) throw std::invalid_argument("objective: every weight is 0; give at least one sieve a weight > 0");
+  r.objective = sum / weight;
+  return r;
+}
+
+// ---- the fit ---------------------------------------------------------------------------------------------
+
+Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, const FitOptions &options, const BatchRunner &runner) {
+  if (experiments.empty()) throw std::invalid_argument("dem fit: no experiments");
+  if (options.seeds < 1) throw std::invalid_argument("dem fit: seeds must be >= 1");
+  if (options.budget < 1) throw std::invalid_argument("dem fit: budget must be >= 1");
+  options.base.validate();
+  const std::vector<FreeParameter> &free = options.free;
+
+  Fit best;
+  best.variant = variant;
+  best.objective = std::numeric_limits<double>::infinity();
+  std::vector<Evaluation> history;
+
+  const auto parameters_at = [&](const std::vector<double> &u) {
+    Parameters p = options.base;
+    p.t10_norm = variant.t10_norm;
+    p.progeny = variant.progeny;
+    p.inherited = variant.inherited;
+    for (std::size_t i = 0; i < free.size(); ++i) set_parameter(p, free[i].name, free[i].to_value(u[i]));
+    return p;
+  };
+  const std::function<double(const std::vector<double> &)> evaluate = [&](const std::vector<double> &u) {
+    const Parameters p = parameters_at(u);
+    std::vector<RunRequest> requests;
+    for (std::size_t e = 0; e < experiments.size(); ++e)
+      for (int seed = 1; seed <= options.seeds; ++seed) requests.push_back({e, seed, p, variant});
+    const std::vector<RunResult> results = runner(requests);
+    if (results.size() != requests.size()) throw std::runtime_error("dem fit: the runner returned a wrong number of results");
+    std::vector<Simulated> simulated;
+    for (std::size_t e = 0; e < experiments.size(); ++e)
+      simulated.push_back(mean_of_runs(std::vector<RunResult>(results.begin() + e * options.seeds,
+                                                              results.begin() + (e + 1) * options.seeds)));
+    Residuals r = residuals(experiments, simulated, options.weights);
+    Evaluation ev;
+    ev.number = static_cast<int>(history.size()) + 1;
+    for (std::size_t i = 0; i < free.size(); ++i) ev.values.push_back(free[i].to_value(u[i]));
+    ev.objective = r.objective;
+    ev.best = r.objective < best.objective;
+    if (ev.best) {
+      best.parameters = p;
+      best.values = ev.values;
+      best.objective = r.objective;
+      best.residuals = std::move(r);
+      best.simulated = std::move(simulated);
+    }
+    history.push_back(ev);
+    if (options.progress) options.progress(variant, ev);
+    return ev.objective;
+  };
+
+  std::vector<double> u;
+  for (const FreeParameter &f : free) {
+    const double base = parameter_value(options.base, f.name);
+    u.push_back(f.to_unit(f.start ? *f.start : (base >= f.low && base <= f.high ? base : f.to_value(0.5))));
+  }
+  if (free.empty()) {
+    evaluate(u);
+    best.stop = "no free parameters: the base parameters evaluated once";
+  } else {
+    nlopt::algorithm algorithm;
+    try {
+      algorithm = static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(options.algorithm.c_str()));
+    } catch (...) {
+      throw std::invalid_argument("--algorithm " + options.algorithm + ": unknown");
+    }
+    if (static_cast<int>(algorithm) < 0 || options.algorithm.rfind("LN_", 0) != 0)
+      throw std::invalid_argument("--algorithm " + options.algorithm +
+                                  ": allowed is an NLopt local derivative-free algorithm (LN_SBPLX, LN_NELDERMEAD, LN_BOBYQA, "
+                                  "LN_COBYLA, ...)");
+    nlopt::opt opt(algorithm, static_cast<unsigned>(free.size()));
+    opt.set_lower_bounds(std::vector<double>(free.size(), 0.0));
+    opt.set_upper_bounds(std::vector<double>(free.size(), 1.0));
+    using Evaluate = std::function<double(const std::vector<double> &)>;
+    Evaluate objective = evaluate;
+    opt.set_min_objective(
+        [](unsigned n, const double *x, double *, void *data) { return (*static_cast<Evaluate *>(data))(std::vector<double>(x, x + n)); },
+        &objective);
+    opt.set_maxeval(options.budget);
+    opt.set_xtol_abs(options.xtol);
+    opt.set_initial_step(std::vector<double>(free.size(), 0.25));
+    double value = 0.0;
+    nlopt::result result = nlopt::FAILURE;
+    try {
+      result = opt.optimize(u, value);
+    } catch (const nlopt::roundoff_limited &) {
+      result = nlopt::ROUNDOFF_LIMITED;
+    } catch (const nlopt::forced_stop &) {
+      result = nlopt::FORCED_STOP;
+    }
+    switch (result) {
+      case nlopt::MAXEVAL_REACHED: best.stop = "budget of " + std::to_string(options.budget) + " candidates used"; break;
+      case nlopt::XTOL_REACHED: best.stop = "converged: steps below " + number(options.xtol) + " of every search interval"; break;
+      case nlopt::FTOL_REACHED: best.stop = "converged: the objective stopped changing"; break;
+      case nlopt::ROUNDOFF_LIMITED: best.stop = "stopped by rounding"; break;
+      default: best.stop = "NLopt result " + std::to_string(static_cast<int>(result)); break;
+    }
+  }
+  best.history = std::move(history);
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const double span = free[i].log_scale ? std::log(free[i].high / free[i].low) : free[i].high - free[i].low;
+    const double from_low = free[i].log_scale ? std::log(best.values[i] / free[i].low) : best.values[i] - free[i].low;
+    if (from_low < 0.01 * span || from_low > 0.99 * span)
+      best.notes.push_back(free[i].name + " = " + number(best.values[i]) + " lies on its search bound [" + number(free[i].low) +
+                           ", " + number(free[i].high) + "]: widen the interval");
+  }
+  return best;
+}
+
+}  // namespace crush::calibration::dem

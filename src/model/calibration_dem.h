@@ -1,0 +1,195 @@
+// DEM calibration of the Tavares breakage model (docs/calibration.md, "DEM fit"): the breakage
+// parameters that make the simulated impact plate reproduce a user's own impact tests.
+//  - the experiments file: one row per sieve of an experiment (particle shape, mass, impact speed,
+//    cumulative % passing; optionally the largest fragment and the fraction broken);
+//  - the free parameters with their bounds, and the discrete model choices (variants);
+//  - the objective: the weighted mean of squared differences between simulated (mean over seeds)
+//    and measured % passing at every sieve, plus optional terms for the largest fragment and the
+//    fraction broken, all in percentage points;
+//  - the fit: an NLopt derivative-free minimisation over the free parameters, in unit coordinates,
+//    that asks a caller-given batch runner for the runs of each candidate (so the runs can be
+//    simulated in parallel and cached by the caller, and tests can use a stand-in simulator).
+// No LIGGGHTS and no processes here: src/model/plate_run.h runs the deck.
+#ifndef CRUSH_MODEL_CALIBRATION_DEM_H
+#define CRUSH_MODEL_CALIBRATION_DEM_H
+
+#include "model/ledger.h"
+#include "model/product.h"
+#include "model/tavares_parameters.h"
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace crush::calibration::dem {
+
+// ---- experiments -------------------------------------------------------------------------------
+
+constexpr double kLimestoneDensity = 2700.0;  // kg/m³, docs/model.md §5.1
+
+struct Sieve {
+  double size_mm = 0.0;
+  double passing = 0.0;  // cumulative mass % passing
+  double weight = 1.0;   // weight of its squared residual in the objective
+  int line = 0;
+};
+
+struct Experiment {
+  std::string name;
+  int shape = 0;          // particle 1..7 of docs/model.md §4, or 0 for an STL file
+  std::string stl;        // the STL file when shape == 0
+  double mass_kg = 0.0;   // the particle's mass; 0: the shape's own mass of docs/model.md §4
+  double speed = 0.0;     // impact speed, m/s
+  std::vector<Sieve> sieves;  // by increasing size
+  std::optional<double> largest_mm;       // largest fragment (sieve size), mm
+  std::optional<double> fraction_broken;  // fraction of the particles tested that broke, 0..1
+  int line = 0;           // its first row
+};
+
+// Mass (kg) of particle 1..7 of docs/model.md §4.
+double shape_mass(int shape);
+
+// The columns of an experiments file, in words (for messages and --help).
+const std::string &experiment_columns();
+
+// Reads an experiments file (CSV, header line, '#' comments; docs/calibration.md). Rows of one
+// experiment share its name and must agree on shape, mass/size, speed, largest and fraction
+// broken; % passing must not fall as the sieve grows. Throws std::invalid_argument
+// "PATH:LINE: field NAME: ...; allowed is ..." on the first bad row, naming the line and field.
+std::vector<Experiment> read_experiments(const std::string &path);
+
+// ---- what is fitted -----------------------------------------------------------------------------
+
+// The continuous parameters a DEM fit can vary: the keywords of the breakage fix.
+const std::vector<std::string> &parameter_names();  // e_inf d0 phi sigma2 emax_ratio gamma A b_prime
+double parameter_value(const tavares::Parameters &p, const std::string &name);
+void set_parameter(tavares::Parameters &p, const std::string &name, double value);
+
+// A free parameter and its search interval; the optimiser moves in u ∈ [0, 1], linear in the
+// value or (log_scale, for a positive interval spanning a factor ≥ 4) in its logarithm.
+struct FreeParameter {
+  std::string name;
+  double low = 0.0, high = 0.0;
+  std::optional<double> start;  // else the base value if inside, else the interval's middle
+  bool log_scale = false;
+  double to_value(double u) const;
+  double to_unit(double value) const;
+};
+
+// "NAME=LOW:HIGH" or "NAME=LOW:HIGH:START"; throws std::invalid_argument naming the text, the
+// name and what is allowed (a known name, LOW < HIGH inside the parameter's range, START inside).
+FreeParameter parse_free_parameter(const std::string &text);
+
+// One combination of the discrete model choices the breakage fix offers.
+struct Variant {
+  tavares::T10Normalisation t10_norm = tavares::T10Normalisation::e50b;
+  tavares::ProgenyFamily progeny = tavares::ProgenyFamily::linear;
+  tavares::InheritedEnergy inherited = tavares::InheritedEnergy::discount;
+  std::string label() const;  // "t10_norm e50b, progeny linear, inherited discount"
+  std::string tag() const;    // "e50b-linear-discount" (file names)
+};
+std::string to_string(tavares::InheritedEnergy inherited);
+
+// Every combination of the given keyword values (each list non-empty; words as the fix takes them).
+std::vector<Variant> variants(const std::vector<std::string> &t10_norms,
+                              const std::vector<std::string> &progenies,
+                              const std::vector<std::string> &inherited);
+
+// The lines of an input/common/breakage.in-style file for these parameters and this variant:
+// the tav_* equal-style variables and the t10_norm and inherited index variables (which count only
+// when defined before input/common/feed.in). The progeny keyword rides on the t10_norm value, which
+// feed.in substitutes into the fix line. `header` lines are written first as comments.
+std::string breakage_include(const tavares::Parameters &p, const Variant &variant,
+                             const std::vector<std::string> &header = {});
+
+// ---- runs and the objective -----------------------------------------------------------------
+
+// What one simulated impact gives: % passing at the experiment's sieves, the largest body
+// (sieve size, mm, 0 when all is fines) and whether the particle broke.
+struct RunResult {
+  std::vector<double> passing;
+  double largest_mm = 0.0;
+  bool broken = false;
+};
+
+// The measures of a run's ledger at these sieves (sizes by `size`, default sieve size as a
+// laboratory sieve measures). Broken: more than one row, or a fines row.
+RunResult run_result(const Ledger &ledger, const std::vector<Sieve> &sieves,
+                     SizeDefinition size = SizeDefinition::d_sieve);
+
+// The mean over seeds of one experiment's runs, with the standard deviation of % passing.
+struct Simulated {
+  std::vector<double> passing, passing_sd;
+  double largest_mm = 0.0;
+  double fraction_broken = 0.0;
+  int runs = 0;
+};
+Simulated mean_of_runs(const std::vector<RunResult> &runs);
+
+struct ObjectiveWeights {
+  double largest = 1.0;  // weight of (100 (L_sim − L)/L)², when the experiment gives L
+  double broken = 1.0;   // weight of (100 (f_sim − f))², when the experiment gives f
+};
+
+// Residuals in percentage points: per sieve P_sim − P (%), per experiment the largest fragment
+// 100 (L_sim − L)/L and the fraction broken 100 (f_sim − f) (NaN where not measured), and the
+// objective J = Σ w r² / Σ w over all of them (sieve weights, then the ObjectiveWeights).
+struct Residuals {
+  double objective = 0.0;
+  std::vector<std::vector<double>> sieve;
+  std::vector<double> largest, broken;
+};
+Residuals residuals(const std::vector<Experiment> &experiments, const std::vector<Simulated> &simulated,
+                    const ObjectiveWeights &weights);
+
+// ---- the fit ------------------------------------------------------------------------------------
+
+// One run asked of the batch runner: experiment index, seed, and the candidate's parameters.
+struct RunRequest {
+  std::size_t experiment = 0;
+  int seed = 1;
+  tavares::Parameters parameters;
+  Variant variant;
+};
+// Gives the results of all requests, in order (it may run them in parallel and reuse cached ones).
+using BatchRunner = std::function<std::vector<RunResult>(const std::vector<RunRequest> &)>;
+
+struct Evaluation {
+  int number = 0;              // 1, 2, ... within its fit
+  std::vector<double> values;  // of the free parameters
+  double objective = 0.0;
+  bool best = false;           // the best so far when it was made
+};
+
+struct FitOptions {
+  tavares::Parameters base;        // fixed values; the free ones start from here
+  std::vector<FreeParameter> free;  // may be empty: the base is evaluated once
+  int seeds = 3;                    // seeds 1..seeds per experiment and candidate
+  int budget = 30;                  // most candidates evaluated
+  double xtol = 0.01;               // stop when a step moves every u less than this
+  std::string algorithm = "LN_SBPLX";  // any NLopt LN_* name
+  ObjectiveWeights weights;
+  std::function<void(const Variant &, const Evaluation &)> progress;  // after every candidate
+};
+
+struct Fit {
+  Variant variant;
+  tavares::Parameters parameters;  // the best candidate
+  std::vector<double> values;      // of the free parameters there
+  double objective = 0.0;          // its J (%²)
+  Residuals residuals;
+  std::vector<Simulated> simulated;
+  std::vector<Evaluation> history;
+  std::string stop;                // why the optimiser stopped
+  std::vector<std::string> notes;  // e.g. a value on its search bound
+};
+
+// Minimises J over the free parameters for one variant. Throws std::invalid_argument for an
+// unknown algorithm or parameters that the model refuses, and passes on the runner's errors.
+Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, const FitOptions &options,
+        const BatchRunner &runner);
+
+}  // namespace crush::calibration::dem
+
+#endif

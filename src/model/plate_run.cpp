@@ -1,0 +1,176 @@
+#include "model/plate_run.h"
+
+#include "model/process.h"
+#include "model/stl.h"
+#include "model/text.h"
+
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+#include <stdexcept>
+
+namespace crush::calibration::dem {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_text(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::invalid_argument(path + ": cannot read the file");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+double mesh_volume(const TriangleMesh &mesh) {
+  double v = 0.0;
+  for (const Triangle &t : mesh) v += t.a.dot(t.b.cross(t.c)) / 6.0;
+  return std::abs(v);
+}
+
+std::string file_name(const std::string &name) {
+  std::string s;
+  for (const char c : name) s += std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' ? c : '_';
+  return s;
+}
+
+// The last line of a log that names an error, for the message of a failed run.
+std::string error_line(const std::string &log) {
+  std::ifstream in(log);
+  std::string line, found;
+  while (std::getline(in, line))
+    if (line.find("ERROR") != std::string::npos && line.find("if \"") == std::string::npos) found = line;
+  return found;
+}
+
+}  // namespace
+
+std::string text_hash(const std::string &text) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (const unsigned char c : text) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char out[17];
+  std::snprintf(out, sizeof out, "%016llx", static_cast<unsigned long long>(h));
+  return out;
+}
+
+std::pair<std::string, std::string> parse_deck_var(const std::string &text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw std::invalid_argument("--deck-var " + text + ": allowed is NAME=VALUE (a -var of the plate deck, e.g. min_size=3e-3)");
+  const std::string name = text.substr(0, eq);
+  for (const std::string reserved : {"speed", "shape", "shape_file", "seed", "out", "t10_norm", "inherited"})
+    if (name == reserved)
+      throw std::invalid_argument("--deck-var " + text + ": " + name +
+                                  " is set by crush-calibrate itself (from the experiments file, the seeds and the variants)");
+  if (name.rfind("tav_", 0) == 0)
+    throw std::invalid_argument("--deck-var " + text + ": the breakage parameters are given by --set and --fit, not as deck variables");
+  return {name, text.substr(eq + 1)};
+}
+
+std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include) {
+  static const std::regex line(R"((^|\n)[ \t]*include[ \t]+input/common/breakage\.in[ \t]*(#[^\n]*)?(\n|$))");
+  std::smatch m;
+  if (!std::regex_search(deck_text, m, line))
+    throw std::invalid_argument(deck_name + ": no line 'include input/common/breakage.in'; the DEM fit puts its parameters "
+                                "right after it (use the impact plate deck or a deck that includes that file)");
+  const std::size_t end = static_cast<std::size_t>(m.position(0) + m.length(0));
+  const bool newline = m.str(3) == "\n";
+  return deck_text.substr(0, end) + (newline ? "" : "\n") + "include " + include + "\n" + deck_text.substr(end);
+}
+
+std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment &e, const std::string &root,
+                                                               const std::string &folder) {
+  int shape = e.shape;
+  if (shape == 0) {  // the §4 particle closest in mass
+    shape = 1;
+    for (int s = 2; s <= 7; ++s)
+      if (std::abs(shape_mass(s) - e.mass_kg) < std::abs(shape_mass(shape) - e.mass_kg)) shape = s;
+  }
+  std::vector<std::pair<std::string, std::string>> vars = {{"shape", std::to_string(shape)}};
+  const bool own_mass = e.shape != 0 && (e.mass_kg == 0.0 || std::abs(e.mass_kg / shape_mass(e.shape) - 1.0) < 1e-9);
+  if (own_mass) return vars;
+  const std::string source = e.shape == 0 ? e.stl : root + "/input/shapes/particle" + std::to_string(e.shape) + ".stl";
+  TriangleMesh mesh = read_stl(source);
+  const double volume = mesh_volume(mesh);
+  if (!(volume > 0.0)) throw std::invalid_argument(source + ": the STL encloses no volume");
+  const double scale = std::cbrt(e.mass_kg / (kLimestoneDensity * volume));
+  for (Triangle &t : mesh) {
+    t.a *= scale;
+    t.b *= scale;
+    t.c *= scale;
+  }
+  fs::create_directories(folder);
+  const std::string path = fs::absolute(folder + "/" + file_name(e.name) + ".stl").string();
+  write_stl(path, mesh, "particle of experiment " + e.name + ", " + number_text(e.mass_kg, 6) + " kg at 2700 kg/m3");
+  vars.emplace_back("shape_file", path);
+  return vars;
+}
+
+PlateRunner::PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, std::string cache)
+    : deck_(std::move(deck)), experiments_(std::move(experiments)), cache_(fs::absolute(cache).string()) {
+  if (deck_.liggghts.empty() || !fs::exists(deck_.liggghts))
+    throw std::invalid_argument("--liggghts " + deck_.liggghts + ": no such executable (build liggghts-crush first)");
+  deck_.liggghts = fs::absolute(deck_.liggghts).string();
+  deck_.root = fs::absolute(deck_.root).string();
+  const std::string deck_path = fs::path(deck_.deck).is_absolute() ? deck_.deck : deck_.root + "/" + deck_.deck;
+  if (!fs::exists(deck_path))
+    throw std::invalid_argument("--deck " + deck_.deck + ": not found under --root " + deck_.root +
+                                " (run from the repository root or give --root)");
+  deck_text_ = read_text(deck_path);
+  deck_with_include(deck_text_, deck_.deck, "check");  // refuses a deck without the include line
+  for (const Experiment &e : experiments_) particle_vars_.push_back(particle_vars(e, deck_.root, cache_ + "/particles"));
+}
+
+std::string PlateRunner::key(const RunRequest &r) const {
+  const Experiment &e = experiments_.at(r.experiment);
+  std::string k = "liggghts " + deck_.liggghts + "\ndeck " + deck_.deck + " " + text_hash(deck_text_) + "\n";
+  k += "speed " + number_text(e.speed) + "\nseed " + std::to_string(r.seed) + "\nmass " + number_text(e.mass_kg) + "\n";
+  for (const auto &[n, v] : particle_vars_.at(r.experiment)) k += "var " + n + " " + (n == "shape_file" ? text_hash(read_text(v)) : v) + "\n";
+  for (const auto &[n, v] : deck_.vars) k += "var " + n + " " + v + "\n";
+  k += breakage_include(r.parameters, r.variant);
+  return k;
+}
+
+std::string PlateRunner::folder(const RunRequest &r) const {
+  return cache_ + "/runs/" + r.variant.tag() + "/" + file_name(experiments_.at(r.experiment).name) + "-seed" +
+         std::to_string(r.seed) + "-" + text_hash(key(r));
+}
+
+RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
+  const Experiment &e = experiments_.at(r.experiment);
+  const std::string k = key(r);
+  const std::string dir = folder(r);
+  const bool done = fs::exists(dir + "/done") && read_text(dir + "/done") == k;
+  if (cached) *cached = done;
+  if (!done) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    write_text_atomically(dir + "/key.txt", k);
+    write_text_atomically(dir + "/breakage.in",
+                          breakage_include(r.parameters, r.variant,
+                                           {"Breakage parameters of one candidate of crush-calibrate dem (docs/calibration.md)",
+                                            r.variant.label()}));
+    write_text_atomically(dir + "/in.deck", deck_with_include(deck_text_, deck_.deck, dir + "/breakage.in"));
+    std::vector<std::string> argv = {deck_.liggghts, "-in", dir + "/in.deck", "-log", dir + "/log.liggghts",
+                                     "-screen", dir + "/screen.txt", "-var", "speed", number_text(e.speed),
+                                     "-var", "seed", std::to_string(r.seed), "-var", "out", dir};
+    for (const auto &[n, v] : particle_vars_.at(r.experiment)) argv.insert(argv.end(), {"-var", n, v});
+    for (const auto &[n, v] : deck_.vars) argv.insert(argv.end(), {"-var", n, v});
+    const int status = run_program(argv, deck_.root);
+    if (status != 0 || !fs::exists(dir + "/ledger.csv")) {
+      const std::string error = error_line(dir + "/log.liggghts");
+      throw std::runtime_error("the plate run in " + dir + " failed (exit status " + std::to_string(status) + "; see " + dir +
+                               "/log.liggghts" + (error.empty() ? "" : ": " + error) + ")");
+    }
+    write_text_atomically(dir + "/done", k);
+  }
+  return run_result(read_ledger(dir + "/ledger.csv"), e.sieves, deck_.size);
+}
+
+}  // namespace crush::calibration::dem

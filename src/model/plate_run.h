@@ -1,0 +1,75 @@
+// Runs of the impact plate deck (input/impact_plate/in.impact_plate) for the DEM calibration
+// (docs/calibration.md, "DEM fit"): one run per (candidate parameters, variant, experiment, seed).
+// Each run has its own folder under the cache, named by a hash of everything that decides it
+// (deck text, breakage include, -var options, particle file). The folder holds
+//   in.deck       the deck with `include <folder>/breakage.in` right after its
+//                 `include input/common/breakage.in`
+//   breakage.in   the candidate's parameters (calibration_dem.h: breakage_include)
+//   key.txt       the text that was hashed
+//   ledger.csv, events.csv, ..., log.liggghts, screen.txt   what the deck writes
+//   done          written after the deck ended with status 0: a finished run, read again instead
+//                 of being run again (so an interrupted calibration resumes)
+// The product is read with the ledger reader of src/model (read_ledger, run_result).
+#ifndef CRUSH_MODEL_PLATE_RUN_H
+#define CRUSH_MODEL_PLATE_RUN_H
+
+#include "model/calibration_dem.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace crush::calibration::dem {
+
+struct PlateDeck {
+  std::string liggghts;  // the liggghts-crush executable
+  std::string deck = "input/impact_plate/in.impact_plate";
+  std::string root = ".";  // folder the deck's includes are relative to (the repository root)
+  std::vector<std::pair<std::string, std::string>> vars;  // further -var NAME VALUE
+  SizeDefinition size = SizeDefinition::d_sieve;
+};
+
+// "NAME=VALUE" -> {NAME, VALUE}; refuses the variables the runner sets itself (speed, shape,
+// shape_file, seed, out) and the breakage parameters (which go through breakage.in).
+std::pair<std::string, std::string> parse_deck_var(const std::string &text);
+
+// The deck text with `include INCLUDE` inserted after its `include input/common/breakage.in`
+// line; throws std::invalid_argument naming the deck when it has no such line.
+std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include);
+
+// The -var options of one experiment's particle: shape N, and shape_file FILE when the particle
+// is an STL or has a mass other than its shape's (then the shape's STL, or the user's, scaled
+// about its origin to that mass at 2700 kg/m³, is written to `folder`). For an STL the shape is
+// the particle of docs/model.md §4 closest in mass (the deck's first timestep comes from it;
+// fix crush/contact adapts it to the body).
+std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment &experiment, const std::string &root,
+                                                               const std::string &folder);
+
+class PlateRunner {
+ public:
+  // Checks the executable and the deck, writes the particle files under cache/particles.
+  PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, std::string cache);
+
+  // Runs (or reads back when finished before) one request; safe to call from several threads at
+  // once for different requests. Throws std::runtime_error naming the folder and the log when the
+  // deck fails. `cached` (optional) tells whether it was read back.
+  RunResult run(const RunRequest &request, bool *cached = nullptr) const;
+
+  // The folder of a request's run.
+  std::string folder(const RunRequest &request) const;
+
+ private:
+  std::string key(const RunRequest &request) const;
+  PlateDeck deck_;
+  std::string deck_text_;
+  std::vector<Experiment> experiments_;
+  std::vector<std::vector<std::pair<std::string, std::string>>> particle_vars_;
+  std::string cache_;
+};
+
+// 64-bit FNV-1a of the text, 16 hex digits (stable across builds, for folder names).
+std::string text_hash(const std::string &text);
+
+}  // namespace crush::calibration::dem
+
+#endif
