@@ -1,6 +1,7 @@
 // crush-post batch DIR...: runs grouped by parameter set, mean and 95 % confidence interval of each
 // measure, tables against rotor speed (rpm), aspect ratio (V) and face count (C).
 #include "post/post.h"
+#include "post/run_ledger.h"
 
 #include <boost/math/distributions/students_t.hpp>
 
@@ -100,9 +101,11 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
                                       const std::vector<std::string> &ignored_keys) {
   std::set<std::string> ignored(ignored_keys.begin(), ignored_keys.end());
   ignored.insert("e_dissipated");
+  ignored.insert("interrupted");  // incomplete runs (--allow-incomplete) join their parameter set
+  ignored.insert("tend");
   std::map<std::vector<std::pair<std::string, std::string>>, BatchGroup> groups;
   for (const std::string &path : find_ledgers(dirs)) {
-    const Ledger ledger = read_ledger(path);
+    const Ledger ledger = read_run_ledger(path);
     std::vector<std::pair<std::string, std::string>> key;
     for (const auto &kv : ledger.header.extra)
       if (!ignored.count(kv.first)) key.push_back(kv);

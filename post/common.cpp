@@ -1,15 +1,19 @@
 // crush-post: options, output files and process helpers shared by the sub-commands.
 #include "post/post.h"
+#include "post/run_ledger.h"
 
 #include "model/ledger.h"
 
 #include <cstdarg>
 #include <cstdio>
+#include <filesystem>
+#include <iostream>
 #include <stdexcept>
 
 namespace crush::post {
 namespace {
 std::vector<std::string> g_command_line;
+bool g_allow_incomplete = false;
 }
 
 ProductOptions MeasureOptions::product_options() const {
@@ -51,6 +55,30 @@ std::string format(const char *fmt, ...) {
 
 void set_command_line(int argc, char **argv) { g_command_line.assign(argv, argv + argc); }
 const std::vector<std::string> &command_line() { return g_command_line; }
+
+void set_allow_incomplete(bool allow) { g_allow_incomplete = allow; }
+bool allow_incomplete() { return g_allow_incomplete; }
+
+std::optional<std::string> incomplete_reason(const std::string &path, const LedgerHeader &header) {
+  if (const auto signal = header.find("interrupted")) {
+    std::string reason = "the run was interrupted by " + *signal + " at time " + format("%.6g", header.time) + " s";
+    if (const auto tend = header.number("tend")) reason += format(" of tend %.6g s", *tend);
+    return reason + " (resume it from its restart.interrupted, README: interrupted runs)";
+  }
+  const std::filesystem::path mark = std::filesystem::path(path).parent_path() / "FAILED";
+  if (std::filesystem::exists(mark))
+    return "the run failed: its folder has the mark " + mark.string() + " of scripts/sweep (see the run's log)";
+  return std::nullopt;
+}
+
+Ledger read_run_ledger(const std::string &path) {
+  Ledger ledger = read_ledger(path);
+  if (const auto reason = incomplete_reason(path, ledger.header)) {
+    if (!allow_incomplete()) throw std::runtime_error(path + ": " + *reason + "; --allow-incomplete reads it anyway");
+    std::cerr << "crush-post: warning: " << path << ": " << *reason << "; read anyway (--allow-incomplete)\n";
+  }
+  return ledger;
+}
 
 
 }  // namespace crush::post

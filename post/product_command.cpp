@@ -1,5 +1,6 @@
 // crush-post product LEDGER...: size distributions, sieve passing, t10, eta of one run.
 #include "post/post.h"
+#include "post/run_ledger.h"
 
 #include <filesystem>
 #include <iostream>
@@ -104,7 +105,7 @@ void setup_product(CLI::App &app) {
     std::vector<OutputFile> outputs;
     std::string table;
     for (const std::string &path : o->ledgers) {
-      const Product p = compute_product(read_ledger(path), options);
+      const Product p = compute_product(read_run_ledger(path), options);
       table += (table.empty() ? "" : "\n") + product_table(p, path);
       const std::string json = product_json(p, path).dump(2) + "\n";
       if (!o->json.empty()) outputs.push_back({o->json, json});

@@ -3,6 +3,7 @@
 // rendered off-screen with VTK. Debian's VTK 9.1 renders through X only, so without a DISPLAY the
 // command runs itself again under `xvfb-run -a` (package xvfb).
 #include "post/post.h"
+#include "post/run_ledger.h"
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
@@ -212,7 +213,7 @@ void setup_shapes(CLI::App &app) {
     }
     const std::string shapes_path =
         o->shapes.empty() ? (std::filesystem::path(o->ledger).parent_path() / "shapes.csv").string() : o->shapes;
-    const Ledger ledger = read_ledger(o->ledger);
+    const Ledger ledger = read_run_ledger(o->ledger);
     const BodyShapes shapes = read_shapes(shapes_path);
     const SizeDefinition size = parse_size_definition(o->size);
     const vtkSmartPointer<vtkPolyData> data = fragment_polydata(ledger, shapes, shapes_path, size);

@@ -1,0 +1,26 @@
+// crush-post: the ledgers of runs that ended as planned. A run that was interrupted (its ledger
+// header has interrupted=SIGNAL, written by liggghts-crush on SIGTERM/SIGINT) or failed (its folder
+// has the FAILED mark of scripts/sweep) left a product that is not the run's: reading one is an
+// error unless the command line says --allow-incomplete (then a warning names it).
+#ifndef CRUSH_POST_RUN_LEDGER_H
+#define CRUSH_POST_RUN_LEDGER_H
+
+#include "model/ledger.h"
+
+#include <optional>
+#include <string>
+
+namespace crush::post {
+
+void set_allow_incomplete(bool allow);
+bool allow_incomplete();
+
+// Why the run of this ledger is incomplete, in words; nullopt for a complete run.
+std::optional<std::string> incomplete_reason(const std::string &path, const LedgerHeader &header);
+
+// read_ledger, then the check above: throws std::runtime_error naming the file and the reason.
+Ledger read_run_ledger(const std::string &path);
+
+}  // namespace crush::post
+
+#endif
