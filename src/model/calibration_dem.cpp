@@ -358,12 +358,8 @@ std::string breakage_include(const Parameters &p, const Variant &variant, const 
   text += var("tav_gamma", p.gamma, "");
   text += var("tav_A", p.A, "   # %");
   text += var("tav_b_prime", p.b_prime, variant.t10_norm == tavares::T10Normalisation::dimensional ? "   # kg/J" : "");
-  // feed.in puts ${t10_norm} into the fix line, so the progeny keyword can follow the word.
-  const std::string norm = tavares::to_string(variant.t10_norm);
-  text += variant.progeny == tavares::ProgenyFamily::linear
-              ? "variable t10_norm        index " + norm + "\n"
-              : "variable t10_norm        index \"" + norm + " progeny " + tavares::to_string(variant.progeny) + "\"" +
-                    "   # the progeny keyword rides on t10_norm into the fix line of input/common/feed.in\n";
+  text += "variable t10_norm        index " + tavares::to_string(variant.t10_norm) + "\n";
+  text += "variable progeny         index " + tavares::to_string(variant.progeny) + "\n";
   text += "variable inherited       index " + dem::to_string(variant.inherited) + "\n";
   return text;
 }

@@ -97,9 +97,9 @@ std::vector<Variant> variants(const std::vector<std::string> &t10_norms,
                               const std::vector<std::string> &inherited);
 
 // The lines of an input/common/breakage.in-style file for these parameters and this variant:
-// the tav_* equal-style variables and the t10_norm and inherited index variables (which count only
-// when defined before input/common/feed.in). The progeny keyword rides on the t10_norm value, which
-// feed.in substitutes into the fix line. `header` lines are written first as comments.
+// the tav_* equal-style variables and the t10_norm, progeny and inherited index variables (which
+// count only when defined before input/common/feed.in; a feed.in without `progeny ${progeny}` on
+// its fix line ignores progeny, see plate_run.h). `header` lines are written first as comments.
 std::string breakage_include(const tavares::Parameters &p, const Variant &variant,
                              const std::vector<std::string> &header = {});
 

@@ -49,7 +49,7 @@ std::string error_line(const std::string &log) {
 }  // namespace
 
 std::string text_hash(const std::string &text) {
-  std::uint64_t h = 1469598103934665603ull;
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a offset basis
   for (const unsigned char c : text) {
     h ^= c;
     h *= 1099511628211ull;
@@ -82,6 +82,15 @@ std::string deck_with_include(const std::string &deck_text, const std::string &d
   const std::size_t end = static_cast<std::size_t>(m.position(0) + m.length(0));
   const bool newline = m.str(3) == "\n";
   return deck_text.substr(0, end) + (newline ? "" : "\n") + "include " + include + "\n" + deck_text.substr(end);
+}
+
+std::string feed_with_progeny(const std::string &feed_text, const std::string &family) {
+  const std::string anchor = "t10_norm ${t10_norm}";
+  const auto at = feed_text.find(anchor);
+  if (at == std::string::npos)
+    throw std::invalid_argument("input/common/feed.in: no 't10_norm ${t10_norm}' on the breakage fix line, so the progeny family "
+                                "cannot be set; allowed here is --progeny linear");
+  return feed_text.substr(0, at + anchor.size()) + " progeny " + family + feed_text.substr(at + anchor.size());
 }
 
 std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment &e, const std::string &root,
@@ -124,6 +133,8 @@ PlateRunner::PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, st
                                 " (run from the repository root or give --root)");
   deck_text_ = read_text(deck_path);
   deck_with_include(deck_text_, deck_.deck, "check");  // refuses a deck without the include line
+  feed_text_ = read_text(deck_.root + "/input/common/feed.in");
+  feed_passes_progeny_ = feed_text_.find("${progeny}") != std::string::npos;
   for (const Experiment &e : experiments_) particle_vars_.push_back(particle_vars(e, deck_.root, cache_ + "/particles"));
 }
 
@@ -134,6 +145,7 @@ std::string PlateRunner::key(const RunRequest &r) const {
   for (const auto &[n, v] : particle_vars_.at(r.experiment)) k += "var " + n + " " + (n == "shape_file" ? text_hash(read_text(v)) : v) + "\n";
   for (const auto &[n, v] : deck_.vars) k += "var " + n + " " + v + "\n";
   k += breakage_include(r.parameters, r.variant);
+  if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) k += "feed " + text_hash(feed_text_) + "\n";
   return k;
 }
 
@@ -156,7 +168,15 @@ RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
                           breakage_include(r.parameters, r.variant,
                                            {"Breakage parameters of one candidate of crush-calibrate dem (docs/calibration.md)",
                                             r.variant.label()}));
-    write_text_atomically(dir + "/in.deck", deck_with_include(deck_text_, deck_.deck, dir + "/breakage.in"));
+    std::string deck_text = deck_with_include(deck_text_, deck_.deck, dir + "/breakage.in");
+    if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) {
+      static const std::regex feed_include(R"((^|\n)([ \t]*include[ \t]+)input/common/feed\.in)");
+      if (!std::regex_search(deck_text, feed_include))
+        throw std::invalid_argument(deck_.deck + ": no line 'include input/common/feed.in', so the progeny family cannot be set");
+      write_text_atomically(dir + "/feed.in", feed_with_progeny(feed_text_, tavares::to_string(r.variant.progeny)));
+      deck_text = std::regex_replace(deck_text, feed_include, "$1$2" + dir + "/feed.in");
+    }
+    write_text_atomically(dir + "/in.deck", deck_text);
     std::vector<std::string> argv = {deck_.liggghts, "-in", dir + "/in.deck", "-log", dir + "/log.liggghts",
                                      "-screen", dir + "/screen.txt", "-var", "speed", number_text(e.speed),
                                      "-var", "seed", std::to_string(r.seed), "-var", "out", dir};

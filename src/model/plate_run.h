@@ -5,6 +5,9 @@
 //   in.deck       the deck with `include <folder>/breakage.in` right after its
 //                 `include input/common/breakage.in`
 //   breakage.in   the candidate's parameters (calibration_dem.h: breakage_include)
+//   feed.in       only for a progeny other than linear while input/common/feed.in does not pass
+//                 `progeny ${progeny}` to the breakage fix: a copy of it with `progeny FAMILY` on
+//                 the fix line, which in.deck includes instead
 //   key.txt       the text that was hashed
 //   ledger.csv, events.csv, ..., log.liggghts, screen.txt   what the deck writes
 //   done          written after the deck ended with status 0: a finished run, read again instead
@@ -37,6 +40,10 @@ std::pair<std::string, std::string> parse_deck_var(const std::string &text);
 // line; throws std::invalid_argument naming the deck when it has no such line.
 std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include);
 
+// feed.in's text with `progeny FAMILY` after `t10_norm ${t10_norm}` on the breakage fix line;
+// throws std::invalid_argument when that text is not there.
+std::string feed_with_progeny(const std::string &feed_text, const std::string &family);
+
 // The -var options of one experiment's particle: shape N, and shape_file FILE when the particle
 // is an STL or has a mass other than its shape's (then the shape's STL, or the user's, scaled
 // about its origin to that mass at 2700 kg/m³, is written to `folder`). For an STL the shape is
@@ -61,7 +68,8 @@ class PlateRunner {
  private:
   std::string key(const RunRequest &request) const;
   PlateDeck deck_;
-  std::string deck_text_;
+  std::string deck_text_, feed_text_;
+  bool feed_passes_progeny_ = false;
   std::vector<Experiment> experiments_;
   std::vector<std::vector<std::pair<std::string, std::string>>> particle_vars_;
   std::string cache_;

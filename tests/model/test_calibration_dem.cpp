@@ -1,0 +1,224 @@
+// DEM calibration without the DEM (src/model/calibration_dem.h, plate_run.h): the experiments file
+// reader and its errors, free parameters, the breakage include, the deck edits, the objective,
+// and the fit driven by a stand-in simulator whose truth is known.
+#include "model/calibration_dem.h"
+#include "model/plate_run.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+
+namespace crush::calibration::dem {
+namespace {
+
+std::string write_file(const std::string &name, const std::string &text) {
+  const auto dir = std::filesystem::temp_directory_path() / "crush_test_calibration_dem";
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / name).string();
+  std::ofstream(path) << text;
+  return path;
+}
+
+std::string error_of(const std::string &text) {
+  try {
+    read_experiments(write_file("bad.csv", text));
+  } catch (const std::invalid_argument &e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+const std::string kHeader = "experiment,shape,speed_m_per_s,sieve_mm,passing_percent\n";
+
+TEST(CalibrationDemExperiments, ReadsGroupsSortsAndConverts) {
+  const std::string path = write_file("good.csv",
+                                      "# comment\n"
+                                      "experiment,shape,size_m,speed_m_per_s,sieve_mm,passing_percent,weight,largest_mm,fraction_broken\n"
+                                      "a,5,0.02,25.2,9.5,40,1,15,0.9\n"
+                                      "a,5,0.02,25.2,2.36,10,2,,\n"
+                                      "b,7,,18,4.75,5,,,\n");
+  const std::vector<Experiment> e = read_experiments(path);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].name, "a");
+  EXPECT_EQ(e[0].shape, 5);
+  EXPECT_NEAR(e[0].mass_kg, 2700.0 * M_PI * 0.02 * 0.02 * 0.02 / 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(e[0].speed, 25.2);
+  ASSERT_EQ(e[0].sieves.size(), 2u);
+  EXPECT_DOUBLE_EQ(e[0].sieves[0].size_mm, 2.36);  // sorted by size
+  EXPECT_DOUBLE_EQ(e[0].sieves[0].weight, 2.0);
+  EXPECT_EQ(e[0].sieves[0].line, 4);
+  EXPECT_DOUBLE_EQ(*e[0].largest_mm, 15.0);
+  EXPECT_DOUBLE_EQ(*e[0].fraction_broken, 0.9);
+  EXPECT_EQ(e[1].shape, 7);
+  EXPECT_EQ(e[1].mass_kg, 0.0);  // the shape's own mass
+  EXPECT_FALSE(e[1].largest_mm.has_value());
+  EXPECT_DOUBLE_EQ(shape_mass(7), 0.0076);
+}
+
+TEST(CalibrationDemExperiments, ErrorsNameLineAndField) {
+  EXPECT_NE(error_of("experiment,shape,speed_m_per_s,sieve_mm\na,5,20,1\n").find(":1: the header lacks the column passing_percent"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,5,20,2.36,30\na,5,20,4.75,20\n")
+                .find(":3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,9,20,2.36,30\n").find(":2: field shape: '9' is not allowed; allowed is a particle 1..7"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,5,20,2.36,130\n").find(":2: field passing_percent: 130 is not allowed; allowed is a cumulative"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,5,fast,2.36,30\n").find(":2: field speed_m_per_s: 'fast' is not a number"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,5,20,2.36,30\na,5,25,4.75,40\n").find(":3: field speed_m_per_s: '25' differs from '20' on line 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,5,20,2.36\n").find(":2: 4 fields, the header has 5"), std::string::npos);
+  EXPECT_NE(error_of(kHeader + "a,missing.stl,20,2.36,30\n").find("field shape: cannot read the STL file 'missing.stl'"),
+            std::string::npos);
+  EXPECT_NE(error_of("experiment,shape,speed,sieve_mm,passing_percent\n").find(":1: unknown column 'speed'"), std::string::npos);
+}
+
+TEST(CalibrationDemParameters, FreeParameterScalesAndErrors) {
+  const FreeParameter a = parse_free_parameter("A=20:80");
+  EXPECT_EQ(a.name, "A");
+  EXPECT_TRUE(a.log_scale);  // a factor 4
+  EXPECT_NEAR(a.to_value(0.5), 40.0, 1e-12);
+  EXPECT_NEAR(a.to_unit(40.0), 0.5, 1e-12);
+  const FreeParameter phi = parse_free_parameter("phi=1:2:1.5");
+  EXPECT_FALSE(phi.log_scale);
+  EXPECT_DOUBLE_EQ(*phi.start, 1.5);
+  EXPECT_NEAR(phi.to_value(0.25), 1.25, 1e-12);
+  EXPECT_THROW(parse_free_parameter("alpha=1:2"), std::invalid_argument);
+  EXPECT_THROW(parse_free_parameter("A=80:20"), std::invalid_argument);
+  EXPECT_THROW(parse_free_parameter("A=20:120"), std::invalid_argument);  // A <= 100
+  EXPECT_THROW(parse_free_parameter("A=20:80:90"), std::invalid_argument);
+  tavares::Parameters p;
+  set_parameter(p, "b_prime", 0.7);
+  EXPECT_DOUBLE_EQ(parameter_value(p, "b_prime"), 0.7);
+}
+
+TEST(CalibrationDemParameters, VariantsAndBreakageInclude) {
+  const std::vector<Variant> v = variants({"e50b", "dimensional"}, {"linear", "gaudin-schumann"}, {"discount"});
+  ASSERT_EQ(v.size(), 4u);
+  EXPECT_EQ(v[1].tag(), "e50b-gaudin-schumann-discount");
+  EXPECT_THROW(variants({"e50b"}, {"cubic"}, {"discount"}), std::invalid_argument);
+  tavares::Parameters p;
+  p.A = 42.5;
+  const std::string text = breakage_include(p, v[3], {"hello"});
+  EXPECT_NE(text.find("# hello\n"), std::string::npos);
+  EXPECT_NE(text.find("variable tav_A           equal 42.5   # %\n"), std::string::npos);
+  EXPECT_NE(text.find("variable tav_b_prime     equal 0.033   # kg/J\n"), std::string::npos);
+  EXPECT_NE(text.find("variable t10_norm        index dimensional\n"), std::string::npos);
+  EXPECT_NE(text.find("variable progeny         index gaudin-schumann\n"), std::string::npos);
+  EXPECT_NE(text.find("variable inherited       index discount\n"), std::string::npos);
+}
+
+TEST(CalibrationDemDeck, IncludesAfterTheBreakageLineAndProgenyOnTheFixLine) {
+  const std::string deck = "units si\ninclude         input/common/breakage.in\nvariable x equal 1\n";
+  EXPECT_EQ(deck_with_include(deck, "d", "/r/breakage.in"),
+            "units si\ninclude         input/common/breakage.in\ninclude /r/breakage.in\nvariable x equal 1\n");
+  EXPECT_THROW(deck_with_include("units si\n# include input/common/breakage.in\n", "d", "x"), std::invalid_argument);
+  EXPECT_EQ(feed_with_progeny("fix crush all breakage/tavares t10_norm ${t10_norm} &\n", "beta"),
+            "fix crush all breakage/tavares t10_norm ${t10_norm} progeny beta &\n");
+  EXPECT_THROW(feed_with_progeny("fix crush all breakage/tavares\n", "beta"), std::invalid_argument);
+  EXPECT_EQ(parse_deck_var("min_size=3e-3"), std::make_pair(std::string("min_size"), std::string("3e-3")));
+  EXPECT_THROW(parse_deck_var("seed=3"), std::invalid_argument);
+  EXPECT_THROW(parse_deck_var("tav_A=3"), std::invalid_argument);
+  EXPECT_EQ(text_hash("a"), "af63dc4c8601ec8c");  // FNV-1a 64 of "a"
+}
+
+TEST(CalibrationDemObjective, WeightedMeanOfSquaredResiduals) {
+  Experiment e;
+  e.sieves = {{1.0, 10.0, 1.0, 2}, {4.0, 50.0, 3.0, 3}};
+  e.largest_mm = 10.0;
+  e.fraction_broken = 1.0;
+  Simulated s = mean_of_runs({{{12.0, 50.0}, 11.0, true}, {{16.0, 54.0}, 13.0, false}});
+  EXPECT_DOUBLE_EQ(s.passing[0], 14.0);
+  EXPECT_NEAR(s.passing_sd[0], std::sqrt(8.0), 1e-12);
+  EXPECT_DOUBLE_EQ(s.fraction_broken, 0.5);
+  const Residuals r = residuals({e}, {s}, {1.0, 0.5});
+  EXPECT_DOUBLE_EQ(r.sieve[0][0], 4.0);
+  EXPECT_DOUBLE_EQ(r.sieve[0][1], 2.0);
+  EXPECT_DOUBLE_EQ(r.largest[0], 20.0);   // 100 (12 − 10)/10
+  EXPECT_DOUBLE_EQ(r.broken[0], -50.0);   // 100 (0.5 − 1)
+  EXPECT_NEAR(r.objective, (16.0 + 3.0 * 4.0 + 400.0 + 0.5 * 2500.0) / (1.0 + 3.0 + 1.0 + 0.5), 1e-12);
+}
+
+// Stand-in for the plate: events at x = e/Ê of 1, 2 and 4 (a spread that tells A from b′), each
+// giving the linear progeny curve of t10 = A [1 − exp(−b′ x)]; seeds shift x a little.
+std::vector<RunResult> stand_in(const std::vector<Experiment> &experiments, const std::vector<RunRequest> &requests,
+                                int &calls) {
+  ++calls;
+  std::vector<RunResult> out;
+  for (const RunRequest &r : requests) {
+    const Experiment &e = experiments.at(r.experiment);
+    RunResult result;
+    for (const Sieve &s : e.sieves) {
+      double p = 0.0;
+      for (const double x : {1.0, 2.0, 4.0}) {
+        const double t10 = r.parameters.A * (1.0 - std::exp(-r.parameters.b_prime * x * e.speed / 20.0 * (1.0 + 0.01 * r.seed)));
+        p += std::min(100.0, 10.0 * t10 * s.size_mm / 18.5) / 3.0;
+      }
+      result.passing.push_back(p);
+    }
+    result.broken = true;
+    out.push_back(result);
+  }
+  return out;
+}
+
+TEST(CalibrationDemFit, RecoversKnownParametersFromAStandIn) {
+  std::vector<Experiment> experiments(2);
+  for (int i = 0; i < 2; ++i) {
+    experiments[i].name = i ? "fast" : "slow";
+    experiments[i].shape = 5;
+    experiments[i].speed = i ? 30.0 : 15.0;
+    for (const double s : {0.5, 1.0, 1.5}) experiments[i].sieves.push_back({s, 0.0, 1.0, 0});
+  }
+  tavares::Parameters truth;
+  truth.A = 30.0;
+  truth.b_prime = 0.5;
+  int calls = 0;
+  std::vector<RunRequest> requests;
+  for (std::size_t e = 0; e < 2; ++e)
+    for (int seed = 1; seed <= 2; ++seed) requests.push_back({e, seed, truth, Variant{}});
+  const std::vector<RunResult> measured = stand_in(experiments, requests, calls);
+  for (std::size_t e = 0; e < 2; ++e) {
+    const Simulated m = mean_of_runs({measured[2 * e], measured[2 * e + 1]});
+    for (std::size_t k = 0; k < 3; ++k) experiments[e].sieves[k].passing = m.passing[k];
+  }
+  FitOptions options;
+  options.free = {parse_free_parameter("A=10:90:50"), parse_free_parameter("b_prime=0.1:3:1")};
+  options.seeds = 2;
+  options.budget = 80;
+  options.xtol = 1e-4;
+  int progress = 0;
+  options.progress = [&](const Variant &, const Evaluation &ev) { EXPECT_EQ(ev.number, ++progress); };
+  calls = 0;
+  const Fit fit_result = dem::fit(experiments, Variant{}, options,
+                                  [&](const std::vector<RunRequest> &r) {
+                                    EXPECT_EQ(r.size(), 4u);
+                                    EXPECT_EQ(r[1].seed, 2);
+                                    EXPECT_EQ(r[2].experiment, 1u);
+                                    return stand_in(experiments, r, calls);
+                                  });
+  EXPECT_NEAR(fit_result.parameters.A, 30.0, 0.3);
+  EXPECT_NEAR(fit_result.parameters.b_prime, 0.5, 0.005);
+  EXPECT_LT(fit_result.objective, 1e-3);
+  EXPECT_EQ(static_cast<int>(fit_result.history.size()), calls);
+  EXPECT_LE(calls, 80);
+  EXPECT_EQ(progress, calls);
+  EXPECT_TRUE(fit_result.notes.empty());
+  // A bound that excludes the truth: the fit ends on it and says so.
+  options.free[0] = parse_free_parameter("A=40:90:50");
+  options.progress = nullptr;
+  const Fit bounded = dem::fit(experiments, Variant{}, options, [&](const std::vector<RunRequest> &r) { return stand_in(experiments, r, calls); });
+  ASSERT_FALSE(bounded.notes.empty());
+  EXPECT_NE(bounded.notes[0].find("A = "), std::string::npos);
+  EXPECT_THROW(dem::fit(experiments, Variant{}, [&] { FitOptions o = options; o.algorithm = "GN_DIRECT"; return o; }(),
+                        [&](const std::vector<RunRequest> &r) { return stand_in(experiments, r, calls); }),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace crush::calibration::dem
