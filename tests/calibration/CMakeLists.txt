@@ -27,3 +27,45 @@ add_test(NAME calibrate.input.no_file
 add_test(NAME calibrate.input.bad_set
          COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--set foo=1: allowed is KEY=VALUE with KEY one of e_inf, d0, phi, sigma2, emax_ratio"
                  lab --set foo=1 --strength ${CAL_DIR}/bad/one_size.csv)
+
+# crush-calibrate dem (docs/calibration.md, "DEM fit"): synthetic truth recovered, outputs, resume
+# from the cache (dem.sh, about 1-2 min on one core); bad experiment files and options named by
+# file, line and field (or option) before any run.
+add_test(NAME calibrate.dem.synthetic_A
+         COMMAND ${CAL_DIR}/dem.sh ${CALIBRATE} ${CMAKE_CURRENT_BINARY_DIR}/dem
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(calibrate.dem.synthetic_A PROPERTIES TIMEOUT 600)
+set(CRUSH_BAD_DEM
+    "dem_missing_column|dem_missing_column.csv:2: the header lacks the column passing_percent"
+    "dem_passing_falls|dem_passing_falls.csv:3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"
+    "dem_passing_range|dem_passing_range.csv:2: field passing_percent: 130 is not allowed. allowed is a cumulative mass % passing in"
+    "dem_speed_range|dem_speed_range.csv:2: field speed_m_per_s: -3 is not allowed. allowed is an impact speed in m/s in (0, 300"
+    "dem_unknown_shape|dem_unknown_shape.csv:2: field shape: 'cube' is not allowed. allowed is a particle 1..7 of docs/model.md"
+    "dem_speed_differs|dem_speed_differs.csv:3: field speed_m_per_s: '20' differs from '25.2' on line 2 of experiment plate"
+    "dem_fraction_range|dem_fraction_range.csv:2: field fraction_broken: 1.5 is not allowed. allowed is the fraction of particles that broke")
+foreach(entry ${CRUSH_BAD_DEM})
+  string(FIND "${entry}" "|" bar)
+  string(SUBSTRING "${entry}" 0 ${bar} name)
+  math(EXPR bar "${bar} + 1")
+  string(SUBSTRING "${entry}" ${bar} -1 pattern)
+  add_test(NAME calibrate.input.${name}
+           COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "${pattern}" dem --out ${CMAKE_CURRENT_BINARY_DIR}/dem_bad
+                   --experiments ${CAL_DIR}/bad/${name}.csv)
+endforeach()
+set(DEM_TEMPLATE ${CAL_DIR}/dem/synthetic_template.csv)
+set(CRUSH_BAD_DEM_OPTIONS
+    "fit_unknown|--fit foo=1:2: unknown parameter 'foo'. allowed are e_inf, d0, phi, sigma2, emax_ratio, gamma, A, b_prime|--fit|foo=1:2"
+    "fit_range|--fit A=20:120: the interval's end 120 is refused: tavares: A = 120 is not allowed|--fit|A=20:120"
+    "set_unknown|--set foo=1: allowed is KEY=VALUE with KEY one of e_inf|--set|foo=1"
+    "deck_var_reserved|--deck-var seed=3: seed is set by crush-calibrate itself|--deck-var|seed=3"
+    "progeny_beta|--progeny beta: the plate deck cannot pass a beta_table|--progeny|beta")
+foreach(entry ${CRUSH_BAD_DEM_OPTIONS})
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 name)
+  list(GET fields 1 pattern)
+  list(GET fields 2 option)
+  list(GET fields 3 value)
+  add_test(NAME calibrate.input.dem_${name}
+           COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "${pattern}" dem --out ${CMAKE_CURRENT_BINARY_DIR}/dem_bad
+                   --experiments ${DEM_TEMPLATE} ${option} ${value})
+endforeach()
