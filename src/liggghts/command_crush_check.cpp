@@ -16,8 +16,9 @@
 //   -> ERROR: impact_plate: variable speed: -25.2 is not allowed; allowed is in (0, 200] m/s
 //
 //   crush/error MESSAGE...
-//     ends the run with "ERROR: MESSAGE" and exit status 1, for conditions `if` can test:
-//     if "${a} > ${b}" then "crush/error 'deck: a must not exceed b'"
+//     ends the run with "ERROR: MESSAGE" and exit status 1, for conditions `if` can test (numbers in
+//     it are shortened to 6 significant digits; no quotes around it, or ${...} stays as it is):
+//     if "${a} > ${b}" then "crush/error deck: variable a: ${a} is not allowed; allowed is <= ${b}"
 #include "liggghts/command_crush_check.h"
 
 #include <climits>
@@ -34,6 +35,7 @@
 #include "variable.h"
 
 #include "model/arguments.h"
+#include "model/text.h"
 
 namespace crush::glue {
 
@@ -123,9 +125,24 @@ void crush_check_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   }
 }
 
+namespace {
+// A word that is a number with more than 6 significant digits (as LIGGGHTS prints variables, %.15g),
+// shortened to 6; punctuation around it stays.
+std::string readable_word(const std::string &word) {
+  const auto begin = word.find_first_of("+-.0123456789");
+  if (begin == std::string::npos) return word;
+  const char *start = word.c_str() + begin;
+  char *end = nullptr;
+  const double value = std::strtod(start, &end);
+  const std::string number(start, static_cast<std::size_t>(end - start));
+  if (end == start || number.find_first_of("0123456789") == std::string::npos || number.size() <= 8) return word;
+  return word.substr(0, begin) + number_text(value, 6) + std::string(end);
+}
+}  // namespace
+
 void crush_error_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   std::string message;
-  for (int i = 0; i < narg; ++i) message += (i ? " " : "") + std::string(arg[i]);
+  for (int i = 0; i < narg; ++i) message += (i ? " " : "") + readable_word(arg[i]);
   lmp->error->all(FLERR, message.empty() ? "crush/error" : message.c_str());
 }
 

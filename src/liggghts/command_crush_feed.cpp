@@ -6,22 +6,40 @@
 //
 // The shape is the convex hull of the STL's vertices (metres, after scale), its orientation the
 // rotation of the STL frame into space; mass M rescales the shape to that mass at density RHO.
+//
+// Start checks: the placed polyhedron must lie inside the simulation box (non-periodic directions)
+// and must not overlap a mesh wall (fix mesh/surface), a primitive plane wall (fix wall/gran ...
+// primitive xplane|yplane|zplane), an atom, or a particle fed before and not yet created; the error
+// names the particle (feed N of the fix, its position) and the partner.
 #include "liggghts/command_crush_feed.h"
+
+#include <mpi.h>
 
 #include <Eigen/Geometry>
 #include <climits>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
 #include "error.h"
+#include "fix_mesh_surface.h"
+#include "fix_wall_gran.h"
 #include "lammps.h"
 #include "modify.h"
+#include "primitive_wall.h"
+#include "tri_mesh.h"
+#include "update.h"
 
 #include "liggghts/fix_breakage_tavares.h"
 #include "model/arguments.h"
+#include "model/overlap.h"
 #include "model/stl.h"
+#include "model/text.h"
 
 namespace crush::glue {
 
@@ -36,6 +54,78 @@ Eigen::Vector3d read_vector(const KeywordArgs &a, const std::string &unit) {
   Eigen::Vector3d v;
   for (int k = 0; k < 3; ++k) v[k] = args::real(a.keyword(), a.value(k), Range::any(), unit);
   return v;
+}
+
+// Particles fed since the last run (they become atoms at its first step), per fix and instance.
+struct Queued {
+  ConvexPolyhedron placed;
+  int number;
+};
+struct FeedRecord {
+  long long step = -1;  // ntimestep of the queued feeds
+  int fed = 0;          // particles fed through this fix so far
+  std::vector<Queued> queued;
+};
+std::map<std::pair<LAMMPS_NS::LAMMPS *, std::string>, FeedRecord> g_feeds;
+
+std::string vector_text(const Eigen::Vector3d &v) {
+  return number_text(v.x(), 6) + " " + number_text(v.y(), 6) + " " + number_text(v.z(), 6);
+}
+
+// What the placed particle overlaps first (in the order below) on any rank, in words, or "".
+std::string first_overlap(LAMMPS_NS::LAMMPS *lmp, const ConvexPolyhedron &placed) {
+  std::string partner;
+  // Box: every vertex inside along the non-periodic directions.
+  const char *axis_name = "xyz";
+  for (int k = 0; k < 3 && partner.empty(); ++k) {
+    if (lmp->domain->periodicity[k]) continue;
+    double lo = INFINITY, hi = -INFINITY;
+    for (const auto &v : placed.vertices()) lo = std::min(lo, v[k]), hi = std::max(hi, v[k]);
+    if (lo < lmp->domain->boxlo[k] || hi > lmp->domain->boxhi[k])
+      partner = std::string("reaches outside the simulation box: it spans ") + axis_name[k] + " " + number_text(lo, 6) + " to " +
+                number_text(hi, 6) + " m, the box " + number_text(lmp->domain->boxlo[k], 6) + " to " +
+                number_text(lmp->domain->boxhi[k], 6) + " m";
+  }
+  // Mesh walls (each rank holds its own triangles) and primitive planes.
+  for (int i = 0; i < lmp->modify->nfix && partner.empty(); ++i) {
+    LAMMPS_NS::Fix *fix = lmp->modify->fix[i];
+    if (auto *mesh = dynamic_cast<LAMMPS_NS::FixMeshSurface *>(fix)) {
+      LAMMPS_NS::TriMesh *triangles = mesh->triMesh();
+      int hit = -1;
+      for (int t = 0; t < triangles->sizeLocal() && hit < 0; ++t) {
+        double node[3][3];
+        for (int j = 0; j < 3; ++j) triangles->node(t, j, node[j]);
+        if (triangle_overlaps(placed, Eigen::Vector3d(node[0]), Eigen::Vector3d(node[1]), Eigen::Vector3d(node[2]),
+                              1e-9))
+          hit = t;
+      }
+      int any = hit >= 0;
+      MPI_Allreduce(MPI_IN_PLACE, &any, 1, MPI_INT, MPI_MAX, lmp->world);
+      if (any) partner = std::string("overlaps the mesh of fix ") + fix->id + " (mesh/surface)";
+    } else if (auto *wall = dynamic_cast<LAMMPS_NS::FixWallGran *>(fix); wall && !wall->is_mesh_wall()) {
+      LAMMPS_NS::PrimitiveWall *plane = wall->primitiveWall();
+      if (!plane || plane->axis() >= 0) continue;  // axis() is that of a cylinder; planes have none
+      // Which side of the plane each vertex is on: resolveContact's delta points from the vertex to
+      // the plane along the plane's axis (its other components are 0).
+      bool below = false, above = false;
+      for (const auto &v : placed.vertices()) {
+        double x[3] = {v.x(), v.y(), v.z()}, delta[3] = {0, 0, 0};
+        const double distance = plane->resolveContact(x, 0.0, delta);
+        if (distance <= 1e-9) continue;
+        (delta[0] + delta[1] + delta[2] > 0.0 ? below : above) = true;
+      }
+      if (below && above) partner = std::string("overlaps the primitive wall of fix ") + fix->id;
+    }
+  }
+  if (!partner.empty()) return partner;
+  // Atoms (spheres of bodies already there, plain spheres).
+  long long atom_hit = 0;
+  for (int i = 0; i < lmp->atom->nlocal && !atom_hit; ++i)
+    if (sphere_overlaps(placed, Eigen::Vector3d(lmp->atom->x[i]), lmp->atom->radius ? lmp->atom->radius[i] : 0.0))
+      atom_hit = lmp->atom->tag[i];
+  MPI_Allreduce(MPI_IN_PLACE, &atom_hit, 1, MPI_LONG_LONG, MPI_MAX, lmp->world);
+  if (atom_hit) return "overlaps atom " + std::to_string(atom_hit) + " (a sphere of a body or a plain sphere already there)";
+  return "";
 }
 
 void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
@@ -99,6 +189,20 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   ConvexPolyhedron shape = ConvexPolyhedron::from_points(points);
   if (mass > 0.0) shape = shape.scaled(std::cbrt(mass / (particle.density * shape.volume())));
   particle.shape = shape;
+
+  FeedRecord &record = g_feeds[{lmp, arg[0]}];
+  if (record.step != lmp->update->ntimestep) record.queued.clear();  // a run created them since
+  record.step = lmp->update->ntimestep;
+  const int number = ++record.fed;
+  const ConvexPolyhedron placed = shape.transformed(particle.pose.rotation, particle.pose.centre);
+  const std::string name = "particle " + std::to_string(number) + " fed to fix " + arg[0] + " (" + shape_file +
+                           " at " + vector_text(particle.pose.centre) + " m)";
+  std::string partner = first_overlap(lmp, placed);
+  for (const Queued &q : record.queued)
+    if (partner.empty() && polyhedra_overlap(placed, q.placed))
+      partner = "overlaps particle " + std::to_string(q.number) + " fed to fix " + arg[0] + " before it";
+  if (!partner.empty()) throw std::invalid_argument(name + " " + partner + "; allowed is a start clear of walls, meshes, other bodies and inside the box");
+  record.queued.push_back({placed, number});
   fix->add_feed(particle);
 }
 

@@ -1,5 +1,6 @@
 #include "liggghts/hysteretic_contact.h"
 
+#include <cmath>
 #include <cstdlib>
 
 #include "contact_models.h"
@@ -7,6 +8,8 @@
 #include "fix_property_global.h"
 #include "lammps.h"
 #include "modify.h"
+
+#include "model/text.h"
 
 namespace crush::glue {
 
@@ -41,14 +44,13 @@ LAMMPS_NS::FixPropertyGlobal *find_global(LAMMPS_NS::LAMMPS *lmp, const char *na
 }  // namespace
 
 double optional_scalar_property(LAMMPS_NS::LAMMPS *lmp, const char *name, double fallback,
-                                double lo, double hi, const char *caller) {
+                                const crush::args::Range &allowed, const char *caller) {
   LAMMPS_NS::FixPropertyGlobal *fix = find_global(lmp, name, "scalar", 0, caller);
   if (!fix) return fallback;
   const double value = fix->compute_scalar();
-  if (!(value >= lo && value <= hi))
-    contact_error(lmp, std::string(caller) + ": " + name + " = " + std::to_string(value) +
-                           " is out of range; allowed is " + std::to_string(lo) + " to " +
-                           std::to_string(hi));
+  if (!(std::isfinite(value) && allowed.contains(value)))
+    contact_error(lmp, std::string(caller) + ": " + name + " = " + crush::number_text(value, 6) +
+                           " is not allowed; allowed is " + allowed.text());
   return value;
 }
 

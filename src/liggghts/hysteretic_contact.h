@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "model/arguments.h"
+
 namespace LAMMPS_NS {
 class LAMMPS;
 }
@@ -69,9 +71,9 @@ class ContactHandOver {
 };
 
 // Value of the optional `fix property/global NAME scalar V`, or `fallback` when the deck has none.
-// Stops with an error naming the property, the value and [lo, hi] when V is outside.
+// Stops with an error naming the property, the value and what `allowed` allows when V is outside.
 double optional_scalar_property(LAMMPS_NS::LAMMPS *lmp, const char *name, double fallback,
-                                double lo, double hi, const char *caller);
+                                const crush::args::Range &allowed, const char *caller);
 
 // Entry (i, j) (types from 1) of the optional `fix property/global NAME peratomtypepair n ...`;
 // false when the deck has none.

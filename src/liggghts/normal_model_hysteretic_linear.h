@@ -24,6 +24,7 @@
 
 #include "liggghts/hysteretic_contact.h"
 #include "model/contact_law.h"
+#include "model/text.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -54,19 +55,19 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
     for (int i = 1; i <= ntypes; ++i) {
       if (!(youngs_modulus_[i] > 0.0))
         crush::glue::contact_error(lmp, std::string(caller) + ": youngsModulus " +
-                                            std::to_string(youngs_modulus_[i]) + " of type " +
+                                            crush::number_text(youngs_modulus_[i], 6) + " of type " +
                                             std::to_string(i) + " must be > 0");
       for (int j = 1; j <= ntypes; ++j)
         if (!(restitution_[i][j] > 0.0 && restitution_[i][j] <= 1.0))
           crush::glue::contact_error(
               lmp, std::string(caller) + ": coefficientRestitution " +
-                       std::to_string(restitution_[i][j]) + " for types " + std::to_string(i) +
+                       crush::number_text(restitution_[i][j], 6) + " for types " + std::to_string(i) +
                        " " + std::to_string(j) + " is not allowed; use 0 < e <= 1");
     }
     residual_factor_ =
-        crush::glue::optional_scalar_property(lmp, "residualForceFactor", 0.0, 0.0, 0.999999, caller);
+        crush::glue::optional_scalar_property(lmp, "residualForceFactor", 0.0, {0.0, 1.0, false, true}, caller);
     softening_ =
-        crush::glue::optional_scalar_property(lmp, "stiffnessSoftening", 1.0, 1e-12, 1.0, caller);
+        crush::glue::optional_scalar_property(lmp, "stiffnessSoftening", 1.0, {0.0, 1.0, true, false}, caller);
   }
 
   double stressStrainExponent() override { return 1.0; }

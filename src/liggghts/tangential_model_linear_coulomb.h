@@ -25,6 +25,7 @@
 #include "liggghts/contact_energy_tally.h"
 #include "liggghts/hysteretic_contact.h"
 #include "model/contact_law.h"
+#include "model/text.h"
 
 namespace LIGGGHTS {
 namespace ContactModels {
@@ -53,20 +54,26 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
     dynamic_friction_.assign((ntypes + 1) * (ntypes + 1), 0.0);
     for (int i = 1; i <= ntypes; ++i)
       for (int j = 1; j <= ntypes; ++j) {
+        // Checked before mu_d, whose default and upper bound it is.
+        if (!(static_friction_[i][j] >= 0.0))
+          crush::glue::contact_error(
+              lmp, std::string(caller) + ": coefficientFriction (mu_s) " +
+                       crush::number_text(static_friction_[i][j], 6) + " for types " + std::to_string(i) +
+                       " " + std::to_string(j) + " is not allowed; use mu_s >= 0");
         double mu_d = static_friction_[i][j];
         if (crush::glue::optional_pair_property(lmp, "coefficientFrictionDynamic", ntypes, i, j,
                                                 mu_d, caller) &&
             !(mu_d >= 0.0 && mu_d <= static_friction_[i][j]))
           crush::glue::contact_error(
-              lmp, std::string(caller) + ": coefficientFrictionDynamic " + std::to_string(mu_d) +
+              lmp, std::string(caller) + ": coefficientFrictionDynamic " + crush::number_text(mu_d, 6) +
                        " for types " + std::to_string(i) + " " + std::to_string(j) +
                        " is not allowed; use 0 <= mu_d <= coefficientFriction (" +
-                       std::to_string(static_friction_[i][j]) + ")");
+                       crush::number_text(static_friction_[i][j], 6) + ")");
         dynamic_friction_[i * (ntypes + 1) + j] = mu_d;
       }
     ntypes_ = ntypes;
     stiffness_ratio_ =
-        crush::glue::optional_scalar_property(lmp, "tangentialStiffnessRatio", 1.0, 1e-12, 1e12, caller);
+        crush::glue::optional_scalar_property(lmp, "tangentialStiffnessRatio", 1.0, crush::args::Range::above(0.0), caller);
     energy_tally_.connect(modify);
   }
 
