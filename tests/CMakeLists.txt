@@ -84,6 +84,7 @@ function(crush_bad_input_entry entry name_var argument_var pattern_var)
 endfunction()
 
 add_subdirectory(post)
+add_subdirectory(output)
 add_subdirectory(calibration)
 
 # Contact model, further checks (tests/scenes/contact/*.sh; each says what it asserts).

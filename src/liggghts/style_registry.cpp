@@ -27,6 +27,7 @@
 #include "liggghts/fix_breakage_tavares.h"
 #include "liggghts/fix_crush_checkpoint.h"
 #include "liggghts/fix_crush_contact.h"
+#include "liggghts/fix_crush_output.h"
 #include "liggghts/fix_crush_rotor.h"
 
 namespace crush::glue {
@@ -62,6 +63,8 @@ const FixStyle kFixes[] = {
      "on SIGTERM/SIGINT: restart file and ledger marked interrupted; clock and kept variables across restarts"},
     {"crush/contact", &create_fix<LAMMPS_NS::FixCrushContact>,
      "per-sphere contact energy and largest normal force; contact timestep check"},
+    {"crush/output", &create_fix<LAMMPS_NS::FixCrushOutput>,
+     "rows and dumps at intervals of simulated time whatever the timestep; peak since the last row; .pvd collections"},
     {"crush/rotor", &create_fix<LAMMPS_NS::FixCrushRotor>,
      "turns a rotor mesh in jumps within a lag bound, exact wall velocity every step; holds while no body is near"},
 };
