@@ -433,6 +433,38 @@ Residuals residuals(const std::vector<Experiment> &experiments, const std::vecto
 
 // ---- the fit ---------------------------------------------------------------------------------------------
 
+namespace {
+
+// Point n ≥ 1 of the Halton sequence in [0, 1]^k (bases 2, 3, 5, ...).
+std::vector<double> halton_point(int n, std::size_t k) {
+  static const int primes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37};
+  if (k > sizeof primes / sizeof primes[0]) throw std::invalid_argument("dem fit: at most 12 free parameters");
+  std::vector<double> x;
+  for (std::size_t d = 0; d < k; ++d) {
+    double f = 1.0, r = 0.0;
+    for (int i = n; i > 0; i /= primes[d]) {
+      f /= primes[d];
+      r += f * (i % primes[d]);
+    }
+    x.push_back(r);
+  }
+  return x;
+}
+
+// Notes on values that ended on their search bound.
+Fit finish(Fit fit, const std::vector<FreeParameter> &free) {
+  for (std::size_t i = 0; i < free.size(); ++i) {
+    const double span = free[i].log_scale ? std::log(free[i].high / free[i].low) : free[i].high - free[i].low;
+    const double from_low = free[i].log_scale ? std::log(fit.values[i] / free[i].low) : fit.values[i] - free[i].low;
+    if (from_low < 0.01 * span || from_low > 0.99 * span)
+      fit.notes.push_back(free[i].name + " = " + number(fit.values[i]) + " lies on its search bound [" + number(free[i].low) + ", " +
+                          number(free[i].high) + "]: widen the interval");
+  }
+  return fit;
+}
+
+}  // namespace
+
 Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, const FitOptions &options, const BatchRunner &runner) {
   if (experiments.empty()) throw std::invalid_argument("dem fit: no experiments");
   if (options.seeds < 1) throw std::invalid_argument("dem fit: seeds must be >= 1");
@@ -441,6 +473,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
   const std::vector<FreeParameter> &free = options.free;
 
   Fit best;
+  std::vector<double> best_unit;
   best.variant = variant;
   best.objective = std::numeric_limits<double>::infinity();
   std::vector<Evaluation> history;
@@ -453,33 +486,49 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     for (std::size_t i = 0; i < free.size(); ++i) set_parameter(p, free[i].name, free[i].to_value(u[i]));
     return p;
   };
-  const std::function<double(const std::vector<double> &)> evaluate = [&](const std::vector<double> &u) {
-    const Parameters p = parameters_at(u);
+  // All runs of a batch of candidates go to the runner at once (so it can run them side by side).
+  const auto evaluate_batch = [&](const std::vector<std::vector<double>> &points) {
+    std::vector<Parameters> candidates;
     std::vector<RunRequest> requests;
-    for (std::size_t e = 0; e < experiments.size(); ++e)
-      for (int seed = 1; seed <= options.seeds; ++seed) requests.push_back({e, seed, p, variant});
+    for (const std::vector<double> &u : points) {
+      candidates.push_back(parameters_at(u));
+      for (std::size_t e = 0; e < experiments.size(); ++e)
+        for (int seed = 1; seed <= options.seeds; ++seed) requests.push_back({e, seed, candidates.back(), variant});
+    }
     const std::vector<RunResult> results = runner(requests);
     if (results.size() != requests.size()) throw std::runtime_error("dem fit: the runner returned a wrong number of results");
-    std::vector<Simulated> simulated;
-    for (std::size_t e = 0; e < experiments.size(); ++e)
-      simulated.push_back(mean_of_runs(std::vector<RunResult>(results.begin() + e * options.seeds,
-                                                              results.begin() + (e + 1) * options.seeds)));
-    Residuals r = residuals(experiments, simulated, options.weights);
-    Evaluation ev;
-    ev.number = static_cast<int>(history.size()) + 1;
-    for (std::size_t i = 0; i < free.size(); ++i) ev.values.push_back(free[i].to_value(u[i]));
-    ev.objective = r.objective;
-    ev.best = r.objective < best.objective;
-    if (ev.best) {
-      best.parameters = p;
-      best.values = ev.values;
-      best.objective = r.objective;
-      best.residuals = std::move(r);
-      best.simulated = std::move(simulated);
+    std::vector<double> objectives;
+    auto next = results.begin();
+    for (std::size_t c = 0; c < points.size(); ++c) {
+      std::vector<Simulated> simulated;
+      for (std::size_t e = 0; e < experiments.size(); ++e, next += options.seeds)
+        simulated.push_back(mean_of_runs(std::vector<RunResult>(next, next + options.seeds)));
+      Residuals r = residuals(experiments, simulated, options.weights);
+      Evaluation ev;
+      ev.number = static_cast<int>(history.size()) + 1;
+      for (std::size_t i = 0; i < free.size(); ++i) ev.values.push_back(free[i].to_value(points[c][i]));
+      ev.objective = r.objective;
+      ev.best = r.objective < best.objective;
+      if (ev.best) {
+        best.parameters = candidates[c];
+        best.values = ev.values;
+        best.objective = r.objective;
+        best.residuals = std::move(r);
+        best.simulated = std::move(simulated);
+        best_unit = points[c];
+      }
+      history.push_back(ev);
+      objectives.push_back(ev.objective);
+      if (options.progress) options.progress(variant, ev);
     }
-    history.push_back(ev);
-    if (options.progress) options.progress(variant, ev);
-    return ev.objective;
+    return objectives;
+  };
+  // A point met again (NLopt starts at the best design point) is not run or counted again.
+  std::map<std::vector<double>, double> seen;
+  const std::function<double(const std::vector<double> &)> evaluate = [&](const std::vector<double> &u) {
+    const auto it = seen.find(u);
+    if (it != seen.end()) return it->second;
+    return seen[u] = evaluate_batch({u})[0];
   };
 
   std::vector<double> u;
@@ -501,6 +550,20 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
       throw std::invalid_argument("--algorithm " + options.algorithm +
                                   ": allowed is an NLopt local derivative-free algorithm (LN_SBPLX, LN_NELDERMEAD, LN_BOBYQA, "
                                   "LN_COBYLA, ...)");
+    // Stage 1: the start and a Halton design over the search box, evaluated as one batch.
+    const int design = std::min(options.budget, options.design >= 0 ? options.design + 1 : 4 * static_cast<int>(free.size()) + 1);
+    std::vector<std::vector<double>> points = {u};
+    for (int n = 1; n < design; ++n) points.push_back(halton_point(n, free.size()));
+    const std::vector<double> design_objectives = evaluate_batch(points);
+    for (std::size_t i = 0; i < points.size(); ++i) seen[points[i]] = design_objectives[i];
+    u = best_unit;
+    const int left = options.budget - design;
+    if (left <= 0) {
+      best.stop = "budget of " + std::to_string(options.budget) + " candidates used by the design";
+      best.history = std::move(history);
+      return finish(best, free);
+    }
+    // Stage 2: the local optimiser from the best design point.
     nlopt::opt opt(algorithm, static_cast<unsigned>(free.size()));
     opt.set_lower_bounds(std::vector<double>(free.size(), 0.0));
     opt.set_upper_bounds(std::vector<double>(free.size(), 1.0));
@@ -509,9 +572,9 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     opt.set_min_objective(
         [](unsigned n, const double *x, double *, void *data) { return (*static_cast<Evaluate *>(data))(std::vector<double>(x, x + n)); },
         &objective);
-    opt.set_maxeval(options.budget);
+    opt.set_maxeval(left);
     opt.set_xtol_abs(options.xtol);
-    opt.set_initial_step(std::vector<double>(free.size(), 0.25));
+    opt.set_initial_step(std::vector<double>(free.size(), design > 1 ? 0.5 / std::pow(design, 1.0 / free.size()) : 0.25));
     double value = 0.0;
     nlopt::result result = nlopt::FAILURE;
     try {
@@ -530,14 +593,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     }
   }
   best.history = std::move(history);
-  for (std::size_t i = 0; i < free.size(); ++i) {
-    const double span = free[i].log_scale ? std::log(free[i].high / free[i].low) : free[i].high - free[i].low;
-    const double from_low = free[i].log_scale ? std::log(best.values[i] / free[i].low) : best.values[i] - free[i].low;
-    if (from_low < 0.01 * span || from_low > 0.99 * span)
-      best.notes.push_back(free[i].name + " = " + number(best.values[i]) + " lies on its search bound [" + number(free[i].low) +
-                           ", " + number(free[i].high) + "]: widen the interval");
-  }
-  return best;
+  return finish(best, free);
 }
 
 }  // namespace crush::calibration::dem

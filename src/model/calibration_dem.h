@@ -6,9 +6,9 @@
 //  - the objective: the weighted mean of squared differences between simulated (mean over seeds)
 //    and measured % passing at every sieve, plus optional terms for the largest fragment and the
 //    fraction broken, all in percentage points;
-//  - the fit: an NLopt derivative-free minimisation over the free parameters, in unit coordinates,
-//    that asks a caller-given batch runner for the runs of each candidate (so the runs can be
-//    simulated in parallel and cached by the caller, and tests can use a stand-in simulator).
+//  - the fit: a space-filling design of candidates evaluated side by side, then an NLopt local
+//    derivative-free minimisation from the best of them, in unit coordinates; a caller-given batch
+//    runner simulates the runs of the candidates (in parallel, cached), or a stand-in in tests.
 // No LIGGGHTS and no processes here: src/model/plate_run.h runs the deck.
 #ifndef CRUSH_MODEL_CALIBRATION_DEM_H
 #define CRUSH_MODEL_CALIBRATION_DEM_H
@@ -166,7 +166,11 @@ struct FitOptions {
   tavares::Parameters base;        // fixed values; the free ones start from here
   std::vector<FreeParameter> free;  // may be empty: the base is evaluated once
   int seeds = 3;                    // seeds 1..seeds per experiment and candidate
-  int budget = 30;                  // most candidates evaluated
+  int budget = 30;                  // most candidates evaluated, the design's included
+  // Stage 1: the start plus `design` points of a Halton sequence over the search box, all asked
+  // of the runner in one batch (-1: 4 per free parameter); stage 2: the local optimiser from the
+  // best of them, with steps of about half the design's spacing.
+  int design = -1;
   double xtol = 0.01;               // stop when a step moves every u less than this
   std::string algorithm = "LN_SBPLX";  // any NLopt LN_* name
   ObjectiveWeights weights;

@@ -607,7 +607,7 @@ struct DemOptions {
   std::string experiments, out, write_simulated;
   std::vector<std::string> fit, set, deck_vars;
   std::vector<std::string> t10_norms = {"e50b"}, progenies = {"linear"}, inherited = {"discount"};
-  int seeds = 3, budget = 30, jobs = 0;
+  int seeds = 3, budget = 30, jobs = 0, design = -1;
   double xtol = 0.01, weight_largest = 1.0, weight_broken = 1.0;
   std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts, deck = "input/impact_plate/in.impact_plate", root = ".";
   std::vector<std::string> formats = {"png", "svg"};
@@ -744,6 +744,7 @@ void run_dem(const DemOptions &o) {
   options.free = free;
   options.seeds = o.seeds;
   options.budget = o.budget;
+  options.design = o.design;
   options.xtol = o.xtol;
   options.algorithm = o.algorithm;
   options.weights = {o.weight_largest, o.weight_broken};
@@ -752,13 +753,10 @@ void run_dem(const DemOptions &o) {
   for (const dem::Variant &variant : variants) {
     fits.push_back(std::async(std::launch::async, [&, variant] {
       dem::FitOptions mine = options;
-      int last_cached = 0;
       double best = std::numeric_limits<double>::infinity();
       mine.progress = [&](const dem::Variant &v, const dem::Evaluation &ev) {
         std::lock_guard<std::mutex> lock(output);
         best = std::min(best, ev.objective);
-        cached_runs[v.tag()] += last_cached;
-        total_runs[v.tag()] += static_cast<int>(experiments.size()) * o.seeds;
         std::cout << "  [" << v.tag() << "] candidate " << ev.number << "/" << o.budget << ": " << values_text(free, ev.values)
                   << " -> J " << g4(ev.objective) << " (best " << g4(best) << "); runs " << cached_runs[v.tag()] << " of "
                   << total_runs[v.tag()] << " cached; " << seconds_text(elapsed()) << "\n"
@@ -774,7 +772,14 @@ void run_dem(const DemOptions &o) {
         h += "," + g(ev.objective) + "\n";
         write_text_atomically(o.out + "/history_" + v.tag() + ".csv", h);
       };
-      const dem::BatchRunner runner = [&](const std::vector<dem::RunRequest> &requests) { return parallel(requests, last_cached); };
+      const dem::BatchRunner runner = [&, variant](const std::vector<dem::RunRequest> &requests) {
+        int cached = 0;
+        std::vector<dem::RunResult> results = parallel(requests, cached);
+        std::lock_guard<std::mutex> lock(output);
+        cached_runs[variant.tag()] += cached;
+        total_runs[variant.tag()] += static_cast<int>(requests.size());
+        return results;
+      };
       return dem::fit(experiments, variant, mine, runner);
     }));
   }
@@ -1007,6 +1012,10 @@ int main(int argc, char **argv) {
       ->capture_default_str();
   dc->add_option("--seeds", demo->seeds, "seeds 1..N per experiment and candidate")->check(CLI::Range(1, 400))->capture_default_str();
   dc->add_option("--budget", demo->budget, "most candidates per variant")->check(CLI::Range(1, 100000))->capture_default_str();
+  dc->add_option("--design", demo->design,
+                 "candidates of the first, space-filling stage besides the start, run side by side (-1: 4 per free parameter)")
+      ->check(CLI::Range(-1, 100000))
+      ->capture_default_str();
   dc->add_option("--jobs", demo->jobs, "runs at a time (0: one per core)")->check(CLI::Range(0, 1024))->capture_default_str();
   dc->add_option("--algorithm", demo->algorithm, "NLopt local derivative-free algorithm")->capture_default_str();
   dc->add_option("--xtol", demo->xtol, "stop when steps are below this fraction of every search interval")

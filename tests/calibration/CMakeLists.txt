@@ -29,12 +29,16 @@ add_test(NAME calibrate.input.bad_set
                  lab --set foo=1 --strength ${CAL_DIR}/bad/one_size.csv)
 
 # crush-calibrate dem (docs/calibration.md, "DEM fit"): synthetic truth recovered, outputs, resume
-# from the cache (dem.sh, about 1-2 min on one core); bad experiment files and options named by
-# file, line and field (or option) before any run.
+# from the cache (dem.sh), the discrete choice that made the data found (dem_variants.sh), each
+# about 1 min on 2 cores; bad experiment files and options named by file, line and field (or
+# option) before any run.
 add_test(NAME calibrate.dem.synthetic_A
          COMMAND ${CAL_DIR}/dem.sh ${CALIBRATE} ${CMAKE_CURRENT_BINARY_DIR}/dem
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(calibrate.dem.synthetic_A PROPERTIES TIMEOUT 600)
+add_test(NAME calibrate.dem.variant_found
+         COMMAND ${CAL_DIR}/dem_variants.sh ${CALIBRATE} ${CMAKE_CURRENT_BINARY_DIR}/dem_variants
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(calibrate.dem.synthetic_A calibrate.dem.variant_found PROPERTIES TIMEOUT 600)
 set(CRUSH_BAD_DEM
     "dem_missing_column|dem_missing_column.csv:2: the header lacks the column passing_percent"
     "dem_passing_falls|dem_passing_falls.csv:3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"

@@ -2,7 +2,8 @@
 # crush-calibrate dem on synthetic truth (docs/calibration.md, "DEM fit"): "measurements" made by
 # the simulator itself (impact plate, particle 5 at 18 and 25 m/s, seeds 1-2, a coarse deck:
 # fragments below 3 mm are fines) at A = 30 %, b' = 0.5, e50b; then a fit of A from 50 (b' held)
-# on a budget of 10 candidates must recover A within 10 %. Every output is written, LIGGGHTS reads
+# in [12, 95] on a budget of 10 candidates (the start, 4 design points, 5 local steps) must
+# recover A within 10 %. Every output is written, LIGGGHTS reads
 # the breakage.in, and a second call reads every run back from the cache (the resume).
 # Usage: dem.sh CRUSH_CALIBRATE OUT (run from the repository root; liggghts-crush beside it)
 set -euo pipefail
@@ -13,7 +14,7 @@ deck=(--deck-var dump_dt=1 --deck-var series_dt=1e-3 --deck-var settle=1e-4 --de
       --deck-var spheres=4 --deck-var feed_spheres=10 --deck-var single_sphere_size=6e-3)
 "$exe" dem --experiments tests/calibration/dem/synthetic_template.csv --out "$out/truth" --set A=30 --set b_prime=0.5 \
   --seeds 2 "${deck[@]}" --no-plots --write-simulated "$out/truth.csv" > "$out/truth.txt"
-fit=("$exe" dem --experiments "$out/truth.csv" --out "$out/fit" --fit A=10:90:50 --set b_prime=0.5 --seeds 2 --budget 10
+fit=("$exe" dem --experiments "$out/truth.csv" --out "$out/fit" --fit A=12:95:50 --set b_prime=0.5 --seeds 2 --budget 10
      "${deck[@]}")
 start=$(date +%s)
 "${fit[@]}" | tee "$out/report.txt"

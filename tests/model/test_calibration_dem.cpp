@@ -195,19 +195,25 @@ TEST(CalibrationDemFit, RecoversKnownParametersFromAStandIn) {
   int progress = 0;
   options.progress = [&](const Variant &, const Evaluation &ev) { EXPECT_EQ(ev.number, ++progress); };
   calls = 0;
+  std::vector<std::size_t> batch_sizes;
   const Fit fit_result = dem::fit(experiments, Variant{}, options,
                                   [&](const std::vector<RunRequest> &r) {
-                                    EXPECT_EQ(r.size(), 4u);
+                                    batch_sizes.push_back(r.size());
                                     EXPECT_EQ(r[1].seed, 2);
                                     EXPECT_EQ(r[2].experiment, 1u);
+                                    EXPECT_EQ(r[0].parameters.A, r[3].parameters.A);  // one candidate's 4 runs
                                     return stand_in(experiments, r, calls);
                                   });
+  // The start and 8 design points in one batch (2 experiments x 2 seeds each), then one at a time.
+  ASSERT_GE(batch_sizes.size(), 2u);
+  EXPECT_EQ(batch_sizes[0], 36u);
+  EXPECT_EQ(batch_sizes[1], 4u);
   EXPECT_NEAR(fit_result.parameters.A, 30.0, 0.3);
   EXPECT_NEAR(fit_result.parameters.b_prime, 0.5, 0.005);
   EXPECT_LT(fit_result.objective, 1e-3);
-  EXPECT_EQ(static_cast<int>(fit_result.history.size()), calls);
-  EXPECT_LE(calls, 80);
-  EXPECT_EQ(progress, calls);
+  EXPECT_EQ(fit_result.history.size(), calls + 8u);
+  EXPECT_LE(fit_result.history.size(), 80u);
+  EXPECT_EQ(progress, static_cast<int>(fit_result.history.size()));
   EXPECT_TRUE(fit_result.notes.empty());
   // A bound that excludes the truth: the fit ends on it and says so.
   options.free[0] = parse_free_parameter("A=40:90:50");
