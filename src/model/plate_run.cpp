@@ -64,7 +64,7 @@ std::pair<std::string, std::string> parse_deck_var(const std::string &text) {
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw std::invalid_argument("--deck-var " + text + ": allowed is NAME=VALUE (a -var of the plate deck, e.g. min_size=3e-3)");
   const std::string name = text.substr(0, eq);
-  for (const std::string reserved : {"speed", "shape", "shape_file", "seed", "out", "t10_norm", "inherited"})
+  for (const std::string reserved : {"speed", "shape", "shape_file", "particle_stl", "seed", "out", "t10_norm", "inherited", "progeny"})
     if (name == reserved)
       throw std::invalid_argument("--deck-var " + text + ": " + name +
                                   " is set by crush-calibrate itself (from the experiments file, the seeds and the variants)");
@@ -74,13 +74,13 @@ std::pair<std::string, std::string> parse_deck_var(const std::string &text) {
 }
 
 std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include) {
-  static const std::regex line(R"((^|\n)[ \t]*include[ \t]+input/common/breakage\.in[ \t]*(#[^\n]*)?(\n|$))");
+  static const std::regex line(R"((^|\n)[ \t]*include[ \t]+(\$\{crush_root\}/)?input/common/breakage\.in[ \t]*(#[^\n]*)?(\n|$))");
   std::smatch m;
   if (!std::regex_search(deck_text, m, line))
     throw std::invalid_argument(deck_name + ": no line 'include input/common/breakage.in'; the DEM fit puts its parameters "
                                 "right after it (use the impact plate deck or a deck that includes that file)");
   const std::size_t end = static_cast<std::size_t>(m.position(0) + m.length(0));
-  const bool newline = m.str(3) == "\n";
+  const bool newline = m.str(4) == "\n";
   return deck_text.substr(0, end) + (newline ? "" : "\n") + "include " + include + "\n" + deck_text.substr(end);
 }
 
@@ -94,7 +94,7 @@ std::string feed_with_progeny(const std::string &feed_text, const std::string &f
 }
 
 std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment &e, const std::string &root,
-                                                               const std::string &folder) {
+                                                               const std::string &folder, const std::string &stl_var) {
   int shape = e.shape;
   if (shape == 0) {  // the §4 particle closest in mass
     shape = 1;
@@ -117,7 +117,7 @@ std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment 
   fs::create_directories(folder);
   const std::string path = fs::absolute(folder + "/" + file_name(e.name) + ".stl").string();
   write_stl(path, mesh, "particle of experiment " + e.name + ", " + number_text(e.mass_kg, 6) + " kg at 2700 kg/m3");
-  vars.emplace_back("shape_file", path);
+  vars.emplace_back(stl_var, path);
   return vars;
 }
 
@@ -135,14 +135,18 @@ PlateRunner::PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, st
   deck_with_include(deck_text_, deck_.deck, "check");  // refuses a deck without the include line
   feed_text_ = read_text(deck_.root + "/input/common/feed.in");
   feed_passes_progeny_ = feed_text_.find("${progeny}") != std::string::npos;
-  for (const Experiment &e : experiments_) particle_vars_.push_back(particle_vars(e, deck_.root, cache_ + "/particles"));
+  // The decks take a particle file as particle_stl (input/common/particle.in) or, before that
+  // variable, as shape_file.
+  const std::string particle_in = read_text(deck_.root + "/input/common/particle.in");
+  const std::string stl_var = particle_in.find("${particle_stl}") != std::string::npos ? "particle_stl" : "shape_file";
+  for (const Experiment &e : experiments_) particle_vars_.push_back(particle_vars(e, deck_.root, cache_ + "/particles", stl_var));
 }
 
 std::string PlateRunner::key(const RunRequest &r) const {
   const Experiment &e = experiments_.at(r.experiment);
   std::string k = "liggghts " + deck_.liggghts + "\ndeck " + deck_.deck + " " + text_hash(deck_text_) + "\n";
   k += "speed " + number_text(e.speed) + "\nseed " + std::to_string(r.seed) + "\nmass " + number_text(e.mass_kg) + "\n";
-  for (const auto &[n, v] : particle_vars_.at(r.experiment)) k += "var " + n + " " + (n == "shape_file" ? text_hash(read_text(v)) : v) + "\n";
+  for (const auto &[n, v] : particle_vars_.at(r.experiment)) k += "var " + n + " " + (n == "shape_file" || n == "particle_stl" ? text_hash(read_text(v)) : v) + "\n";
   for (const auto &[n, v] : deck_.vars) k += "var " + n + " " + v + "\n";
   k += breakage_include(r.parameters, r.variant);
   if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) k += "feed " + text_hash(feed_text_) + "\n";
@@ -170,7 +174,7 @@ RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
                                             r.variant.label()}));
     std::string deck_text = deck_with_include(deck_text_, deck_.deck, dir + "/breakage.in");
     if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) {
-      static const std::regex feed_include(R"((^|\n)([ \t]*include[ \t]+)input/common/feed\.in)");
+      static const std::regex feed_include(R"((^|\n)([ \t]*include[ \t]+)(\$\{crush_root\}/)?input/common/feed\.in)");
       if (!std::regex_search(deck_text, feed_include))
         throw std::invalid_argument(deck_.deck + ": no line 'include input/common/feed.in', so the progeny family cannot be set");
       write_text_atomically(dir + "/feed.in", feed_with_progeny(feed_text_, tavares::to_string(r.variant.progeny)));

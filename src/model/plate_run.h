@@ -33,24 +33,28 @@ struct PlateDeck {
 };
 
 // "NAME=VALUE" -> {NAME, VALUE}; refuses the variables the runner sets itself (speed, shape,
-// shape_file, seed, out) and the breakage parameters (which go through breakage.in).
+// shape_file, particle_stl, seed, out, t10_norm, inherited, progeny) and the breakage
+// parameters (which go through breakage.in).
 std::pair<std::string, std::string> parse_deck_var(const std::string &text);
 
 // The deck text with `include INCLUDE` inserted after its `include input/common/breakage.in`
-// line; throws std::invalid_argument naming the deck when it has no such line.
+// line (or `include ${crush_root}/input/common/breakage.in`); throws std::invalid_argument naming
+// the deck when it has no such line.
 std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include);
 
 // feed.in's text with `progeny FAMILY` after `t10_norm ${t10_norm}` on the breakage fix line;
 // throws std::invalid_argument when that text is not there.
 std::string feed_with_progeny(const std::string &feed_text, const std::string &family);
 
-// The -var options of one experiment's particle: shape N, and shape_file FILE when the particle
+// The -var options of one experiment's particle: shape N, and `stl_var` FILE (the deck's
+// variable for a particle file: particle_stl, or shape_file in older decks) when the particle
 // is an STL or has a mass other than its shape's (then the shape's STL, or the user's, scaled
 // about its origin to that mass at 2700 kg/m³, is written to `folder`). For an STL the shape is
 // the particle of docs/model.md §4 closest in mass (the deck's first timestep comes from it;
 // fix crush/contact adapts it to the body).
 std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment &experiment, const std::string &root,
-                                                               const std::string &folder);
+                                                               const std::string &folder,
+                                                               const std::string &stl_var = "particle_stl");
 
 class PlateRunner {
  public:

@@ -118,6 +118,8 @@ TEST(CalibrationDemDeck, IncludesAfterTheBreakageLineAndProgenyOnTheFixLine) {
   EXPECT_EQ(deck_with_include(deck, "d", "/r/breakage.in"),
             "units si\ninclude         input/common/breakage.in\ninclude /r/breakage.in\nvariable x equal 1\n");
   EXPECT_THROW(deck_with_include("units si\n# include input/common/breakage.in\n", "d", "x"), std::invalid_argument);
+  EXPECT_EQ(deck_with_include("include ${crush_root}/input/common/breakage.in", "d", "/r/b.in"),
+            "include ${crush_root}/input/common/breakage.in\ninclude /r/b.in\n");
   EXPECT_EQ(feed_with_progeny("fix crush all breakage/tavares t10_norm ${t10_norm} &\n", "beta"),
             "fix crush all breakage/tavares t10_norm ${t10_norm} progeny beta &\n");
   EXPECT_THROW(feed_with_progeny("fix crush all breakage/tavares\n", "beta"), std::invalid_argument);
