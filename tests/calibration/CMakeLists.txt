@@ -38,7 +38,7 @@ add_test(NAME calibrate.dem.synthetic_A
 add_test(NAME calibrate.dem.variant_found
          COMMAND ${CAL_DIR}/dem_variants.sh ${CALIBRATE} ${CMAKE_CURRENT_BINARY_DIR}/dem_variants
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(calibrate.dem.synthetic_A calibrate.dem.variant_found PROPERTIES TIMEOUT 600)
+set_tests_properties(calibrate.dem.synthetic_A calibrate.dem.variant_found PROPERTIES TIMEOUT 600 PROCESSORS 2)
 set(CRUSH_BAD_DEM
     "dem_missing_column|dem_missing_column.csv:2: the header lacks the column passing_percent"
     "dem_passing_falls|dem_passing_falls.csv:3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"
