@@ -16,6 +16,7 @@ if(CCACHE_PROGRAM)
 endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)       # CMAKE_INSTALL_BINDIR, CMAKE_INSTALL_DATADIR (the decks: share/liggghts-crush)
 include(CrushDependencies)    # Eigen3, voro++, Boost.Math, GTest, CLI11, nlohmann_json, VTK, MPI
 include(LiggghtsHeaders)      # staged LIGGGHTS headers + generated style headers -> target liggghts::liggghts
 
@@ -34,6 +35,17 @@ target_link_libraries(liggghts-crush PRIVATE crush_liggghts crush_warnings)
 # The executable exports its symbols so that the style re-registration hook in
 # src/liggghts/style_registry.cpp interposes on LIGGGHTS (see that file).
 set_target_properties(liggghts-crush PROPERTIES ENABLE_EXPORTS ON)
+
+# cmake --install BUILD [--prefix DIR]: the executables in bin/, the decks (input/: includes and
+# shapes), the tester meshes and the ParaView macro in share/liggghts-crush/, where liggghts-crush
+# finds them from any working directory (${crush_root}, src/liggghts/deck_root.h).
+install(TARGETS liggghts-crush crush-post crush-mesh crush-shape crush-calibrate
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY input meshes DESTINATION ${CMAKE_INSTALL_DATADIR}/liggghts-crush
+        USE_SOURCE_PERMISSIONS PATTERN "*.tmp" EXCLUDE)
+install(FILES post/paraview/crush_view.py DESTINATION ${CMAKE_INSTALL_DATADIR}/liggghts-crush/paraview)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md post/README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 include(CTest)
 if(BUILD_TESTING)

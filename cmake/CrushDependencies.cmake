@@ -45,6 +45,13 @@ crush_require(MPI_CXX_FOUND "MPI (Open MPI)" "libopenmpi-dev openmpi-bin")
 find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec)
 crush_require(MPIEXEC_PROGRAM "mpirun" openmpi-bin)
 
-find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOXML IOImage
+find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOGeometry IOXML IOImage
              RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
 crush_require(VTK_FOUND "VTK 9" libvtk9-dev)
+
+# Figures (crush-post plot, series; crush-calibrate): gnuplot with the pngcairo and svg terminals;
+# off-screen pictures without a display (crush-post shapes): xvfb-run and xauth.
+find_program(GNUPLOT_PROGRAM gnuplot)
+crush_require(GNUPLOT_PROGRAM "gnuplot" gnuplot-nox)
+find_program(XVFB_RUN_PROGRAM xvfb-run)
+crush_require(XVFB_RUN_PROGRAM "xvfb-run" "xvfb xauth")

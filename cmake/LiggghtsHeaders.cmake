@@ -4,11 +4,17 @@
 # folder first, so we stage a copy of all headers in the build tree, generate the missing files
 # there and overlay our fixed header on the copy.
 
-find_path(LIGGGHTS_SOURCE_INCLUDE_DIR lammps.h PATHS /usr/include/liggghts NO_DEFAULT_PATH)
-find_library(LIGGGHTS_LIBRARY liggghts)
+# A self-built LIGGGHTS-PUBLIC 3.8.0 (built as a shared library, without SUPERQUADRIC_ACTIVE_FLAG and
+# NONSPHERICAL_ACTIVE_FLAG, like Debian's): -DLIGGGHTS_ROOT=DIR, its headers in DIR/include/liggghts
+# or DIR/src, the library libliggghts.so in DIR/lib or DIR/src, the executable liggghts in DIR/bin.
+# Or give each: -DLIGGGHTS_SOURCE_INCLUDE_DIR=... -DLIGGGHTS_LIBRARY=... -DLIGGGHTS_EXECUTABLE=...
+set(LIGGGHTS_ROOT "" CACHE PATH "prefix or source tree of a self-built LIGGGHTS (default: Debian's package)")
+find_path(LIGGGHTS_SOURCE_INCLUDE_DIR lammps.h
+          PATHS ${LIGGGHTS_ROOT}/include/liggghts ${LIGGGHTS_ROOT}/src /usr/include/liggghts NO_DEFAULT_PATH)
+find_library(LIGGGHTS_LIBRARY liggghts HINTS ${LIGGGHTS_ROOT}/lib ${LIGGGHTS_ROOT}/src)
 crush_require(LIGGGHTS_SOURCE_INCLUDE_DIR "LIGGGHTS headers" libliggghts-dev)
 crush_require(LIGGGHTS_LIBRARY "LIGGGHTS library" libliggghts-dev)
-find_program(LIGGGHTS_EXECUTABLE liggghts)
+find_program(LIGGGHTS_EXECUTABLE liggghts HINTS ${LIGGGHTS_ROOT}/bin ${LIGGGHTS_ROOT}/src)
 crush_require(LIGGGHTS_EXECUTABLE "liggghts executable" liggghts)
 
 set(LIGGGHTS_STAGED_DIR ${CMAKE_BINARY_DIR}/liggghts-include)

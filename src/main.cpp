@@ -8,6 +8,7 @@
 #include "input.h"
 #include "lammps.h"
 
+#include "liggghts/deck_root.h"
 #include "liggghts/interruption.h"
 #include "liggghts/style_registry.h"
 #include "model/version.h"
@@ -43,6 +44,7 @@ int main(int argc, char **argv) {
   auto *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   crush::glue::silence_special_messages(lmp);
   crush::glue::register_styles(lmp);
+  crush::glue::define_deck_root(lmp);  // ${crush_root}: where the decks find their includes
   lmp->input->file();
   const int signal = crush::glue::interruption_signal();
   if (signal) crush::glue::finish_interrupted(lmp, signal);

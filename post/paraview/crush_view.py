@@ -4,7 +4,9 @@
 #
 # In the ParaView GUI: Macros > Import new macro... > this file; then cd to (or set CRUSH_RUN to) the
 # run folder and click the macro. From a shell (also off-screen, for a picture of the last dump):
-#   pvpython post/paraview/crush_view.py RUN_FOLDER [--screenshot FILE.png] [--color body_id|generation|body_size|normal_force]
+#   pvpython post/paraview/crush_view.py RUN_FOLDER [--screenshot FILE.png] [--interact]
+#       [--color body_id|generation|body_size|normal_force]
+#   (Debian: python3 with PYTHONPATH at an unpacked python3-paraview, README "Viewing a run in ParaView")
 #   paraview --script=post/paraview/crush_view.py        (uses $CRUSH_RUN or the current folder)
 # README ("Viewing a run in ParaView") says how to install ParaView beside this project's packages.
 import os
@@ -17,19 +19,22 @@ from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetAnimationScene, 
 def arguments():
     args = [a for a in sys.argv[1:] if a]
     run = os.environ.get("CRUSH_RUN", os.getcwd())
-    screenshot, color = None, "body_size"
+    screenshot, color, interact = None, "body_size", False
     i = 0
     while i < len(args):
         if args[i] == "--screenshot" and i + 1 < len(args):
             screenshot = args[i + 1]
             i += 2
+        elif args[i] == "--interact":
+            interact = True
+            i += 1
         elif args[i] == "--color" and i + 1 < len(args):
             color = args[i + 1]
             i += 2
         else:
             run = args[i]
             i += 1
-    return run, screenshot, color
+    return run, screenshot, color, interact
 
 
 def show_run(run, color="body_size"):
@@ -91,7 +96,7 @@ def show_run(run, color="body_size"):
 
 
 if __name__ in ("__main__", "__vtkconsole__"):
-    run, screenshot, color = arguments()
+    run, screenshot, color, interact = arguments()
     view, scene = show_run(run, color)
     if screenshot:
         scene.AnimationTime = scene.EndTime
@@ -100,3 +105,6 @@ if __name__ in ("__main__", "__vtkconsole__"):
         print("crush_view: wrote %s (t = %g s)" % (screenshot, scene.EndTime))
     else:
         Render(view)
+    if interact:
+        from paraview.simple import Interact
+        Interact(view)

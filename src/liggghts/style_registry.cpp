@@ -23,6 +23,7 @@
 
 #include "liggghts/command_crush_check.h"
 #include "liggghts/command_crush_feed.h"
+#include "liggghts/command_crush_stl.h"
 #include "liggghts/contact_styles.h"
 #include "liggghts/fix_breakage_tavares.h"
 #include "liggghts/fix_crush_checkpoint.h"
@@ -81,6 +82,8 @@ const CommandStyle kCommands[] = {
     {"crush/error", &crush_error_command, "ends the run with an error message (exit status 1)"},
     {"crush/feed", &crush_feed_command,
      "creates a particle (STL polyhedron as a sphere clump) tracked by fix breakage/tavares"},
+    {"crush/stl", &crush_stl_command,
+     "volume, mass, size and reach of a particle STL file (ASCII or binary) as deck variables"},
 };
 
 const StyleInfo kContactModels[] = {

@@ -1,5 +1,16 @@
 #include "model/stl.h"
 
+#include <vtkCallbackCommand.h>
+#include <vtkCellArray.h>
+#include <vtkCommand.h>
+#include <vtkExecutive.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+#include <vtkSTLReader.h>
+
+#include <cctype>
+#include <cstdint>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
@@ -36,7 +47,10 @@ void write_stl(const std::string &path, const TriangleMesh &mesh, const std::str
     throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
-TriangleMesh read_stl(const std::string &path) {
+namespace {
+
+// ASCII STL at double precision, with file:line in its errors.
+TriangleMesh read_ascii_stl(const std::string &path) {
   std::ifstream in(path);
   if (!in) throw std::runtime_error("cannot read STL file " + path);
   TriangleMesh mesh;
@@ -60,6 +74,64 @@ TriangleMesh read_stl(const std::string &path) {
   }
   if (!corners.empty())
     throw std::runtime_error(path + ": the number of vertices is not a multiple of three");
+  return mesh;
+}
+
+// Binary STL through VTK's vtkSTLReader, with point merging off so every triangle keeps its own
+// corners in file order; VTK's error messages are caught and thrown with the path.
+TriangleMesh read_binary_stl(const std::string &path) {
+  std::string vtk_error;
+  vtkNew<vtkCallbackCommand> on_error;
+  on_error->SetClientData(&vtk_error);
+  on_error->SetCallback([](vtkObject *, unsigned long, void *client, void *message) {
+    auto *text = static_cast<std::string *>(client);
+    if (text->empty() && message) *text = static_cast<const char *>(message);
+  });
+  vtkNew<vtkSTLReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->MergingOff();
+  reader->AddObserver(vtkCommand::ErrorEvent, on_error);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, on_error);
+  reader->Update();
+  vtkPolyData *data = reader->GetOutput();
+  if (!vtk_error.empty() || reader->GetErrorCode() != 0) {
+    std::string reason = vtk_error;
+    if (const std::size_t at = reason.find(": "); at != std::string::npos) reason = reason.substr(at + 2);
+    while (!reason.empty() && std::isspace(static_cast<unsigned char>(reason.back()))) reason.pop_back();
+    throw std::runtime_error("STL file " + path + " is not valid binary STL" +
+                             (reason.empty() ? std::string() : ": " + reason));
+  }
+  TriangleMesh mesh;
+  vtkCellArray *polys = data->GetPolys();
+  vtkNew<vtkIdList> corners;
+  for (polys->InitTraversal(); polys->GetNextCell(corners);) {
+    if (corners->GetNumberOfIds() != 3)
+      throw std::runtime_error("STL file " + path + ": a facet with " + std::to_string(corners->GetNumberOfIds()) +
+                               " corners; STL facets are triangles");
+    Eigen::Vector3d v[3];
+    for (int k = 0; k < 3; ++k) data->GetPoint(corners->GetId(k), v[k].data());
+    mesh.push_back({v[0], v[1], v[2]});
+  }
+  return mesh;
+}
+
+}  // namespace
+
+// A binary STL is exactly 84 + 50·N bytes, N the triangle count at byte 80 (its 80-byte header may
+// begin with "solid" like an ASCII file). VTK reads both formats, but keeps points as 32-bit floats:
+// ASCII files, such as the 12-digit shapes and meshes of this project, are read at double precision.
+TriangleMesh read_stl(const std::string &path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read STL file " + path);
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  std::uint32_t count = 0;
+  if (size >= 84) {
+    in.seekg(80);
+    in.read(reinterpret_cast<char *>(&count), 4);
+  }
+  TriangleMesh mesh = size >= 84 && size == 84 + 50ull * count ? read_binary_stl(path) : read_ascii_stl(path);
+  if (mesh.empty()) throw std::runtime_error("STL file " + path + " has no triangles (neither ASCII nor binary STL)");
   return mesh;
 }
 

@@ -1,4 +1,5 @@
-// Triangle meshes and the STL file format (ASCII), shared by the shape and mesh generators.
+// Triangle meshes and the STL file format, shared by the shape and mesh generators and crush/feed:
+// written as ASCII STL, read in ASCII or binary STL (what CAD tools write) through VTK.
 #ifndef CRUSH_MODEL_STL_H
 #define CRUSH_MODEL_STL_H
 
@@ -24,7 +25,9 @@ using TriangleMesh = std::vector<Triangle>;
 // naming the path when it cannot write.
 void write_stl(const std::string &path, const TriangleMesh &mesh, const std::string &solid_name);
 
-// Reads an ASCII STL file; throws std::runtime_error naming the path and line on malformed input.
+// Reads a binary STL file (VTK's vtkSTLReader; 32-bit floats, as the format stores them) or an ASCII
+// one (at double precision), triangles in file order with their own corners; throws
+// std::runtime_error naming the path (and line, for ASCII) when it cannot be read or is malformed.
 TriangleMesh read_stl(const std::string &path);
 
 }  // namespace crush

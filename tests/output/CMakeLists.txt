@@ -9,3 +9,9 @@ target_compile_definitions(test_output_files PRIVATE CRUSH_EXE="$<TARGET_FILE:li
                            CRUSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}" CRUSH_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(test_output_files liggghts-crush)
 gtest_discover_tests(test_output_files DISCOVERY_TIMEOUT 60 TEST_PREFIX output. PROPERTIES TIMEOUT 300)
+
+# cmake --install into a fresh prefix, then the plate deck run from another folder (short), also
+# with an own particle given as a binary STL file (its mass from the file).
+add_test(NAME output.install_plate
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_plate.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install)
+set_tests_properties(output.install_plate PROPERTIES TIMEOUT 300)
