@@ -2,6 +2,7 @@
 #include "post/post.h"
 #include "post/run_ledger.h"
 
+#include "model/arguments.h"
 #include "model/ledger.h"
 
 #include <cstdarg>
@@ -28,16 +29,31 @@ ProductOptions MeasureOptions::product_options() const {
   return o;
 }
 
+namespace {
+// A positive number in mm, refused with a readable message (CLI::PositiveNumber prints its range
+// with 309 digits).
+const CLI::Validator kPositiveMm(
+    [](std::string &text) -> std::string {
+      try {
+        args::real("", text, args::Range::above(0.0), "mm");
+        return "";
+      } catch (const std::invalid_argument &) {
+        return "'" + text + "' is not allowed; allowed is a number > 0 (mm)";
+      }
+    },
+    "MM > 0");
+}  // namespace
+
 void add_measure_options(CLI::App &command, MeasureOptions &options) {
   command.add_option("--size", options.size, "size of a fragment: d_eq (volume-equivalent diameter) or d_sieve")
       ->check(CLI::IsMember({"d_eq", "d_sieve"}))
       ->capture_default_str();
   command.add_option("--bin", options.bin_mm, "width in mm of the distribution and eta bins (from 0)")
-      ->check(CLI::PositiveNumber)
+      ->check(kPositiveMm)
       ->capture_default_str();
   command.add_option("--sieves", options.sieves_mm, "sieve apertures in mm, comma-separated")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(kPositiveMm);
 }
 
 void write_outputs(const std::vector<OutputFile> &files) {

@@ -34,6 +34,9 @@ void print_project_styles() {
 // Exit status: 0, 1 after an error (LIGGGHTS's), 128 + N after signal N (SIGTERM, SIGINT: the run
 // stops at the end of its step and writes what it has, see liggghts/interruption.h).
 int main(int argc, char **argv) {
+  // Line by line also into a pipe or file (scripts/sweep's screen.txt, `tail -f`), so that what a
+  // run printed is there when it is stopped or aborts.
+  std::setvbuf(stdout, nullptr, _IOLBF, BUFSIZ);
   crush::glue::install_signal_handlers();
   MPI_Init(&argc, &argv);
 

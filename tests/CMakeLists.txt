@@ -86,6 +86,7 @@ endfunction()
 add_subdirectory(post)
 add_subdirectory(output)
 add_subdirectory(calibration)
+add_subdirectory(reliability)
 
 # Contact model, further checks (tests/scenes/contact/*.sh; each says what it asserts).
 # Multisphere bodies: restitution of the equivalent plain sphere, stiffness from the body size.
@@ -125,15 +126,15 @@ function(crush_contact_expect name pattern count status)
                    "${pattern}" ${count} ${status})
 endfunction()
 crush_contact_expect(restitution_zero
-  "ERROR: model hysteretic/linear: coefficientRestitution 0.000000 for types 1 1 is not allowed; use 0 < e <= 1" 1 1)
+  "ERROR: model hysteretic/linear: coefficientRestitution 0 for types 1 1 is not allowed; use 0 < e <= 1" 1 1)
 crush_contact_expect(restitution_above_one
-  "ERROR: model hysteretic/linear: coefficientRestitution 1.200000 for types 1 1 is not allowed; use 0 < e <= 1" 1 1)
+  "ERROR: model hysteretic/linear: coefficientRestitution 1.2 for types 1 1 is not allowed; use 0 < e <= 1" 1 1)
 crush_contact_expect(dynamic_friction
-  "ERROR: tangential linear/coulomb: coefficientFrictionDynamic 0.600000 for types 1 1 is not allowed; use 0 <= mu_d <= coefficientFriction (0.500000)" 1 1)
+  "ERROR: tangential linear/coulomb: coefficientFrictionDynamic 0.6 for types 1 1 is not allowed; use 0 <= mu_d <= coefficientFriction (0.5)" 1 1)
 crush_contact_expect(residual_factor
-  "ERROR: model hysteretic/linear: residualForceFactor = 1.500000 is out of range; allowed is 0.000000 to 0.999999" 1 1)
+  "ERROR: model hysteretic/linear: residualForceFactor = 1.5 is not allowed; allowed is in .0, 1)" 1 1)
 crush_contact_expect(negative_modulus
-  "ERROR: model hysteretic/linear: youngsModulus -10000000.000000 of type 1 must be > 0" 1 1)
+  "ERROR: model hysteretic/linear: youngsModulus -1e+07 of type 1 must be > 0" 1 1)
 crush_contact_expect(dt_fraction
   "ERROR: fix crush/contact: keyword dt_fraction: 2 is not allowed; allowed is in (0, 1]" 1 1)
 crush_contact_expect(dt_fraction_text
@@ -223,14 +224,14 @@ add_test(NAME scene.settle_bad_value
                  -var out ${SCENE_OUT}/settle_bad_value
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(scene.settle_bad_value PROPERTIES PASS_REGULAR_EXPRESSION
-                     "ERROR: run_until_rest: settle = -1 is not allowed: use 0 \\(off\\) or a time > 0 \\(s\\)")
+                     "ERROR: run_until_rest: variable settle: -1 is not allowed. allowed is >= 0 s")
 # The rotary deck names a bad -var rotor and what is allowed (before it builds anything).
 add_test(NAME scene.rotary_bad_rotor
          COMMAND ${CRUSH_EXE} -in input/rotary_impact/in.rotary_impact -var rotor spinning -log none
                  -var out ${SCENE_OUT}/rotary_bad_rotor
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
-                     "ERROR: rotary_impact: rotor = spinning is not allowed: use fast, reference or static")
+                     "ERROR: rotary_impact: variable rotor: 'spinning' is not allowed. allowed are fast, reference, static")
 # (end of the scene checks)
 
 # fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage,

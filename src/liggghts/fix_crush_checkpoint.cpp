@@ -7,8 +7,11 @@
 #include "comm.h"
 #include "error.h"
 #include "input.h"
+#include "modify.h"
 #include "update.h"
 #include "variable.h"
+
+#include "liggghts/interruption.h"
 
 #include "model/arguments.h"
 #include "model/text.h"
@@ -38,6 +41,22 @@ FixCrushCheckpoint::FixCrushCheckpoint(LAMMPS *lmp, int narg, char **arg) : Fix(
     bad_argument(error, e.what());
   }
   restart_global = 1;
+  crush::glue::set_synchronised_stop(true);
+}
+
+FixCrushCheckpoint::~FixCrushCheckpoint() {
+  bool another = false;
+  for (int i = 0; i < modify->nfix; ++i)
+    if (modify->fix[i] != this && dynamic_cast<FixCrushCheckpoint *>(modify->fix[i])) another = true;
+  if (!another) crush::glue::set_synchronised_stop(false);
+}
+
+int FixCrushCheckpoint::setmask() { return FixConst::END_OF_STEP; }
+
+// Serially every step; under MPI every 20 steps, the same step on every rank.
+void FixCrushCheckpoint::end_of_step() {
+  if (comm->nprocs > 1 && update->ntimestep % 20 != 0) return;
+  crush::glue::agree_on_stop(lmp);
 }
 
 // The record: "time=T\nNAME=VALUE\n..." (shortest round-trip numbers), NUL-terminated.

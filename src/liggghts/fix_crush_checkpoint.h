@@ -5,7 +5,8 @@
 // When SIGTERM or SIGINT stops the run (liggghts-crush stops at the end of the current step, see
 // src/liggghts/interruption.h), liggghts-crush writes the restart file FILE, adds
 // `interrupted=SIGTERM tend=T` to the header of the ledger FILE (docs/model.md §9.1) and exits with
-// 128 + the signal number. The fix's own restart record carries the simulated time and the values of
+// 128 + the signal number. Under MPI the ranks agree every 20 steps whether one got a signal, so all
+// stop at the same step (src/liggghts/interruption.h). The fix's own restart record carries the simulated time and the values of
 // the equal-style variables named by `keep` (numbers the deck computed once, e.g. the mechanical
 // energy at the start); the same fix defined after read_restart sets LIGGGHTS's clock (thermo
 // keyword time, which read_restart alone restarts from step × dt), the timestep the run had (a
@@ -23,7 +24,9 @@ namespace LAMMPS_NS {
 class FixCrushCheckpoint : public Fix {
  public:
   FixCrushCheckpoint(LAMMPS *lmp, int narg, char **arg);
-  int setmask() override { return 0; }
+  ~FixCrushCheckpoint() override;
+  int setmask() override;
+  void end_of_step() override;
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
 

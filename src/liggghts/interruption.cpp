@@ -1,5 +1,6 @@
 #include "liggghts/interruption.h"
 
+#include <mpi.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -25,6 +26,7 @@ namespace crush::glue {
 namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
+volatile std::sig_atomic_t g_synchronised = 0;
 
 void write_text(int fd, const char *text) {
   const ssize_t ignored = write(fd, text, std::strlen(text));
@@ -38,7 +40,7 @@ void stop_handler(int signum) {
     _exit(128 + signum);
   }
   g_signal = signum;
-  LAMMPS_NS::SignalHandler::request_quit = true;
+  if (!g_synchronised) LAMMPS_NS::SignalHandler::request_quit = true;
   write_text(STDOUT_FILENO,
              signum == SIGINT ? "\nliggghts-crush: SIGINT: stopping at the end of this step\n"
                               : "\nliggghts-crush: SIGTERM: stopping at the end of this step\n");
@@ -82,6 +84,17 @@ void install_signal_handlers() {
 
 int interruption_signal() { return g_signal; }
 
+void set_synchronised_stop(bool on) { g_synchronised = on; }
+
+bool agree_on_stop(LAMMPS_NS::LAMMPS *lmp) {
+  int signal = g_signal;
+  MPI_Allreduce(MPI_IN_PLACE, &signal, 1, MPI_INT, MPI_MAX, lmp->world);
+  if (!signal) return false;
+  g_signal = signal;
+  LAMMPS_NS::SignalHandler::request_quit = true;
+  return true;
+}
+
 void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal) {
   LAMMPS_NS::Update *update = lmp->update;
   const bool ran = update && update->first_update;
@@ -115,3 +128,9 @@ void silence_special_messages(LAMMPS_NS::LAMMPS *lmp) {
 }
 
 }  // namespace crush::glue
+
+// See interruption.h: error->one's message reaches the screen and the log before the abort.
+extern "C" int MPI_Abort(MPI_Comm comm, int errorcode) {
+  std::fflush(nullptr);
+  return PMPI_Abort(comm, errorcode);
+}

@@ -19,6 +19,13 @@ void install_signal_handlers();
 // The signal that asked the run to stop, 0 if none.
 int interruption_signal();
 
+// Under MPI the ranks get the signal at different steps, and a rank that stops alone leaves the
+// others waiting. While a fix crush/checkpoint exists the handler only records the signal, and the
+// fix calls agree_on_stop() every few steps: the same step on every rank, it raises LIGGGHTS's
+// stop request everywhere if any rank got a signal. Returns whether it did.
+void set_synchronised_stop(bool on);
+bool agree_on_stop(LAMMPS_NS::LAMMPS *lmp);
+
 // Called on every rank after the input has stopped because of a signal: restart files, ledger
 // marks, one line saying what was written.
 void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal);
@@ -27,6 +34,10 @@ void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal);
 // messages" return a pointer into a destroyed string, error_special.h); they are made only for a
 // version text with "PUBLIC" in it, so this makes the instance's version text say "Public".
 void silence_special_messages(LAMMPS_NS::LAMMPS *lmp);
+
+// (interruption.cpp also defines MPI_Abort, over Open MPI's through the MPI profiling interface: it
+// flushes every stdio stream first, so the message of LIGGGHTS's error->one, still in the buffer of
+// a piped stdout or of the log file, is not lost when MPI_Abort ends the process.)
 
 }  // namespace crush::glue
 

@@ -1,4 +1,5 @@
 #include "model/ledger.h"
+#include "model/text.h"
 
 #include <charconv>
 #include <cmath>
@@ -298,8 +299,7 @@ Ledger read_ledger(const std::string &path) {
   if (!(std::abs(total - h.feed_mass) <= kLedgerMassTolerance * h.feed_mass))
     fail(first, "feed_mass = " + format_double(h.feed_mass) + " kg but the rows' masses add up to " +
                     format_double(total) + " kg (relative difference " +
-                    format_double(std::abs(total - h.feed_mass) / h.feed_mass) +
-                    ", allowed 1e-9)");
+                    number_text(std::abs(total - h.feed_mass) / h.feed_mass, 3) + ", allowed 1e-9)");
   return ledger;
 }
 

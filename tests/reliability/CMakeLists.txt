@@ -1,0 +1,178 @@
+# Bad input across decks, styles and tools (issue 19): each row is refused with the expected exit
+# status, a message naming the variable/keyword/file, the value and what is allowed, no crash, no
+# garbage bytes, no hang (TIMEOUT). Rows are "NAME|ARGUMENT|PATTERN" (crush_bad_input_entry); in a
+# PATTERN ". " stands for the "; " of the message and "?" for a square bracket (expect_refusal.sh).
+set(REFUSE ${CMAKE_CURRENT_SOURCE_DIR}/expect_refusal.sh)
+set(BAD_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
+
+# A deck run with -var arguments: liggghts-crush must stop with exit status 1 before it simulates.
+function(crush_bad_deck_table prefix deck)
+  foreach(entry ${ARGN})
+    crush_bad_input_entry("${entry}" name argument pattern)
+    separate_arguments(vars UNIX_COMMAND "${argument}")
+    add_test(NAME reliability.${prefix}.${name}
+             COMMAND ${REFUSE} 1 "ERROR: ${pattern}" ${CRUSH_EXE} -in ${deck} -log none -echo none
+                     -var out ${BAD_OUT}/${prefix}.${name} ${vars}
+             WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(reliability.${prefix}.${name} PROPERTIES TIMEOUT 120 LABELS bad_input)
+  endforeach()
+endfunction()
+
+crush_bad_deck_table(plate input/impact_plate/in.impact_plate
+  "speed_text|-var speed abc|impact_plate: variable speed: 'abc' is not a number. allowed is a number in (0, 200? m/s"
+  "speed_negative|-var speed -25.2|impact_plate: variable speed: -25.2 is not allowed. allowed is in (0, 200? m/s"
+  "speed_huge|-var speed 1e9|impact_plate: variable speed: 1e9 is not allowed. allowed is in (0, 200? m/s"
+  "tend_negative|-var tend -1|impact_plate: variable tend: -1 is not allowed. allowed is > 0 s"
+  "tend_text|-var tend 4ms|impact_plate: variable tend: '4ms' is not a number. allowed is a number > 0 s"
+  "gap_inside_plate|-var gap -0.01|impact_plate: variable gap: -0.01 is not allowed. allowed is 0 to 0.1 m"
+  "v_rest_huge|-var v_rest 1e9|impact_plate: variable v_rest: 1e9 is not allowed. allowed is 0 to 1 m/s"
+  "dump_dt_zero|-var dump_dt 0|impact_plate: variable dump_dt: 0 is not allowed. allowed is > 0 s"
+  "progress_dt_zero|-var progress_dt 0|impact_plate: variable progress_dt: 0 is not allowed. allowed is > 0 s"
+  "skin_zero|-var skin 0|impact_plate: variable skin: 0 is not allowed. allowed is in (0, 0.02? m"
+  "shape_range|-var shape 9|particle.in: variable shape: 9 is not allowed. allowed is an integer from 1 to 7"
+  "shape_fraction|-var shape 2.5|particle.in: variable shape: '2.5' is not an integer. allowed is an integer from 1 to 7"
+  "seed_zero|-var seed 0|seeds.in: variable seed: 0 is not allowed. allowed is an integer from 1 to 400"
+  "seed_large|-var seed 401|seeds.in: variable seed: 401 is not allowed. allowed is an integer from 1 to 400"
+  "particle|-var particle cube|particle.in: variable particle: 'cube' is not allowed. allowed are polyhedron, sphere"
+  "softening|-var softening 2|contact.in: variable softening: 2 is not allowed. allowed is in (0, 1?"
+  "dt_fraction_text|-var dt_fraction 0.1abc|contact.in: variable dt_fraction: '0.1abc' is not a number. allowed is a number in (0, 1?"
+  "dt_fraction_zero|-var dt_fraction 0|contact.in: variable dt_fraction: 0 is not allowed. allowed is in (0, 1?"
+  "settle|-var settle -1|run_until_rest: variable settle: -1 is not allowed. allowed is >= 0 s"
+  "series_dt|-var series_dt 0|run_until_rest: variable series_dt: 0 is not allowed. allowed is > 0 s"
+  "breakage|-var breakage maybe|feed.in: variable breakage: 'maybe' is not allowed. allowed are yes, no"
+  "fragment_fill|-var fragment_fill sphere|feed.in: variable fragment_fill: 'sphere' is not allowed. allowed are cell, clump"
+  "inherited|-var inherited all|feed.in: variable inherited: 'all' is not allowed. allowed are discount, count"
+  "t10_norm|-var t10_norm impact|feed.in: variable t10_norm: 'impact' is not allowed. allowed are e50b, fracture, dimensional"
+  "spheres|-var spheres 0|feed.in: variable spheres: 0 is not allowed. allowed is an integer from 1 to 1000"
+  "feed_spheres|-var feed_spheres 1.5|feed.in: variable feed_spheres: '1.5' is not an integer. allowed is an integer from 1 to 1000"
+  "min_size|-var min_size -1|fix breakage/tavares: tavares: min_size = -1 is not allowed. min_size must be finite and > 0"
+  "restart_missing|-var restart nowhere.restart|impact_plate: variable restart: cannot read 'nowhere.restart'. allowed is none or a restart file")
+
+crush_bad_deck_table(rotary input/rotary_impact/in.rotary_impact
+  "rpm_zero|-var rpm 0|rotary_impact: variable rpm: 0 is not allowed. allowed is in (0, 5000? rev/min"
+  "rpm_text|-var rpm fast|rotary_impact: variable rpm: 'fast' is not a number. allowed is a number in (0, 5000? rev/min"
+  "rpm_huge|-var rpm 99999|rotary_impact: variable rpm: 99999 is not allowed. allowed is in (0, 5000? rev/min"
+  "ramp|-var ramp -1|rotary_impact: variable ramp: -1 is not allowed. allowed is >= 0 s"
+  "rotor|-var rotor spinning|rotary_impact: variable rotor: 'spinning' is not allowed. allowed are fast, reference, static"
+  "fast|-var fast 2|rotary_impact: variable fast: '2' is not allowed. allowed are 0, 1"
+  "offset_negative|-var offset -0.001|rotary_impact: variable offset: -0.001 is not allowed. allowed is >= 0 m"
+  "offset_tube|-var offset 0.01|rotary_impact: variable offset: 0.01 is not allowed: the particle would touch the feed tube. allowed is < 0.0079486 m"
+  "z0_negative|-var z0 -1|rotary_impact: variable z0: -1 is not allowed. allowed is in (0, 0.3? m"
+  "z0_in_cone|-var z0 0.015|rotary_impact: variable z0: 0.015 is not allowed: the particle would start in the dividing cone. allowed is >="
+  "v0|-var v0 -1|rotary_impact: variable v0: -1 is not allowed. allowed is 0 to 100 m/s"
+  "binsize|-var binsize 0|rotary_impact: variable binsize: 0 is not allowed. allowed is > 0 m"
+  "tend_before_fall|-var tend 0.05|rotary_impact: variable tend: 0.05 is not allowed: the clock starts at z0 (0.097941 s to the cone). allowed is > 0.097941 s"
+  "restart_missing|-var restart nowhere.restart|rotary_impact: variable restart: cannot read 'nowhere.restart'")
+
+crush_bad_deck_table(stream input/stream/in.stream
+  "rate|-var rate 0|stream: variable rate: 0 is not allowed. allowed is in (0, 10000? 1/s"
+  "duration|-var duration -1|stream: variable duration: -1 is not allowed. allowed is > 0 s"
+  "rpm|-var rpm -5|stream: variable rpm: -5 is not allowed. allowed is in (0, 5000? rev/min"
+  "z0|-var z0 0|stream: variable z0: 0 is not allowed. allowed is 0.075 to 0.3 m"
+  "v_rest|-var v_rest -1|stream: variable v_rest: -1 is not allowed. allowed is 0 to 1 m/s")
+
+# Deck lines (tests/reliability/in.bad_line completed by LINE; "\n" separates lines): our styles'
+# arguments, contact properties and the start checks of crush/feed.
+set(P5 "crush/feed b shape input/shapes/particle5.stl density 2700 position")
+set(WALL "model hysteretic/linear tangential linear/coulomb")
+set(CRUSH_BAD_LINES
+    "checkpoint_no_restart|fix c all crush/checkpoint tend 1|fix crush/checkpoint: keyword restart is required"
+    "checkpoint_unknown|fix c all crush/checkpoint restart r.restart every 5|fix crush/checkpoint: unknown keyword every. allowed are restart, ledger, tend, keep"
+    "checkpoint_tend|fix c all crush/checkpoint restart r.restart tend -1|fix crush/checkpoint: keyword tend: -1 is not allowed. allowed is > 0 s"
+    "check_rule|variable x index 1\ncrush/check deck x colour red|crush/check: unknown rule colour. use crush/check WHO NAME real"
+    "check_no_variable|crush/check deck nothere real|crush/check: no variable nothere"
+    "error_numbers|crush/error deck: variable a: 1.23456789012 is not allowed|ERROR: deck: variable a: 1.23457 is not allowed"
+    "mu_s_negative|fix m4 all property/global coefficientFriction peratomtypepair 2 -0.5 0.6 0.6 0.6|tangential linear/coulomb: coefficientFriction (mu_s) -0.5 for types 1 1 is not allowed. use mu_s >= 0"
+    "softening_huge|fix m5 all property/global stiffnessSoftening scalar 1e308|model hysteretic/linear: stiffnessSoftening = 1e+308 is not allowed. allowed is in (0, 1?"
+    "softening_zero|fix m5 all property/global stiffnessSoftening scalar 0|model hysteretic/linear: stiffnessSoftening = 0 is not allowed. allowed is in (0, 1?"
+    "residual_one|fix m5 all property/global residualForceFactor scalar 1|model hysteretic/linear: residualForceFactor = 1 is not allowed. allowed is in ?0, 1)"
+    "stiffness_ratio|fix m5 all property/global tangentialStiffnessRatio scalar 0|tangential linear/coulomb: tangentialStiffnessRatio = 0 is not allowed. allowed is > 0"
+    "feed_outside_box|${P5} 0 0 0.095|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0.095 m) reaches outside the simulation box: it spans z"
+    "feed_in_plane|fix p all wall/gran ${WALL} primitive type 2 zplane 0.0\n${P5} 0 0 0|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0 m) overlaps the primitive wall of fix p"
+    "feed_in_mesh|fix plate all mesh/surface file meshes/impact_plate.stl type 2\nfix w all wall/gran ${WALL} mesh n_meshes 1 meshes plate\n${P5} 0 0 0.005|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0.005 m) overlaps the mesh of fix plate"
+    "feed_on_feed|${P5} 0 0 0\n${P5} 0.01 0 0|crush/feed: particle 2 fed to fix b (input/shapes/particle5.stl at 0.01 0 0 m) overlaps particle 1 fed to fix b before it"
+    "feed_on_body|${P5} 0 0 0\n${P5} 0.05 0 0\nrun 1\n${P5} 0.051 0 0|crush/feed: particle 3 fed to fix b (input/shapes/particle5.stl at 0.051 0 0 m) overlaps atom")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/in.bad_line bad_line_template)
+foreach(entry ${CRUSH_BAD_LINES})
+  crush_bad_input_entry("${entry}" name line pattern)
+  string(REPLACE "\${line}" "${line}" deck "${bad_line_template}")
+  string(REPLACE "\\n" "\n" deck "${deck}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lines/in.${name} "${deck}")
+  add_test(NAME reliability.line.${name}
+           COMMAND ${REFUSE} 1 "${pattern}" ${CRUSH_EXE} -in ${CMAKE_CURRENT_BINARY_DIR}/lines/in.${name} -log none -echo none
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(reliability.line.${name} PROPERTIES TIMEOUT 120 LABELS bad_input)
+endforeach()
+
+# crush-post: a wrong command line is exit status 2 (CLI11's message), a bad or incomplete input
+# file exit status 1 naming it. The files are written here; ledger rows are one intact body.
+set(POST_FILES ${CMAKE_CURRENT_BINARY_DIR}/post_files)
+set(ROW "body,1,0,0,0.009,3.3333333333333333e-06,0.0185,0.0185,0.02,0.018,0.015,0,0,0,0,0,0,1,0,0,0")
+set(COLUMNS "kind,id,parent,generation,mass,volume,d_eq,d_sieve,a,b,c,x,y,z,vx,vy,vz,qw,qx,qy,qz")
+set(HEADER "# crush-ledger v1 feed_mass=0.009 feed_size=0.0185 seed=1")
+file(WRITE ${POST_FILES}/good/ledger.csv "${HEADER} time=0.004 speed=25.2\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/interrupted/ledger.csv
+     "${HEADER} time=0.0012 speed=25.2 interrupted=SIGTERM tend=0.004\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/failed/ledger.csv "${HEADER} time=0.004 speed=25.2\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/failed/FAILED "exit 1: ERROR: ...\n")
+file(WRITE ${POST_FILES}/version/ledger.csv "# crush-ledger v9 feed_mass=0.009 feed_size=0.0185 seed=1 time=0.004\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/mass/ledger.csv "# crush-ledger v1 feed_mass=0.01 feed_size=0.0185 seed=1 time=0.004\n${COLUMNS}\n${ROW}\n")
+string(REPLACE "0.009,3.33" "heavy,3.33" bad_row "${ROW}")
+file(WRITE ${POST_FILES}/number/ledger.csv "${HEADER} time=0.004\n${COLUMNS}\n${bad_row}\n")
+file(WRITE ${POST_FILES}/events.csv "# crush-events v1\ntime,step,kind\n")
+set(POST $<TARGET_FILE:crush-post>)
+function(crush_bad_post_table status)
+  foreach(entry ${ARGN})
+    crush_bad_input_entry("${entry}" name argument pattern)
+    separate_arguments(words UNIX_COMMAND "${argument}")
+    add_test(NAME reliability.post.${name} COMMAND ${REFUSE} ${status} "${pattern}" ${POST} ${words}
+             WORKING_DIRECTORY ${POST_FILES})
+    set_tests_properties(reliability.post.${name} PROPERTIES TIMEOUT 60 LABELS bad_input)
+  endforeach()
+endfunction()
+crush_bad_post_table(2
+  "no_command||A subcommand is required"
+  "unknown_option|product good/ledger.csv --colour|The following argument was not expected: --colour"
+  "bin_negative|product good/ledger.csv --bin -1|--bin: '-1' is not allowed. allowed is a number > 0 (mm)"
+  "sieves_text|product good/ledger.csv --sieves 1,abc|--sieves: 'abc' is not allowed. allowed is a number > 0 (mm)"
+  "size|product good/ledger.csv --size d_max|--size: d_max not in {d_eq,d_sieve}"
+  "missing_ledger|product nowhere.csv|LEDGER: File does not exist: nowhere.csv"
+  "batch_no_dir|batch|DIR is required")
+crush_bad_post_table(1
+  "interrupted|product interrupted/ledger.csv|interrupted/ledger.csv: the run was interrupted by SIGTERM at time 0.0012 s of tend 0.004 s"
+  "interrupted_batch|batch interrupted good|interrupted/ledger.csv: the run was interrupted by SIGTERM. --allow-incomplete reads it anyway"
+  "failed_folder|batch failed|failed/ledger.csv: the run failed: its folder has the mark failed/FAILED of scripts/sweep"
+  "failed_shapes|shapes failed/ledger.csv --vtp x.vtp|the run failed: its folder has the mark"
+  "version|product version/ledger.csv|version/ledger.csv:1: unknown ledger format version 'v9'"
+  "mass_balance|product mass/ledger.csv|mass/ledger.csv:1: feed_mass = 0.01 kg but the rows' masses add up to 0.009 kg (relative difference 0.1, allowed 1e-9)"
+  "number|product number/ledger.csv|number/ledger.csv:3: mass = 'heavy' is not a finite number"
+  "events_columns|events events.csv|events.csv:2: column row must be")
+# --allow-incomplete reads them (with a warning), before or after the command's options.
+add_test(NAME reliability.post.allow_incomplete
+         COMMAND ${REFUSE} 0 "warning: interrupted/ledger.csv: the run was interrupted by SIGTERM"
+                 ${POST} product interrupted/ledger.csv --allow-incomplete
+         WORKING_DIRECTORY ${POST_FILES})
+add_test(NAME reliability.post.allow_incomplete_batch
+         COMMAND ${REFUSE} 0 "2 runs in 1 parameter sets"
+                 ${POST} --allow-incomplete batch interrupted good
+         WORKING_DIRECTORY ${POST_FILES})
+
+# Interruption: SIGTERM/SIGINT mid-run and in set-up, the marked ledger refused by crush-post, and
+# the run resumed with -var restart to the uninterrupted run's ledger (interrupt.sh says more).
+foreach(case resume sigint setup)
+  add_test(NAME reliability.interrupt.${case}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
+                   ${CMAKE_CURRENT_BINARY_DIR}/interrupt.${case}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(reliability.interrupt.${case} PROPERTIES TIMEOUT 300 LABELS interrupt)
+endforeach()
+
+# scripts/sweep with one run refused (rpm 99999): the other run completes and enters the batch, the
+# failed one is listed with its reason and the sweep exits 1.
+add_test(NAME reliability.sweep_failed_run
+         COMMAND ${CMAKE_SOURCE_DIR}/scripts/sweep --rpm "1000 99999" --seeds 1 --jobs 2
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sweep_failed -- -var tend 0.11 -var breakage no
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(reliability.sweep_failed_run PROPERTIES PROCESSORS 2 TIMEOUT 600
+                     ENVIRONMENT CRUSH_BUILD=${CMAKE_BINARY_DIR}
+                     PASS_REGULAR_EXPRESSION "failed run .*rpm99999_shape7_seed1: exit 1: ERROR: rotary_impact: variable rpm: 99999 is not allowed.*batch tables and plots in .* \\(1 failed runs\\)")

@@ -1,0 +1,76 @@
+#!/bin/bash
+# Interrupted runs (issue 19), on the plate deck (particle 5 at 25.2 m/s, breakage, to 4 ms):
+#   resume   SIGTERM after 8 progress chunks: exit 143, the ledger marked interrupted=SIGTERM with
+#            tend, restart.interrupted under out; crush-post refuses the ledger (exit 1) and reads it
+#            with --allow-incomplete; -var restart resumes it to the same ledger and event log as an
+#            uninterrupted run, byte for byte
+#   sigint   the same with SIGINT: exit 130
+#   setup    SIGTERM during set-up (a shell sleep before the box exists): exit 143, nothing run
+#   interrupt.sh EXE CRUSH_POST CASE WORK
+set -uo pipefail
+exe=$1 post=$2 case=$3 work=$4
+rm -rf "$work" && mkdir -p "$work"
+deck=input/impact_plate/in.impact_plate
+args=(-log none -echo none -var tend 0.004 -var progress_dt 0.0001 -var dump_dt 1)
+fail() { echo "interrupt.sh: $*"; exit 1; }
+
+# Starts the deck, waits for N progress lines, sends SIGNAL; prints the exit status.
+interrupt() {  # OUT N SIGNAL [deck arguments...]
+  local out=$1 n=$2 signal=$3
+  shift 3
+  "$exe" -in $deck "${args[@]}" -var out "$out" "$@" > "$out.screen" 2>&1 &
+  local pid=$!
+  for _ in $(seq 1 1200); do
+    (($(grep -ac "^progress: t" "$out.screen") >= n)) && break
+    kill -0 $pid 2> /dev/null || break
+    sleep 0.05
+  done
+  kill -"$signal" $pid
+  wait $pid
+  echo $?
+}
+
+case $case in
+resume|sigint)
+  signal=TERM want=143
+  [[ $case == sigint ]] && signal=INT want=130
+  rc=$(interrupt "$work/cut" 8 $signal)
+  [[ $rc == "$want" ]] || { tail -5 "$work/cut.screen"; fail "exit $rc after SIG$signal, want $want"; }
+  header=$(head -n1 "$work/cut/ledger.csv")
+  [[ $header == *" interrupted=SIG$signal tend=0.004"* ]] || fail "ledger header not marked: $header"
+  [[ -s $work/cut/restart.interrupted ]] || fail "no restart file under out"
+  ls restart_forced_liggghts_* > /dev/null 2>&1 && fail "a forced restart file in the working directory"
+  grep -aq "liggghts-crush: interrupted by SIG$signal at step" "$work/cut.screen" || fail "no interruption line"
+  echo "SIG$signal: exit $rc, $header"
+  [[ $case == sigint ]] && exit 0
+  "$post" product "$work/cut/ledger.csv" > "$work/post.txt" 2>&1
+  rc=$?
+  ((rc == 1)) || fail "crush-post product took the interrupted ledger (exit $rc)"
+  grep -q "the run was interrupted by SIGTERM" "$work/post.txt" || fail "crush-post does not say why: $(cat "$work/post.txt")"
+  "$post" product "$work/cut/ledger.csv" --allow-incomplete > /dev/null 2>&1 || fail "--allow-incomplete refused"
+  "$exe" -in $deck "${args[@]}" -var out "$work/full" > "$work/full.screen" 2>&1 || fail "uninterrupted run failed"
+  mkdir -p "$work/resumed"
+  "$exe" -in $deck "${args[@]}" -var out "$work/resumed" -var restart "$work/cut/restart.interrupted" \
+      > "$work/resumed.screen" 2>&1 || { tail -5 "$work/resumed.screen"; fail "resumed run failed"; }
+  grep -aq "crush/checkpoint: clock set to the restart's time" "$work/resumed.screen" || fail "clock not set"
+  for f in ledger.csv events.csv; do
+    cmp -s "$work/full/$f" "$work/resumed/$f" || { diff "$work/full/$f" "$work/resumed/$f" | head -5; fail "$f differs from the uninterrupted run"; }
+  done
+  echo "resumed from $(grep -a -m1 "clock set" "$work/resumed.screen"): same ledger and events as the uninterrupted run"
+  ;;
+setup)
+  printf 'shell touch %s/ready\nshell sleep 3\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\nprint "setup: went on"\n' \
+      "$work" > "$work/in.setup"
+  "$exe" -in "$work/in.setup" -log none > "$work/setup.screen" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 200); do [[ -f $work/ready ]] && break; sleep 0.05; done
+  kill -TERM $pid
+  wait $pid
+  rc=$?
+  ((rc == 143)) || fail "exit $rc after SIGTERM in set-up, want 143"
+  grep -q "setup: went on" "$work/setup.screen" && fail "the input went on after the signal"
+  grep -q "interrupted by SIGTERM during set-up" "$work/setup.screen" || fail "no interruption line"
+  echo "SIGTERM during set-up: exit 143, the input stopped"
+  ;;
+*) fail "unknown case $case" ;;
+esac
