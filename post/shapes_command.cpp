@@ -73,7 +73,7 @@ vtkSmartPointer<vtkPolyData> fragment_polydata(const Ledger &ledger, const BodyS
   size_m->SetName(("size_" + to_string(size) + "_m").c_str());
   mass->SetName("mass_kg");
   for (const LedgerRow &row : ledger.rows) {
-    if (row.kind != LedgerKind::body) continue;
+    if (row.kind == LedgerKind::fines) continue;  // bodies, retired or lost, have shapes
     const auto found = shapes.find(row.id);
     if (found == shapes.end())
       throw std::runtime_error(shapes_path + ": no vertices for body id " + std::to_string(row.id) + " of the ledger");

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <type_traits>
+#include <utility>
 
 #include "atom.h"
 #include "atom_vec.h"
@@ -110,7 +111,7 @@ FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(
     fail(e.what());
   }
   vector_flag = 1;
-  size_vector = 10;
+  size_vector = 13;
   global_freq = 1;
   extvector = 0;
   force_reneighbor = 1;
@@ -159,17 +160,21 @@ void FixBreakageTavares::parse(int narg, char **arg) {
       {"e_min", {&p.e_min, Range::any()}},
       {"min_size", {&p.min_size, Range::any()}},
       {"single_sphere_size", {&fragments.single_sphere_size, Range::at_least(0.0)}},
-      {"impact_concentration", {&fragments.impact_concentration, Range::at_least(0.0)}}};
+      {"impact_concentration", {&fragments.impact_concentration, Range::at_least(0.0)}},
+      {"retire_rest", {&retirement_.rest_speed, Range::at_least(0.0)}},
+      {"retire_every", {&retire_every_, Range{0.0, INFINITY, true, false}}}};
   const std::vector<std::string> keywords = {
       "e_inf", "d0", "phi", "sigma2", "emax_ratio", "gamma", "A", "b_prime", "e_min", "t10_norm",
       "progeny", "beta_table", "min_size", "spheres", "single_sphere_size",
       "impact_concentration", "fines_cells", "fragment_fill", "inherited", "seed", "out",
-      "ledger_every", "breakage", "label"};
+      "ledger_every", "breakage", "label", "retire_below", "retire_rest", "retire_every"};
   args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg));
   while (!list.done()) {
     const std::string key = list.keyword();
     if (const auto real = reals.find(key); real != reals.end()) {
       *real->second.first = args::real(key, list.value(), real->second.second);
+    } else if (key == "retire_below") {
+      retirement_.below_z = args::real(key, list.value(), Range::any());
     } else if (key == "t10_norm") {
       p.t10_norm = crush::tavares::parse_t10_normalisation(list.value());
     } else if (key == "inherited") {
@@ -435,10 +440,75 @@ void FixBreakageTavares::setup_pre_exchange() {
   if (population_.replacement_pending()) next_reneighbor = update->ntimestep + 1;
 }
 
+// Every neighbour build: bodies with an atom outside the box are taken out as lost, before
+// LIGGGHTS drops their atoms; at the builds this fix asks for, broken bodies are replaced and the
+// bodies chosen for retirement taken out.
 void FixBreakageTavares::pre_exchange() {
-  if (next_reneighbor != update->ntimestep) return;
-  next_reneighbor = -1;
-  if (population_.replacement_pending()) replace_bodies();
+  if (next_reneighbor == update->ntimestep) {
+    next_reneighbor = -1;
+    if (population_.replacement_pending()) replace_bodies();
+    if (!retiring_.empty()) take_out(std::exchange(retiring_, {}), crush::tavares::Fate::retired);
+  }
+  take_out(bodies_outside_box(), crush::tavares::Fate::lost);
+}
+
+// Tracked bodies with an atom outside a non-periodic side of the box (the same list on every rank).
+std::vector<long long> FixBreakageTavares::bodies_outside_box() {
+  std::vector<long long> local;
+  const double *body_ids = body_id_->vector_atom;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (body_ids[i] <= 0.0) continue;
+    for (int k = 0; k < 3; ++k)
+      if (!domain->periodicity[k] &&
+          (atom->x[i][k] < domain->boxlo[k] || atom->x[i][k] >= domain->boxhi[k])) {
+        local.push_back(std::llround(body_ids[i]));
+        break;
+      }
+  }
+  std::vector<long long> all = gather_everywhere(local, world);
+  std::sort(all.begin(), all.end());
+  all.erase(std::unique(all.begin(), all.end()), all.end());
+  return all;
+}
+
+// Takes bodies out of the simulation into the ledger, with their pose and motion now (their
+// energy leaves with them: compute_vector 8, 9).
+void FixBreakageTavares::take_out(const std::vector<long long> &ids, crush::tavares::Fate fate) {
+  if (ids.empty()) return;
+  const auto owners = gather_bodies(ids);
+  double mass = 0.0;
+  for (const long long id : ids) {
+    const auto owner = owners.find(id);
+    if (owner == owners.end()) fail("body " + std::to_string(id) + " has no atoms to take out");
+    try {
+      population_.retire(id, fate, owner->second.pose, owner->second.motion);
+    } catch (const std::exception &e) {
+      fail(e.what());
+    }
+    mass += owner->second.motion.mass;
+  }
+  remove_atoms_of(ids);
+  refresh_tag_map();
+  if (comm->me != 0) return;
+  char line[256];
+  const bool lost = fate == crush::tavares::Fate::lost;
+  std::snprintf(line, sizeof line,
+                "breakage/tavares: step %lld: %zu bodies (%.4g g) %s, into the ledger as %s%s\n",
+                static_cast<long long>(update->ntimestep), ids.size(), mass * 1e3,
+                lost ? "left the box" : "retired (retire_below / retire_rest)",
+                lost ? "lost" : "retired", lost ? " (their product stays counted)" : "");
+  if (screen) fputs(line, screen);
+  if (logfile) fputs(line, logfile);
+}
+
+// Chooses the bodies to retire (at most every retire_every seconds); they go at the next step.
+void FixBreakageTavares::choose_retirements() {
+  if (!retirement_.any() || clock_ < next_retire_check_) return;
+  next_retire_check_ = clock_ + retire_every_;
+  std::map<long long, crush::Pose> poses;
+  for (const auto &[id, owned] : gather_bodies({})) poses[id] = owned.pose;
+  retiring_ = population_.choose_retirements(poses, retirement_);
+  if (!retiring_.empty()) next_reneighbor = update->ntimestep + 1;
 }
 
 void FixBreakageTavares::remove_atoms_of(const std::vector<long long> &ids) {
@@ -566,6 +636,7 @@ void FixBreakageTavares::end_of_step() {
     gather_held_contacts(breaking, contacts);
     break_bodies(breaking, contacts);
   }
+  choose_retirements();
   if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
 }
 
@@ -603,9 +674,12 @@ double FixBreakageTavares::compute_vector(int n) {
     case 4: return population_.total_mass();
     case 5: return population_.largest_momentum_error();
     case 6: return population_.largest_energy_gain();
-    case 7: return population_.fines_kinetic_energy();
-    case 8: return population_.fines_moment().z();
-    default: return mass_moment_z();
+    case 7: return population_.fines_kinetic_energy() + population_.departed_kinetic_energy();
+    case 8: return population_.fines_moment().z() + population_.departed_moment().z();
+    case 9: return mass_moment_z();
+    case 10: return population_.count(crush::tavares::Fate::simulated);
+    case 11: return population_.count(crush::tavares::Fate::retired);
+    default: return population_.count(crush::tavares::Fate::lost);
   }
 }
 

@@ -11,6 +11,10 @@
 //                min_size (fines below, m)
 //     fragments: spheres N (per clump), single_sphere_size S (m), impact_concentration C,
 //                fines_cells N
+//     retirement (docs/model.md §3.6): retire_below Z (m: bodies whose centre is below z = Z and
+//                moving down), retire_rest V (m/s: bodies slower than V at two checks in a row;
+//                speed of the centre plus |ω|·reach), retire_every T (s between checks, default
+//                0.01: for retire_rest above 2·V/g, so that the top of a bounce is not rest)
 //     run:       seed N, out DIR, ledger_every N (steps; 0: end of each run only),
 //                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header;
 //                a VALUE v_NAME is the equal-style variable NAME, evaluated when the ledger is written)
@@ -20,15 +24,19 @@
 // given the polyhedron inscribed in it, with the sphere's mass and its diameter as size).
 // Per atom (f_ID[1..3], for dumps): id, generation and size (m) of the body the sphere belongs to
 // (0 for atoms the fix does not track).
-// Global vector: 1 bodies, 2 breakage events, 3 damage events, 4 fines mass (kg),
+// Bodies with an atom outside the box at a neighbour build are taken out as lost (ledger kind
+// lost), before LIGGGHTS drops their atoms.
+// Global vector: 1 bodies (simulated, retired and lost), 2 breakage events, 3 damage events, 4 fines mass (kg),
 // 5 mass of bodies and fines (kg, constant), 6 largest relative change of linear momentum and
 // 7 largest relative gain of kinetic energy over the replacements so far (fragments + fines vs
 // parent, as LIGGGHTS has them at the instant of replacement; ≤ 0 when no energy is injected),
-// 8 kinetic energy that left with the fines so far (J: the parents' minus their fragments', at
-// each replacement; docs/model.md §8) and 9 the fines' first moment Σ m·z where they left (kg·m:
-// their potential energy is g·moment under gravity g along −z), 10 Σ m·z of the simulated bodies
-// (kg·m; multisphere bodies at their centre of mass with their own mass: thermo's per-sphere mass
-// of a clump sphere is its body's, so a sum over the spheres counts a body once per sphere).
+// 8 kinetic energy that left the simulation so far (J): with the fines (the parents' minus their
+// fragments', at each replacement; docs/model.md §8) and with the retired and lost bodies (theirs
+// when taken out); 9 the first moment Σ m·z of that mass where it left (kg·m: its potential
+// energy is g·moment under gravity g along −z), 10 Σ m·z of the simulated bodies (kg·m;
+// multisphere bodies at their centre of mass with their own mass: thermo's per-sphere mass of a
+// clump sphere is its body's, so a sum over the spheres counts a body once per sphere),
+// 11 simulated bodies, 12 retired bodies, 13 lost bodies.
 #ifndef CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 #define CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 
@@ -102,6 +110,9 @@ class FixBreakageTavares : public Fix {
   void break_bodies(const std::vector<long long> &ids,
                     const std::map<long long, crush::tavares::BodyContact> &contacts);
   void replace_bodies();
+  std::vector<long long> bodies_outside_box();
+  void take_out(const std::vector<long long> &ids, crush::tavares::Fate fate);
+  void choose_retirements();
   void remove_atoms_of(const std::vector<long long> &ids);
   std::map<long long, crush::tavares::Motion> motion_by_parent(
       const std::map<long long, long long> &parent_of_new);
@@ -117,6 +128,10 @@ class FixBreakageTavares : public Fix {
   std::vector<std::pair<std::string, std::string>> labels_;
   int min_type_ = 0, max_type_ = 0;
   double clock_ = 0.0;  // simulated time since the fix was defined (restarts included), s
+  crush::tavares::RetirementRules retirement_;
+  double retire_every_ = 0.01;       // s between retirement checks
+  double next_retire_check_ = 0.0;   // clock of the next check
+  std::vector<long long> retiring_;  // chosen at the last check, taken out at the next build
 
   class FixPropertyAtom *body_id_ = nullptr;  // per-atom id of the tracked body (0: none)
   class FixCrushContact *contact_ = nullptr;

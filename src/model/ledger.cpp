@@ -167,7 +167,15 @@ void LedgerHeader::set(const std::string &key, const std::string &value) {
   extra.emplace_back(key, value);
 }
 
-std::string to_string(LedgerKind kind) { return kind == LedgerKind::body ? "body" : "fines"; }
+std::string to_string(LedgerKind kind) {
+  switch (kind) {
+    case LedgerKind::body: return "body";
+    case LedgerKind::fines: return "fines";
+    case LedgerKind::retired: return "retired";
+    case LedgerKind::lost: return "lost";
+  }
+  return "body";
+}
 std::string to_string(EventKind kind) { return kind == EventKind::damage ? "damage" : "breakage"; }
 
 void write_text_atomically(const std::string &path, const std::string &text) {
@@ -260,7 +268,9 @@ Ledger read_ledger(const std::string &path) {
     LedgerRow r;
     if (f[0] == "body") r.kind = LedgerKind::body;
     else if (f[0] == "fines") r.kind = LedgerKind::fines;
-    else fail(at, "kind = '" + f[0] + "', allowed: body, fines");
+    else if (f[0] == "retired") r.kind = LedgerKind::retired;
+    else if (f[0] == "lost") r.kind = LedgerKind::lost;
+    else fail(at, "kind = '" + f[0] + "', allowed: body, fines, retired, lost");
     r.id = parse_integer(f[1], at, "id");
     r.parent = parse_integer(f[2], at, "parent");
     const long long generation = parse_integer(f[3], at, "generation");

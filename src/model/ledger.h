@@ -37,7 +37,9 @@ struct LedgerHeader {
   void set(const std::string &key, const std::string &value);  // adds or replaces an extra key
 };
 
-enum class LedgerKind { body, fines };
+// body: simulated to the end; retired / lost: a body taken out of the simulation (it could no
+// longer break, or it left the box), with its position and velocity then; fines: see below.
+enum class LedgerKind { body, fines, retired, lost };
 
 // One ledger row, SI units. For fines rows id is the parent's id, d_eq = d_sieve is the upper size of
 // the fines bin, position and velocity are the parent's at breakage and the orientation is identity.

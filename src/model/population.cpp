@@ -85,6 +85,7 @@ std::vector<long long> Population::follow_cycles(const std::map<long long, BodyC
   std::vector<long long> breaking;
   using Verdict = LoadingCycle::Verdict;
   for (auto &[id, body] : bodies_) {
+    if (body.fate != Fate::simulated) continue;
     const auto contact = contacts.find(id);
     const bool touching = contact != contacts.end();
     if (!touching && !body.cycle.loading()) continue;
@@ -340,8 +341,12 @@ Ledger Population::ledger(const std::map<long long, Pose> &poses, double time,
     row.a = cached->second.second[0];
     row.b = cached->second.second[1];
     row.c = cached->second.second[2];
+    row.kind = body.fate == Fate::retired ? LedgerKind::retired
+               : body.fate == Fate::lost  ? LedgerKind::lost
+                                          : LedgerKind::body;
     const Pose *pose = nullptr;
-    if (const auto now = poses.find(id); now != poses.end()) pose = &now->second;
+    if (body.fate != Fate::simulated) pose = &body.last_pose;
+    else if (const auto now = poses.find(id); now != poses.end()) pose = &now->second;
     else if (const auto soon = pending_poses.find(id); soon != pending_poses.end())
       pose = soon->second;  // created at the next exchange
     if (pose) {
@@ -352,7 +357,43 @@ Ledger Population::ledger(const std::map<long long, Pose> &poses, double time,
     ledger.rows.push_back(row);
   }
   ledger.rows.insert(ledger.rows.end(), fines_.begin(), fines_.end());
+  for (const auto &[fate, key] : {std::pair{Fate::retired, "retired"}, std::pair{Fate::lost, "lost"}})
+    if (const int n = count(fate); n > 0) ledger.header.set(key, std::to_string(n));
   return ledger;
+}
+
+std::vector<long long> Population::choose_retirements(const std::map<long long, Pose> &poses,
+                                                     const RetirementRules &rules) {
+  std::vector<long long> chosen;
+  for (const auto &[id, pose] : poses) {
+    const auto it = bodies_.find(id);
+    if (it == bodies_.end() || it->second.fate != Fate::simulated) continue;
+    if (std::find(doomed_.begin(), doomed_.end(), id) != doomed_.end()) continue;
+    Body &body = it->second;
+    const bool below = rules.below_z && pose.centre.z() < *rules.below_z && pose.velocity.z() <= 0.0;
+    double reach = 0.0;  // farthest point of the body from its centre of mass
+    for (const Eigen::Vector3d &v : body.shape.vertices()) reach = std::max(reach, v.norm());
+    const double speed = pose.velocity.norm() + pose.omega.norm() * reach;
+    const bool slow = rules.rest_speed > 0.0 && speed < rules.rest_speed;
+    if (below || (slow && body.slow)) chosen.push_back(id);
+    body.slow = slow;
+  }
+  return chosen;
+}
+
+void Population::retire(long long id, Fate fate, const Pose &pose, const Motion &motion) {
+  Body &body = bodies_.at(id);
+  if (body.fate != Fate::simulated || fate == Fate::simulated)
+    throw std::invalid_argument("body " + std::to_string(id) + " is not in the simulation");
+  body.fate = fate;
+  body.last_pose = pose;
+  departed_kinetic_energy_ += motion.kinetic_energy;
+  departed_moment_ += motion.mass * pose.centre;
+}
+
+int Population::count(Fate fate) const {
+  return static_cast<int>(std::count_if(bodies_.begin(), bodies_.end(),
+                                        [fate](const auto &b) { return b.second.fate == fate; }));
 }
 
 BodyShapes Population::shapes() const {

@@ -8,6 +8,7 @@
 #define CRUSH_MODEL_POPULATION_H
 
 #include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,19 @@
 
 namespace crush::tavares {
 
+// Whether the simulation still moves a body. A retired body was taken out because it could no
+// longer break or matter (Population::choose_retirements); a lost one left the simulation box. Both
+// stay in the product at the place they left.
+enum class Fate { simulated, retired, lost };
+
+// When a body may be taken out of the simulation (docs/model.md §3.6): its centre below z =
+// below_z and moving down, or slower than rest_speed at two checks in a row. Off when not set.
+struct RetirementRules {
+  std::optional<double> below_z;  // m
+  double rest_speed = 0.0;        // m/s, 0: off
+  bool any() const { return below_z.has_value() || rest_speed > 0.0; }
+};
+
 // One breakable body: an intact particle or a fragment.
 struct Body {
   long long parent = 0;  // 0 for a fed body
@@ -34,6 +48,9 @@ struct Body {
   LoadingCycle cycle;
   bool newborn = true;            // its first contact energy still to be seen (fragments)
   long long birth_step = -1;      // step at which it was created in the simulation
+  Fate fate = Fate::simulated;
+  Pose last_pose;                 // where it left the simulation (retired or lost)
+  bool slow = false;              // slower than the rest speed at the last retirement check
 };
 
 // A body to create in the simulation. Fed bodies are placed in space; fragments relative to their
@@ -124,6 +141,15 @@ class Population {
   void replacement_done(long long step, const std::map<long long, Motion> &parents_before,
                         const std::map<long long, Motion> &fragments_after);
 
+  // Simulated bodies (not waiting for their replacement) that the rules take out now, with their
+  // poses now; remembers which were slow for the next check.
+  std::vector<long long> choose_retirements(const std::map<long long, Pose> &poses,
+                                            const RetirementRules &rules);
+  // Takes a simulated body out of the simulation, at its pose and motion as the simulation had it
+  // when it removed the body (their kinetic and potential energy leave with it).
+  void retire(long long id, Fate fate, const Pose &pose, const Motion &motion);
+  int count(Fate fate) const;
+
   // The ledger (bodies at `poses`, pending ones where they will appear, fines), shapes and events.
   Ledger ledger(const std::map<long long, Pose> &poses, double time,
                 const std::vector<std::pair<std::string, std::string>> &labels);
@@ -145,6 +171,9 @@ class Population {
   // place they left (kg·m; their potential energy is −g·moment).
   double fines_kinetic_energy() const { return fines_kinetic_energy_; }
   const Eigen::Vector3d &fines_moment() const { return fines_moment_; }
+  // The same for the bodies retired or lost so far, at the place they left.
+  double departed_kinetic_energy() const { return departed_kinetic_energy_; }
+  const Eigen::Vector3d &departed_moment() const { return departed_moment_; }
   double largest_bound() const { return max_bound_; }  // largest vertex distance from a centre, m
   double largest_sphere() const { return max_sphere_radius_; }
   long long seed() const { return seed_; }
@@ -188,6 +217,8 @@ class Population {
   double momentum_error_ = 0.0, energy_gain_ = 0.0;
   double fines_kinetic_energy_ = 0.0;
   Eigen::Vector3d fines_moment_ = Eigen::Vector3d::Zero();
+  double departed_kinetic_energy_ = 0.0;
+  Eigen::Vector3d departed_moment_ = Eigen::Vector3d::Zero();
   double max_bound_ = 0.0, max_sphere_radius_ = 0.0;
   // Sieve size and principal dimensions, computed once per body when first written.
   std::map<long long, std::pair<double, Eigen::Vector3d>> sieve_cache_;

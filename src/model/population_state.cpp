@@ -9,7 +9,7 @@ namespace crush::tavares {
 
 namespace {
 
-constexpr double kStateVersion = 3.0;
+constexpr double kStateVersion = 4.0;
 
 struct Writer {
   std::vector<double> data;
@@ -42,7 +42,7 @@ struct Writer {
     }
   }
   void put(const LedgerRow &r) {
-    put(r.kind == LedgerKind::fines ? 1.0 : 0.0);
+    put(r.kind == LedgerKind::fines ? 1.0 : 0.0);  // fines_ holds fines rows only
     for (double x : {static_cast<double>(r.id), static_cast<double>(r.parent),
                      static_cast<double>(r.generation), r.mass, r.volume, r.d_eq, r.d_sieve, r.a,
                      r.b, r.c})
@@ -151,16 +151,19 @@ std::vector<double> Population::serialise() const {
   for (double x : {kStateVersion, static_cast<double>(next_id_), feed_mass_, feed_size_,
                    static_cast<double>(breakage_events_), static_cast<double>(damage_events_),
                    max_bound_, max_sphere_radius_, momentum_error_, energy_gain_,
-                   fines_kinetic_energy_})
+                   fines_kinetic_energy_, departed_kinetic_energy_})
     w.put(x);
   w.put(fines_moment_);
+  w.put(departed_moment_);
   w.put(static_cast<double>(bodies_.size()));
   for (const auto &[id, b] : bodies_) {
     for (double x : {static_cast<double>(id), static_cast<double>(b.parent),
                      static_cast<double>(b.generation), b.fracture_energy, b.mass, b.size,
                      b.cycle.loading() ? 1.0 : 0.0, b.cycle.peak(), b.cycle.inherited(),
-                     b.newborn ? 1.0 : 0.0, static_cast<double>(b.birth_step)})
+                     b.newborn ? 1.0 : 0.0, static_cast<double>(b.birth_step),
+                     static_cast<double>(b.fate), b.slow ? 1.0 : 0.0})
       w.put(x);
+    w.put(b.last_pose);
     w.put(b.shape);
     w.put(b.clump);
   }
@@ -205,7 +208,9 @@ void Population::restore(const std::vector<double> &state) {
   momentum_error_ = r.get();
   energy_gain_ = r.get();
   fines_kinetic_energy_ = r.get();
+  departed_kinetic_energy_ = r.get();
   fines_moment_ = r.vector();
+  departed_moment_ = r.vector();
   bodies_.clear();
   sieve_cache_.clear();
   for (size_t n = r.count(); n > 0; --n) {
@@ -221,6 +226,12 @@ void Population::restore(const std::vector<double> &state) {
     b.cycle.restore(loading, peak, r.get());
     b.newborn = r.get() != 0.0;
     b.birth_step = r.integer();
+    const long long fate = r.integer();
+    if (fate < 0 || fate > static_cast<long long>(Fate::lost))
+      throw std::runtime_error("breakage state record is corrupt");
+    b.fate = static_cast<Fate>(fate);
+    b.slow = r.get() != 0.0;
+    b.last_pose = r.pose();
     b.shape = r.polyhedron();
     b.clump = r.spheres();
     bodies_.emplace(id, std::move(b));
