@@ -11,3 +11,7 @@ target_link_libraries(breakage_event PRIVATE crush_model CLI11::CLI11 crush_warn
 # Student-t quantiles (Boost.Math, as crush-post) for bench/rotor_product.sh.
 add_executable(student_t student_t.cpp)
 target_link_libraries(student_t PRIVATE crush_model crush_warnings)
+
+# Speed against error of the settings of a scene (bench/speed_error.sh): Welch tests, Boost.Math.
+add_executable(compare_settings compare_settings.cpp)
+target_link_libraries(compare_settings PRIVATE boost::math crush_warnings)

@@ -111,6 +111,14 @@ endforeach()
 # e = 1, mu = 0: energy of a gas of spheres in a box conserved over > 10^4 collisions.
 add_test(NAME contact.elastic_gas_energy
          COMMAND ${SCENES}/contact/gas.sh ${CRUSH_EXE} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# dt_action follow: a light sphere after a long flight at the deck's large step rebounds from a mesh
+# or a sphere as with its own small fixed step (2 %), in 5x fewer steps; the large step held fixed
+# does not (the control).
+foreach(partner mesh sphere)
+  add_test(NAME contact.follow_flight.${partner}
+           COMMAND ${SCENES}/contact/follow_flight.sh ${CRUSH_EXE} ${partner}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
 # Serial and 2 ranks give the same thermo output (to 1e-9 relative: summation order).
 add_test(NAME contact.serial_vs_mpi
          COMMAND ${SCENES}/contact/mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
