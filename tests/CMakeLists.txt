@@ -224,6 +224,12 @@ add_test(NAME scene.rotary_serial_vs_mpi
          COMMAND ${SCENES}/scene_rotary_mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/rotary_mpi)
 set_tests_properties(scene.rotary_serial_vs_mpi PROPERTIES PROCESSORS 2)
 # The settle stop of the decks (-var settle S): where it stops, and the product unchanged.
+# Bodies taken out of the simulation: those leaving the box as lost (no crash, mass kept), those
+# at rest retired by -var retire 1; energy budget closed.
+foreach(mode lost retire)
+  add_test(NAME scene.retire.${mode}
+           COMMAND ${SCENES}/scene_retire.sh ${CRUSH_EXE} ${SCENE_OUT}/retire.${mode} ${mode})
+endforeach()
 add_test(NAME scene.settle COMMAND ${SCENES}/scene_settle.sh ${CRUSH_EXE} ${SCENE_OUT}/settle)
 add_test(NAME scene.settle_bad_value
          COMMAND ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -var settle -1 -log none

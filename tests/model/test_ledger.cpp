@@ -40,6 +40,7 @@ Ledger sample_ledger() {
   l.header.set("shape", "5");
   l.header.set("e_dissipated", "123.5");
   l.rows = {body(7, 0.005, 0.015), body(8, 0.003, 0.011)};
+  l.rows[1].kind = LedgerKind::retired;  // taken out of the simulation: still product
   LedgerRow fines = body(1, 0.0004, 0.0005);
   fines.kind = LedgerKind::fines;
   fines.d_sieve = fines.d_eq;
@@ -156,7 +157,7 @@ TEST(Ledger, MalformedRowsNameFileAndLine) {
   expect_error(ledger_with_line("fields", 3, "body,7,0,1,0.005"), "fields.csv:3:", "5 fields, expected 21");
   std::string bad = good_row;
   bad.replace(0, 4, "rock");
-  expect_error(ledger_with_line("kind", 3, bad), "kind.csv:3:", "kind = 'rock', allowed: body, fines");
+  expect_error(ledger_with_line("kind", 3, bad), "kind.csv:3:", "kind = 'rock', allowed: body, fines, retired, lost");
   bad = good_row;
   bad.replace(bad.find("0.005"), 5, "0.00x");
   expect_error(ledger_with_line("number", 3, bad), "number.csv:3:", "mass = '0.00x'");

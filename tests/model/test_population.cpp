@@ -274,3 +274,82 @@ TEST(Population, RefusesBadParametersAndUnknownBodies) {
 
 }  // namespace
 }  // namespace crush::tavares
+
+namespace crush::tavares {
+namespace {
+
+Pose moving(const Eigen::Vector3d &centre, const Eigen::Vector3d &velocity,
+            const Eigen::Vector3d &omega = Eigen::Vector3d::Zero()) {
+  Pose p;
+  p.centre = centre;
+  p.velocity = velocity;
+  p.omega = omega;
+  return p;
+}
+
+TEST(PopulationRetirement, BelowTheLevelAndMovingDownOnly) {
+  Population pop = population();
+  const long long a = fed_body(pop), b = fed_body(pop), c = fed_body(pop);
+  RetirementRules rules;
+  rules.below_z = -0.1;
+  const std::map<long long, Pose> poses = {{a, moving({0, 0, -0.2}, {1, 0, -0.5})},
+                                           {b, moving({0, 0, -0.2}, {0, 0, 0.5})},   // rising
+                                           {c, moving({0, 0, 0.0}, {0, 0, -3.0})}};  // above
+  EXPECT_EQ(pop.choose_retirements(poses, rules), std::vector<long long>{a});
+}
+
+TEST(PopulationRetirement, RestNeedsTwoSlowChecksInARowCountingTheSpin) {
+  Population pop = population();
+  const long long a = fed_body(pop), b = fed_body(pop);
+  RetirementRules rules;
+  rules.rest_speed = 0.05;
+  // b's centre is still but it spins: ω times its farthest vertex (0.0167 m) is 0.167 m/s.
+  const std::map<long long, Pose> poses = {{a, moving({0, 0, 0}, {0.01, 0, 0})},
+                                           {b, moving({0, 0, 0}, {0, 0, 0}, {0, 0, 10.0})}};
+  EXPECT_TRUE(pop.choose_retirements(poses, rules).empty());  // first slow check
+  EXPECT_EQ(pop.choose_retirements(poses, rules), std::vector<long long>{a});
+  std::map<long long, Pose> fast = {{a, moving({0, 0, 0}, {1.0, 0, 0})}};
+  Population other = population();
+  const long long d = fed_body(other);
+  other.choose_retirements({{d, moving({0, 0, 0}, {0.01, 0, 0})}}, rules);
+  other.choose_retirements({{d, moving({0, 0, 0}, {1.0, 0, 0})}}, rules);  // moving again
+  EXPECT_TRUE(other.choose_retirements({{d, moving({0, 0, 0}, {0.01, 0, 0})}}, rules).empty());
+}
+
+TEST(PopulationRetirement, RetiredBodiesStayInTheProductWhereTheyLeftAndTakeTheirEnergy) {
+  Population pop = population();
+  const long long a = fed_body(pop), b = fed_body(pop);
+  const double mass = pop.find(a)->mass;
+  Motion motion;
+  motion.mass = mass;
+  motion.kinetic_energy = 0.5 * mass * 4.0;
+  pop.retire(a, Fate::retired, moving({0.1, 0.2, -0.3}, {0, 0, -2}), motion);
+  pop.retire(b, Fate::lost, moving({0.9, 0, 0}, {3, 0, 0}), motion);
+  EXPECT_THROW(pop.retire(a, Fate::lost, Pose{}, motion), std::invalid_argument);
+  EXPECT_EQ(pop.count(Fate::retired), 1);
+  EXPECT_EQ(pop.count(Fate::lost), 1);
+  EXPECT_EQ(pop.count(Fate::simulated), 0);
+  EXPECT_DOUBLE_EQ(pop.departed_kinetic_energy(), 2.0 * motion.kinetic_energy);
+  EXPECT_NEAR(pop.departed_moment().z(), mass * -0.3, 1e-15);
+  // A retired body is no longer loaded: its cycle is not followed.
+  EXPECT_TRUE(pop.follow_cycles(contact(a, 1e6, mass), 5, 0.0, true).empty());
+  EXPECT_TRUE(pop.choose_retirements({{a, moving({0, 0, -1}, {0, 0, -1})}}, {-0.1, 0.0}).empty());
+
+  const Ledger ledger = pop.ledger({}, 0.01, {});
+  ASSERT_EQ(ledger.rows.size(), 2u);
+  EXPECT_EQ(ledger.rows[0].kind, LedgerKind::retired);
+  EXPECT_EQ(ledger.rows[0].position, Eigen::Vector3d(0.1, 0.2, -0.3));
+  EXPECT_EQ(ledger.rows[1].kind, LedgerKind::lost);
+  EXPECT_EQ(ledger.header.find("retired"), "1");
+  EXPECT_EQ(ledger.header.find("lost"), "1");
+
+  Population restored;
+  restored.restore(pop.serialise());
+  EXPECT_EQ(restored.count(Fate::retired), 1);
+  EXPECT_EQ(restored.find(b)->fate, Fate::lost);
+  EXPECT_EQ(restored.find(b)->last_pose.velocity, Eigen::Vector3d(3, 0, 0));
+  EXPECT_DOUBLE_EQ(restored.departed_kinetic_energy(), pop.departed_kinetic_energy());
+}
+
+}  // namespace
+}  // namespace crush::tavares
