@@ -11,7 +11,7 @@
 //                min_size (fines below, m)
 //     fragments: spheres N (per clump), single_sphere_size S (m), impact_concentration C,
 //                fines_cells N
-//     retirement (docs/model.md §3.6): retire_below Z (m: bodies whose centre is below z = Z and
+//     retirement (docs/model.md §3.9): retire_below Z (m: bodies whose centre is below z = Z and
 //                moving down), retire_rest V (m/s: bodies slower than V at two checks in a row;
 //                speed of the centre plus |ω|·reach), retire_every T (s between checks, default
 //                0.01: for retire_rest above 2·V/g, so that the top of a bounce is not rest)

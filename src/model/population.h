@@ -28,7 +28,7 @@ namespace crush::tavares {
 // stay in the product at the place they left.
 enum class Fate { simulated, retired, lost };
 
-// When a body may be taken out of the simulation (docs/model.md §3.6): its centre below z =
+// When a body may be taken out of the simulation (docs/model.md §3.9): its centre below z =
 // below_z and moving down, or slower than rest_speed at two checks in a row. Off when not set.
 struct RetirementRules {
   std::optional<double> below_z;  // m
