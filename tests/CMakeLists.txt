@@ -113,6 +113,14 @@ endforeach()
 # e = 1, mu = 0: energy of a gas of spheres in a box conserved over > 10^4 collisions.
 add_test(NAME contact.elastic_gas_energy
          COMMAND ${SCENES}/contact/gas.sh ${CRUSH_EXE} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# dt_action follow: a light sphere after a long flight at the deck's large step rebounds from a mesh
+# or a sphere as with its own small fixed step (2 %), in 5x fewer steps; the large step held fixed
+# does not (the control).
+foreach(partner mesh sphere)
+  add_test(NAME contact.follow_flight.${partner}
+           COMMAND ${SCENES}/contact/follow_flight.sh ${CRUSH_EXE} ${partner}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endforeach()
 # Serial and 2 ranks give the same thermo output (to 1e-9 relative: summation order).
 add_test(NAME contact.serial_vs_mpi
          COMMAND ${SCENES}/contact/mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
@@ -218,6 +226,12 @@ add_test(NAME scene.rotary_serial_vs_mpi
          COMMAND ${SCENES}/scene_rotary_mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/rotary_mpi)
 set_tests_properties(scene.rotary_serial_vs_mpi PROPERTIES PROCESSORS 2)
 # The settle stop of the decks (-var settle S): where it stops, and the product unchanged.
+# Bodies taken out of the simulation: those leaving the box as lost (no crash, mass kept), those
+# at rest retired by -var retire 1; energy budget closed.
+foreach(mode lost retire)
+  add_test(NAME scene.retire.${mode}
+           COMMAND ${SCENES}/scene_retire.sh ${CRUSH_EXE} ${SCENE_OUT}/retire.${mode} ${mode})
+endforeach()
 add_test(NAME scene.settle COMMAND ${SCENES}/scene_settle.sh ${CRUSH_EXE} ${SCENE_OUT}/settle)
 add_test(NAME scene.settle_bad_value
          COMMAND ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -var settle -1 -log none
