@@ -128,7 +128,9 @@ struct Simulated {
 Simulated mean_of_runs(const std::vector<RunResult> &runs);
 
 struct ObjectiveWeights {
-  double largest = 1.0;  // weight of (100 (L_sim − L)/L)², when the experiment gives L
+  // weight of (100 (L_sim − L)/L)², when the experiment gives L: one body, so its mean over a few
+  // seeds jumps by tens of % when a seed's largest piece breaks or not
+  double largest = 0.1;
   double broken = 1.0;   // weight of (100 (f_sim − f))², when the experiment gives f
 };
 

@@ -608,7 +608,7 @@ struct DemOptions {
   std::vector<std::string> fit, set, deck_vars;
   std::vector<std::string> t10_norms = {"e50b"}, progenies = {"linear"}, inherited = {"discount"};
   int seeds = 3, budget = 30, jobs = 0, design = -1;
-  double xtol = 0.01, weight_largest = 1.0, weight_broken = 1.0;
+  double xtol = 0.01, weight_largest = 0.1, weight_broken = 1.0;
   std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts, deck = "input/impact_plate/in.impact_plate", root = ".";
   std::vector<std::string> formats = {"png", "svg"};
   bool no_plots = false;
