@@ -451,8 +451,21 @@ std::vector<double> halton_point(int n, std::size_t k) {
   return x;
 }
 
-// Notes on values that ended on their search bound.
-Fit finish(Fit fit, const std::vector<FreeParameter> &free) {
+// The noise level of J, the near-best ranges, and notes on values that ended on their search bound.
+Fit finish(Fit fit, const std::vector<FreeParameter> &free, int seeds) {
+  double sum = 0.0;
+  int n = 0;
+  for (const Simulated &s : fit.simulated)
+    for (const double sd : s.passing_sd) {
+      sum += sd * sd;
+      ++n;
+    }
+  fit.noise = n > 0 ? 2.0 * sum / n / seeds : 0.0;
+  fit.near_best.assign(free.size(), {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
+  for (const Evaluation &ev : fit.history)
+    if (ev.objective <= fit.objective + fit.noise)
+      for (std::size_t i = 0; i < free.size(); ++i)
+        fit.near_best[i] = {std::min(fit.near_best[i].first, ev.values[i]), std::max(fit.near_best[i].second, ev.values[i])};
   for (std::size_t i = 0; i < free.size(); ++i) {
     const double span = free[i].log_scale ? std::log(free[i].high / free[i].low) : free[i].high - free[i].low;
     const double from_low = free[i].log_scale ? std::log(fit.values[i] / free[i].low) : fit.values[i] - free[i].low;
@@ -561,7 +574,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     if (left <= 0) {
       best.stop = "budget of " + std::to_string(options.budget) + " candidates used by the design";
       best.history = std::move(history);
-      return finish(best, free);
+      return finish(best, free, options.seeds);
     }
     // Stage 2: the local optimiser from the best design point.
     nlopt::opt opt(algorithm, static_cast<unsigned>(free.size()));
@@ -593,7 +606,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     }
   }
   best.history = std::move(history);
-  return finish(best, free);
+  return finish(best, free, options.seeds);
 }
 
 }  // namespace crush::calibration::dem

@@ -187,6 +187,11 @@ struct Fit {
   Residuals residuals;
   std::vector<Simulated> simulated;
   std::vector<Evaluation> history;
+  // The seeds' scatter in J: 2·mean over sieves of sd²/seeds at the best candidate (what J of two
+  // independent sets of seeds at the same parameters would be), and the range of each free
+  // parameter over the candidates with J ≤ objective + noise: values the data do not tell apart.
+  double noise = 0.0;
+  std::vector<std::pair<double, double>> near_best;
   std::string stop;                // why the optimiser stopped
   std::vector<std::string> notes;  // e.g. a value on its search bound
 };

@@ -819,6 +819,12 @@ void run_dem(const DemOptions &o) {
     report << " (J " << g4(ratio) << "x lower than " << results[order[1]].variant.label() << ")";
   }
   report << "\n  stop: " << best.stop << "\n";
+  if (!free.empty()) {
+    report << "  seeds' scatter in J: " << g4(best.noise) << " %^2; candidates within it of the best span";
+    for (std::size_t k = 0; k < free.size(); ++k)
+      report << (k ? "," : "") << " " << free[k].name << " " << g4(best.near_best[k].first) << "-" << g4(best.near_best[k].second);
+    report << "\n";
+  }
   for (const std::string &n : best.notes) report << "  note: " << n << "\n";
   report << "\n  residual per sieve of the best fit (simulated mean over " << o.seeds << " seeds - measured):\n";
   report << "    experiment        sieve_mm  measured_%  simulated_%  sd_%  residual_%  weight\n";
@@ -863,7 +869,10 @@ void run_dem(const DemOptions &o) {
         sieves.push_back({{"experiment", experiments[e].name}, {"sieve_mm", experiments[e].sieves[k].size_mm},
                           {"measured", experiments[e].sieves[k].passing}, {"simulated", f.simulated[e].passing[k]},
                           {"simulated_sd", f.simulated[e].passing_sd[k]}, {"residual", f.residuals.sieve[e][k]}});
+    nlohmann::json near;
+    for (std::size_t k = 0; k < free.size(); ++k) near[free[k].name] = {f.near_best[k].first, f.near_best[k].second};
     jv.push_back({{"variant", f.variant.label()}, {"tag", f.variant.tag()}, {"objective", f.objective}, {"values", values},
+                  {"seed_scatter", f.noise}, {"near_best", near},
                   {"candidates", f.history.size()}, {"stop", f.stop}, {"notes", f.notes}, {"residuals", sieves}});
     const std::string in_name = "breakage_" + f.variant.tag() + ".in";
     std::vector<std::string> header = {"Breakage parameters fitted by crush-calibrate dem (docs/calibration.md) to " + o.experiments,

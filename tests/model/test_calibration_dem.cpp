@@ -217,6 +217,10 @@ TEST(CalibrationDemFit, RecoversKnownParametersFromAStandIn) {
   EXPECT_LE(fit_result.history.size(), 80u);
   EXPECT_EQ(progress, static_cast<int>(fit_result.history.size()));
   EXPECT_TRUE(fit_result.notes.empty());
+  ASSERT_EQ(fit_result.near_best.size(), 2u);  // the stand-in's seeds scatter: a small range about the truth
+  EXPECT_LE(fit_result.near_best[0].first, fit_result.parameters.A);
+  EXPECT_GE(fit_result.near_best[0].second, fit_result.parameters.A);
+  EXPECT_GT(fit_result.noise, 0.0);
   // A bound that excludes the truth: the fit ends on it and says so.
   options.free[0] = parse_free_parameter("A=40:90:50");
   options.progress = nullptr;
