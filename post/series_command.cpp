@@ -78,13 +78,16 @@ Figure bodies_figure(const NamedTable &t, const std::vector<BreakageEvent> *even
     data += number(1e3 * row[time]) + " " + number(row[bodies]) + " " +
             (t.has("breakage_events") ? number(row[breakages]) : std::string("NaN")) + "\n";
   data += "\n\n# time_ms cumulative_breakage_events cumulative_damage_events (events.csv)\n";
+  // a staircase from 0 at the first row through every event to the count at the last row
   int broken = 0, damaged = 0;
+  data += number(1e3 * t.rows.front()[time]) + " 0 0\n";
   if (events)
     for (const BreakageEvent &e : *events) {
       (e.kind == EventKind::breakage ? broken : damaged) += 1;
       data += number(1e3 * e.time) + " " + std::to_string(broken) + " " + std::to_string(damaged) + "\n";
     }
-  if (!events || events->empty()) data += "NaN NaN NaN\n";
+  data += number(1e3 * std::max(t.rows.back()[time], events && !events->empty() ? events->back().time : 0.0)) + " " +
+          std::to_string(broken) + " " + std::to_string(damaged) + "\n";
   std::string plot = "plot 'bodies.dat' index 0 using 1:2 with steps lw 2 title 'bodies alive (time series)'";
   if (events)
     plot += ", '' index 1 using 1:2 axes x1y2 with steps lw 2 title " +
@@ -96,7 +99,8 @@ Figure bodies_figure(const NamedTable &t, const std::vector<BreakageEvent> *even
   return {"bodies", data,
           "set title " + gnuplot_string(title_of(t, "bodies and breakage")) + " noenhanced\nset xlabel 'time (ms)'\n"
           "set ylabel 'bodies'\nset y2label 'events (cumulative)'\nset ytics nomirror\nset y2tics\nset grid\n"
-          "set yrange [0:*]\nset y2range [0:*]\nset key left top opaque font ',10'\n" + plot + "\n"};
+          "set yrange [0:*]\nset y2range [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
+          "set key left top opaque font ',10'\n" + plot + "\n"};
 }
 
 // Power of the walls per kg of feed, P = d(e_walls)/dt averaged over windows of `window_s`, and

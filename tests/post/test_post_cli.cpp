@@ -428,6 +428,11 @@ TEST(PostSeries, TimeFiguresFromTheTimeSeriesAndTheEventLog) {
   // the event log's breakages against time
   const auto events = data_blocks(dir / "figures/bodies.dat");
   ASSERT_EQ(events.size(), 2u);
+  ASSERT_EQ(events[1].size(), 5u);  // from 0 at the first row, the three events, to the last row
+  EXPECT_EQ(events[1].front()[1], 0.0);
+  EXPECT_EQ(events[1][3][0], 60.0);  // the breakage at 0.06 s, in ms
+  EXPECT_EQ(events[1][3][1], 1.0);
+  EXPECT_NEAR(events[1].back()[0], 99.99, 1e-9);
   EXPECT_EQ(events[1].back()[1], 1.0);
   EXPECT_EQ(events[1].back()[2], 2.0);
 
