@@ -99,7 +99,8 @@ Figure bodies_figure(const NamedTable &t, const std::vector<BreakageEvent> *even
   return {"bodies", data,
           "set title " + gnuplot_string(title_of(t, "bodies and breakage")) + " noenhanced\nset xlabel 'time (ms)'\n"
           "set ylabel 'bodies'\nset y2label 'events (cumulative)'\nset ytics nomirror\nset y2tics\nset grid\n"
-          "set yrange [0:*]\nset y2range [0:*]\nset offsets 0, 0, graph 0.12, 0\n"
+          "set yrange [0:*]\nset y2range [0:" + number(1.15 * std::max({broken, damaged, 1})) + "]\n"
+          "set offsets 0, 0, graph 0.12, 0\n"
           "set key left top opaque font ',10'\n" + plot + "\n"};
 }
 
