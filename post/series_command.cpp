@@ -171,8 +171,8 @@ Figure cycle_energy_figure(const std::vector<BreakageEvent> &events, const std::
     data += "NaN NaN NaN 0 0\n";
   }
   std::string commands = "set title " +
-                         gnuplot_string(format("specific energies of the loading cycles: %d damage, %d breakage (", damaged, broken) +
-                                path + ")") +
+                         gnuplot_string(format("specific energies of the loading cycles: %d damage, %d breakage: ", damaged, broken) +
+                                        std::filesystem::path(path).parent_path().filename().string()) +
                          " noenhanced\nset xlabel 'peak specific contact energy e_c of the cycle (J/kg)'\n"
                          "set ylabel 'cycles per class'\nset logscale x\nset grid\nset yrange [0:*]\n"
                          "set style fill solid 0.7 border -1\nset key left top opaque\n";
