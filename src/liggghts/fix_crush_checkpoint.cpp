@@ -59,7 +59,8 @@ void FixCrushCheckpoint::end_of_step() {
   crush::glue::agree_on_stop(lmp);
 }
 
-// The record: "time=T\nNAME=VALUE\n..." (shortest round-trip numbers), NUL-terminated.
+// The record: "time=T\ndt=DT\nNAME=VALUE\n..." (shortest round-trip numbers), NUL-terminated; the
+// variables are evaluated on every rank (they may reduce over atoms).
 void FixCrushCheckpoint::write_restart(FILE *fp) {
   std::string text = "time=" + crush::number_text(update->get_cur_time()) + "\n" +
                      "dt=" + crush::number_text(update->dt) + "\n";
@@ -68,6 +69,7 @@ void FixCrushCheckpoint::write_restart(FILE *fp) {
     if (ivar < 0) bad_argument(error, "keep " + name + ": no such variable");
     text += name + "=" + crush::number_text(input->variable->compute_equal(ivar)) + "\n";
   }
+  if (comm->me != 0) return;  // called on every rank, the file open on rank 0
   const int size = static_cast<int>(text.size() + 1);
   fwrite(&size, sizeof size, 1, fp);
   fwrite(text.c_str(), 1, size, fp);

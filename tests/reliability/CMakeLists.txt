@@ -159,13 +159,14 @@ add_test(NAME reliability.post.allow_incomplete_batch
 
 # Interruption: SIGTERM/SIGINT mid-run and in set-up, the marked ledger refused by crush-post, and
 # the run resumed with -var restart to the uninterrupted run's ledger (interrupt.sh says more).
-foreach(case resume sigint setup)
+foreach(case resume sigint setup mpi)
   add_test(NAME reliability.interrupt.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
-                   ${CMAKE_CURRENT_BINARY_DIR}/interrupt.${case}
+                   ${CMAKE_CURRENT_BINARY_DIR}/interrupt.${case} ${CMAKE_SOURCE_DIR}/scripts/mpirun
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(reliability.interrupt.${case} PROPERTIES TIMEOUT 300 LABELS interrupt)
 endforeach()
+set_tests_properties(reliability.interrupt.mpi PROPERTIES PROCESSORS 2)
 
 # scripts/sweep with one run refused (rpm 99999): the other run completes and enters the batch, the
 # failed one is listed with its reason and the sweep exits 1.

@@ -6,19 +6,25 @@
 #            uninterrupted run, byte for byte
 #   sigint   the same with SIGINT: exit 130
 #   setup    SIGTERM during set-up (a shell sleep before the box exists): exit 143, nothing run
-#   interrupt.sh EXE CRUSH_POST CASE WORK
+#   mpi      SIGTERM to mpirun of 2 ranks: both stop at the same step, non-zero exit, the marked
+#            ledger and the restart file; resumed on 2 ranks, the same ledger and event log as the
+#            uninterrupted serial run
+#   interrupt.sh EXE CRUSH_POST CASE WORK [MPIRUN]
 set -uo pipefail
-exe=$1 post=$2 case=$3 work=$4
+exe=$1 post=$2 case=$3 work=$4 mpirun=${5:-}
 rm -rf "$work" && mkdir -p "$work"
 deck=input/impact_plate/in.impact_plate
 args=(-log none -echo none -var tend 0.004 -var progress_dt 0.0001 -var dump_dt 1)
 fail() { echo "interrupt.sh: $*"; exit 1; }
 
+launch=("$exe")
+[[ $case == mpi ]] && launch=("$mpirun" -np 2 "$exe")
+
 # Starts the deck, waits for N progress lines, sends SIGNAL; prints the exit status.
 interrupt() {  # OUT N SIGNAL [deck arguments...]
   local out=$1 n=$2 signal=$3
   shift 3
-  "$exe" -in $deck "${args[@]}" -var out "$out" "$@" > "$out.screen" 2>&1 &
+  "${launch[@]}" -in $deck "${args[@]}" -var out "$out" "$@" > "$out.screen" 2>&1 &
   local pid=$!
   for _ in $(seq 1 1200); do
     (($(grep -ac "^progress: t" "$out.screen") >= n)) && break
@@ -57,6 +63,22 @@ resume|sigint)
     cmp -s "$work/full/$f" "$work/resumed/$f" || { diff "$work/full/$f" "$work/resumed/$f" | head -5; fail "$f differs from the uninterrupted run"; }
   done
   echo "resumed from $(grep -a -m1 "clock set" "$work/resumed.screen"): same ledger and events as the uninterrupted run"
+  ;;
+mpi)
+  rc=$(interrupt "$work/cut" 8 TERM)
+  ((rc != 0)) || fail "mpirun exit 0 after SIGTERM"
+  (($(grep -ac "liggghts-crush: SIGTERM: stopping" "$work/cut.screen") == 2)) || fail "not both ranks got the signal"
+  grep -aq "Segmentation\|signal 11" "$work/cut.screen" && fail "crashed"
+  [[ $(head -n1 "$work/cut/ledger.csv") == *" interrupted=SIGTERM tend=0.004"* ]] || fail "ledger header not marked"
+  [[ -s $work/cut/restart.interrupted ]] || fail "no restart file under out"
+  "$exe" -in $deck "${args[@]}" -var out "$work/full" > "$work/full.screen" 2>&1 || fail "uninterrupted run failed"
+  mkdir -p "$work/resumed"
+  "$mpirun" -np 2 "$exe" -in $deck "${args[@]}" -var out "$work/resumed" -var restart "$work/cut/restart.interrupted" \
+      > "$work/resumed.screen" 2>&1 || { tail -5 "$work/resumed.screen"; fail "resumed run failed"; }
+  for f in ledger.csv events.csv; do
+    cmp -s "$work/full/$f" "$work/resumed/$f" || { diff "$work/full/$f" "$work/resumed/$f" | head -5; fail "$f differs from the uninterrupted serial run"; }
+  done
+  echo "2 ranks: exit $rc after SIGTERM, resumed on 2 ranks: same ledger and events as the uninterrupted serial run"
   ;;
 setup)
   printf 'shell touch %s/ready\nshell sleep 3\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\nprint "setup: went on"\n' \
