@@ -19,6 +19,7 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(GNUInstallDirs)       # CMAKE_INSTALL_BINDIR, CMAKE_INSTALL_DATADIR (the decks: share/liggghts-crush)
 include(CrushDependencies)    # Eigen3, voro++, Boost.Math, GTest, CLI11, nlohmann_json, VTK, MPI
 include(LiggghtsHeaders)      # staged LIGGGHTS headers + generated style headers -> target liggghts::liggghts
+include(CrushSanitize)        # -DCRUSH_SANITIZE=ON: ASan + UBSan build, tests labelled sanitize
 
 # Warnings for our own code only; LIGGGHTS and other libraries come in as system headers.
 add_library(crush_warnings INTERFACE)

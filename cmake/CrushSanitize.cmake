@@ -1,0 +1,9 @@
+# -DCRUSH_SANITIZE=ON (scripts/sanitize, build folder build-asan): our code (src/, post/, tests/)
+# built with AddressSanitizer and UndefinedBehaviorSanitizer, every test labelled `sanitize`
+# (LIGGGHTS, MPI and the other libraries stay as Debian built them, uninstrumented).
+option(CRUSH_SANITIZE "build with AddressSanitizer and UndefinedBehaviorSanitizer; tests get the label sanitize" OFF)
+if(CRUSH_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+  set_property(DIRECTORY ${CMAKE_SOURCE_DIR} APPEND PROPERTY LABELS sanitize)
+endif()
