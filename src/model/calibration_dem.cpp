@@ -2,6 +2,7 @@
 
 #include "model/text.h"
 
+#include <Eigen/Dense>
 #include <nlopt.hpp>
 
 #include <algorithm>
@@ -451,16 +452,63 @@ std::vector<double> halton_point(int n, std::size_t k) {
   return x;
 }
 
-// The noise level of J, the near-best ranges, and notes on values that ended on their search bound.
-Fit finish(Fit fit, const std::vector<FreeParameter> &free, int seeds) {
+// 2·mean over sieves of sd²/seeds: J between two independent sets of seeds at the same parameters.
+double seed_scatter(const std::vector<Simulated> &simulated, int seeds) {
   double sum = 0.0;
   int n = 0;
-  for (const Simulated &s : fit.simulated)
+  for (const Simulated &s : simulated)
     for (const double sd : s.passing_sd) {
       sum += sd * sd;
       ++n;
     }
-  fit.noise = n > 0 ? 2.0 * sum / n / seeds : 0.0;
+  return n > 0 ? 2.0 * sum / n / seeds : 0.0;
+}
+
+// Least squares J ≈ c + gᵀu + ½uᵀHu over the best 2m candidates (m coefficients); the minimiser,
+// kept inside the box of those candidates, when H is positive definite and the fit has full rank.
+std::optional<std::vector<double>> quadratic_minimum(std::vector<std::pair<std::vector<double>, double>> points, std::size_t k) {
+  const std::size_t m = 1 + k + k * (k + 1) / 2;
+  if (k == 0 || points.size() < m + 1) return std::nullopt;
+  std::sort(points.begin(), points.end(), [](const auto &a, const auto &b) { return a.second < b.second; });
+  points.resize(std::min(points.size(), std::max(2 * m, m + 3)));
+  Eigen::MatrixXd X(points.size(), m);
+  Eigen::VectorXd y(points.size());
+  for (std::size_t r = 0; r < points.size(); ++r) {
+    const std::vector<double> &u = points[r].first;
+    std::size_t col = 0;
+    X(r, col++) = 1.0;
+    for (std::size_t i = 0; i < k; ++i) X(r, col++) = u[i];
+    for (std::size_t i = 0; i < k; ++i)
+      for (std::size_t j = i; j < k; ++j) X(r, col++) = u[i] * u[j];
+    y(r) = points[r].second;
+  }
+  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(X);
+  if (qr.rank() < static_cast<Eigen::Index>(m)) return std::nullopt;
+  const Eigen::VectorXd c = qr.solve(y);
+  Eigen::VectorXd g(k);
+  Eigen::MatrixXd H(k, k);
+  std::size_t col = 1 + k;
+  for (std::size_t i = 0; i < k; ++i) g(i) = c(1 + i);
+  for (std::size_t i = 0; i < k; ++i)
+    for (std::size_t j = i; j < k; ++j) {
+      H(i, j) = H(j, i) = (i == j ? 2.0 : 1.0) * c(col);
+      ++col;
+    }
+  const Eigen::LLT<Eigen::MatrixXd> llt(H);
+  if (llt.info() != Eigen::Success) return std::nullopt;
+  const Eigen::VectorXd u_min = llt.solve(-g);
+  std::vector<double> u(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    double lo = 1.0, hi = 0.0;
+    for (const auto &p : points) lo = std::min(lo, p.first[i]), hi = std::max(hi, p.first[i]);
+    u[i] = std::clamp(u_min(i), lo, hi);
+  }
+  return u;
+}
+
+// The noise level of J, the near-best ranges, and notes on values that ended on their search bound.
+Fit finish(Fit fit, const std::vector<FreeParameter> &free, int seeds) {
+  fit.noise = seed_scatter(fit.simulated, seeds);
   fit.near_best.assign(free.size(), {std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()});
   for (const Evaluation &ev : fit.history)
     if (ev.objective <= fit.objective + fit.noise)
@@ -487,6 +535,14 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
 
   Fit best;
   std::vector<double> best_unit;
+  // Every candidate evaluated, by its unit coordinates: for the quadratic fit and the final choice.
+  struct Candidate {
+    Parameters parameters;
+    std::vector<double> values;
+    Residuals residuals;
+    std::vector<Simulated> simulated;
+  };
+  std::map<std::vector<double>, Candidate> evaluated;
   best.variant = variant;
   best.objective = std::numeric_limits<double>::infinity();
   std::vector<Evaluation> history;
@@ -522,6 +578,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
       for (std::size_t i = 0; i < free.size(); ++i) ev.values.push_back(free[i].to_value(points[c][i]));
       ev.objective = r.objective;
       ev.best = r.objective < best.objective;
+      evaluated[points[c]] = {candidates[c], ev.values, r, simulated};
       if (ev.best) {
         best.parameters = candidates[c];
         best.values = ev.values;
@@ -537,10 +594,13 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     return objectives;
   };
   // A point met again (NLopt starts at the best design point) is not run or counted again.
+  // The local stage stops (forced) when `limit` candidates have been evaluated.
   std::map<std::vector<double>, double> seen;
+  int limit = options.budget;
   const std::function<double(const std::vector<double> &)> evaluate = [&](const std::vector<double> &u) {
     const auto it = seen.find(u);
     if (it != seen.end()) return it->second;
+    if (static_cast<int>(history.size()) >= limit) throw nlopt::forced_stop();
     return seen[u] = evaluate_batch({u})[0];
   };
 
@@ -570,7 +630,10 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     const std::vector<double> design_objectives = evaluate_batch(points);
     for (std::size_t i = 0; i < points.size(); ++i) seen[points[i]] = design_objectives[i];
     u = best_unit;
-    const int left = options.budget - design;
+    // One candidate is kept for the minimum of the quadratic fit (stage 3) when the budget allows.
+    const int quadratic_points = 1 + static_cast<int>(free.size()) + static_cast<int>(free.size() * (free.size() + 1) / 2);
+    limit = options.budget - (options.budget - design >= 2 && design + 1 >= quadratic_points ? 1 : 0);
+    const int left = limit - design;
     if (left <= 0) {
       best.stop = "budget of " + std::to_string(options.budget) + " candidates used by the design";
       best.history = std::move(history);
@@ -585,7 +648,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     opt.set_min_objective(
         [](unsigned n, const double *x, double *, void *data) { return (*static_cast<Evaluate *>(data))(std::vector<double>(x, x + n)); },
         &objective);
-    opt.set_maxeval(left);
+    opt.set_maxeval(10 * options.budget);  // points met again cost nothing; `limit` counts the new ones
     opt.set_xtol_abs(options.xtol);
     opt.set_initial_step(std::vector<double>(free.size(), design > 1 ? 0.5 / std::pow(design, 1.0 / free.size()) : 0.25));
     double value = 0.0;
@@ -598,11 +661,33 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
       result = nlopt::FORCED_STOP;
     }
     switch (result) {
+      case nlopt::FORCED_STOP:
       case nlopt::MAXEVAL_REACHED: best.stop = "budget of " + std::to_string(options.budget) + " candidates used"; break;
       case nlopt::XTOL_REACHED: best.stop = "converged: steps below " + number(options.xtol) + " of every search interval"; break;
       case nlopt::FTOL_REACHED: best.stop = "converged: the objective stopped changing"; break;
       case nlopt::ROUNDOFF_LIMITED: best.stop = "stopped by rounding"; break;
       default: best.stop = "NLopt result " + std::to_string(static_cast<int>(result)); break;
+    }
+    // Stage 3: J is rough (the cascade changes with every parameter), so a quadratic fitted to the
+    // best candidates points at the middle of the low valley. Its minimum is run as one more
+    // candidate, the fit when its J is lower than the best so far.
+    std::vector<std::pair<std::vector<double>, double>> points_j;
+    for (const auto &[point, c] : evaluated) points_j.emplace_back(point, c.residuals.objective);
+    const std::optional<std::vector<double>> q = quadratic_minimum(points_j, free.size());
+    if (q && static_cast<int>(history.size()) < options.budget) {
+      limit = options.budget;
+      const double jq = evaluate(*q);
+      const Candidate &c = evaluated.at(*q);
+      best.quadratic = c.values;
+      best.quadratic_objective = jq;
+      if (jq < best.objective) {
+        best.parameters = c.parameters;
+        best.values = c.values;
+        best.objective = jq;
+        best.residuals = c.residuals;
+        best.simulated = c.simulated;
+        best.from_quadratic = true;
+      }
     }
   }
   best.history = std::move(history);

@@ -171,7 +171,9 @@ struct FitOptions {
   int budget = 30;                  // most candidates evaluated, the design's included
   // Stage 1: the start plus `design` points of a Halton sequence over the search box, all asked
   // of the runner in one batch (-1: 4 per free parameter); stage 2: the local optimiser from the
-  // best of them, with steps of about half the design's spacing.
+  // best of them, with steps of about half the design's spacing; stage 3 (one candidate): the
+  // minimum of a quadratic least-squares fit to the best candidates (J is rough: the cascade
+  // changes with every parameter), the fit when its J is the lowest.
   int design = -1;
   double xtol = 0.01;               // stop when a step moves every u less than this
   std::string algorithm = "LN_SBPLX";  // any NLopt LN_* name
@@ -191,6 +193,11 @@ struct Fit {
   // independent sets of seeds at the same parameters would be), and the range of each free
   // parameter over the candidates with J ≤ objective + noise: values the data do not tell apart.
   double noise = 0.0;
+  // The minimum of the quadratic fitted to the best candidates (stage 3), when there was one, its
+  // J, and whether it is the fit (its J below every other candidate's).
+  std::vector<double> quadratic;
+  double quadratic_objective = 0.0;
+  bool from_quadratic = false;
   std::vector<std::pair<double, double>> near_best;
   std::string stop;                // why the optimiser stopped
   std::vector<std::string> notes;  // e.g. a value on its search bound

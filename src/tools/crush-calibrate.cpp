@@ -819,8 +819,13 @@ void run_dem(const DemOptions &o) {
     report << " (J " << g4(ratio) << "x lower than " << results[order[1]].variant.label() << ")";
   }
   report << "\n  stop: " << best.stop << "\n";
+  if (!best.quadratic.empty())
+    report << "  quadratic fit to the best candidates: minimum at " << values_text(free, best.quadratic) << ", J "
+           << g4(best.quadratic_objective) << (best.from_quadratic ? " (the lowest: taken as the fit)" : "")
+           << "\n";
   if (!free.empty()) {
-    report << "  seeds' scatter in J: " << g4(best.noise) << " %^2; candidates within it of the best span";
+    report << "  another set of " << o.seeds << " seeds would move J by about " << g4(best.noise)
+           << " %^2 (2 mean sd^2/seeds); the candidates within that of the best span";
     for (std::size_t k = 0; k < free.size(); ++k)
       report << (k ? "," : "") << " " << free[k].name << " " << g4(best.near_best[k].first) << "-" << g4(best.near_best[k].second);
     report << "\n";
@@ -872,7 +877,7 @@ void run_dem(const DemOptions &o) {
     nlohmann::json near;
     for (std::size_t k = 0; k < free.size(); ++k) near[free[k].name] = {f.near_best[k].first, f.near_best[k].second};
     jv.push_back({{"variant", f.variant.label()}, {"tag", f.variant.tag()}, {"objective", f.objective}, {"values", values},
-                  {"seed_scatter", f.noise}, {"near_best", near},
+                  {"seed_scatter", f.noise}, {"near_best", near}, {"from_quadratic", f.from_quadratic},
                   {"candidates", f.history.size()}, {"stop", f.stop}, {"notes", f.notes}, {"residuals", sieves}});
     const std::string in_name = "breakage_" + f.variant.tag() + ".in";
     std::vector<std::string> header = {"Breakage parameters fitted by crush-calibrate dem (docs/calibration.md) to " + o.experiments,

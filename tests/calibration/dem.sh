@@ -1,9 +1,10 @@
 #!/bin/bash
 # crush-calibrate dem on synthetic truth (docs/calibration.md, "DEM fit"): "measurements" made by
-# the simulator itself (impact plate, particle 5 at 18 and 25 m/s, seeds 1-2, a coarse deck:
+# the simulator itself (impact plate, particle 5 at 18 and 25 m/s, seeds 1-3, a coarse deck:
 # fragments below 3 mm are fines) at A = 30 %, b' = 0.5, e50b; then a fit of A from 50 (b' held)
-# in [12, 95] on a budget of 10 candidates (the start, 4 design points, 5 local steps) must
-# recover A within 10 %. Every output is written, LIGGGHTS reads
+# in [12, 95] on a budget of 12 candidates (the start, 4 design points, local steps) must
+# recover A within 10 % (with seeds 1-2 it came 1.5 or 12.5 % off, by the weights of the
+# objective: J is that rough; docs/calibration.md). Every output is written, LIGGGHTS reads
 # the breakage.in, and a second call reads every run back from the cache (the resume).
 # Usage: dem.sh CRUSH_CALIBRATE OUT (run from the repository root; liggghts-crush beside it)
 set -euo pipefail
@@ -13,8 +14,8 @@ mkdir -p "$out"
 deck=(--deck-var dump_dt=1 --deck-var series_dt=1e-3 --deck-var settle=1e-4 --deck-var min_size=3e-3
       --deck-var spheres=4 --deck-var feed_spheres=10 --deck-var single_sphere_size=6e-3)
 "$exe" dem --experiments tests/calibration/dem/synthetic_template.csv --out "$out/truth" --set A=30 --set b_prime=0.5 \
-  --seeds 2 "${deck[@]}" --no-plots --write-simulated "$out/truth.csv" > "$out/truth.txt"
-fit=("$exe" dem --experiments "$out/truth.csv" --out "$out/fit" --fit A=12:95:50 --set b_prime=0.5 --seeds 2 --budget 10
+  --seeds 3 "${deck[@]}" --no-plots --write-simulated "$out/truth.csv" > "$out/truth.txt"
+fit=("$exe" dem --experiments "$out/truth.csv" --out "$out/fit" --fit A=12:95:50 --set b_prime=0.5 --seeds 3 --budget 12
      "${deck[@]}")
 start=$(date +%s)
 "${fit[@]}" | tee "$out/report.txt"
@@ -32,5 +33,7 @@ printf 'include input/common/breakage.in\ninclude %s\nprint "read: A=${tav_A} b=
 grep -q "read: A=$A b=0.5 norm=e50b inherited=discount" "$out/liggghts.txt"
 # Resume: the same call again runs nothing.
 "${fit[@]}" > "$out/again.txt"
-grep -q "candidate 10/10: .* runs 40 of 40 cached" "$out/again.txt" || { echo "dem: second call did not read the cache"; tail "$out/again.txt"; exit 1; }
+last=$(grep "candidate .* runs .* cached" "$out/again.txt" | tail -1)
+[[ $last =~ runs\ ([0-9]+)\ of\ ([0-9]+)\ cached && ${BASH_REMATCH[1]} == "${BASH_REMATCH[2]}" ]] ||
+  { echo "dem: second call did not read every run from the cache: $last"; exit 1; }
 [[ $(awk '$2 == "tav_A" { print $4 }' "$out/fit/breakage.in") == "$A" ]]
