@@ -57,6 +57,12 @@ foreach(entry ${CRUSH_BAD_DEM})
                    --experiments ${CAL_DIR}/bad/${name}.csv)
 endforeach()
 set(DEM_TEMPLATE ${CAL_DIR}/dem/synthetic_template.csv)
+# The example file is read (the experiments come first), then the missing executable is named.
+add_test(NAME calibrate.input.dem_example_no_liggghts
+         COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--liggghts /nonexistent/liggghts-crush: no such executable" dem
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/dem_bad --experiments examples/calibration/dem_experiments.csv
+                 --liggghts /nonexistent/liggghts-crush
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set(CRUSH_BAD_DEM_OPTIONS
     "fit_unknown|--fit foo=1:2: unknown parameter 'foo'. allowed are e_inf, d0, phi, sigma2, emax_ratio, gamma, A, b_prime|--fit|foo=1:2"
     "fit_range|--fit A=20:120: the interval's end 120 is refused: tavares: A = 120 is not allowed|--fit|A=20:120"
