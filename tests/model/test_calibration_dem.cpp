@@ -221,6 +221,10 @@ TEST(CalibrationDemFit, RecoversKnownParametersFromAStandIn) {
   EXPECT_LE(fit_result.near_best[0].first, fit_result.parameters.A);
   EXPECT_GE(fit_result.near_best[0].second, fit_result.parameters.A);
   EXPECT_GT(fit_result.noise, 0.0);
+  // Stage 3 ran: the minimum of the quadratic fitted to the best candidates, near the truth.
+  ASSERT_EQ(fit_result.quadratic.size(), 2u);
+  EXPECT_NEAR(fit_result.quadratic[0], 30.0, 3.0);
+  EXPECT_NEAR(fit_result.quadratic[1], 0.5, 0.05);
   // A bound that excludes the truth: the fit ends on it and says so.
   options.free[0] = parse_free_parameter("A=40:90:50");
   options.progress = nullptr;
