@@ -1,5 +1,6 @@
 // crush-post shapes LEDGER: the fragments as their polyhedra at their final positions and
-// orientations (.vtp for ParaView, VTK's XML writer) and a PNG of the fragment cloud coloured by size,
+// orientations (.vtp for ParaView, VTK's XML writer), a PNG of the fragment cloud coloured by size,
+// and a gallery PNG: the fragments side by side by size, seen from above to scale, with a scale bar;
 // rendered off-screen with VTK. Debian's VTK 9.1 renders through X only, so without a DISPLAY the
 // command runs itself again under `xvfb-run -a` (package xvfb).
 #include "post/post.h"
@@ -7,6 +8,8 @@
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
+#include <vtkCubeSource.h>
+#include <vtkTextActor.h>
 #include <vtkCellData.h>
 #include <vtkDataSetSurfaceFilter.h>
 #include <vtkDelaunay3D.h>
@@ -28,6 +31,8 @@
 #include <vtkWindowToImageFilter.h>
 #include <vtkXMLPolyDataWriter.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -119,7 +124,66 @@ void write_vtp(vtkPolyData *data, const std::string &path) {
   }
 }
 
-void render_png(vtkPolyData *data, const std::string &path, int width, int height, const std::string &title) {
+// The ledger's bodies moved into a gallery: in rows by decreasing size, each in its own body frame
+// (as shapes.csv gives it) on a grid of pitch 1.25 x the largest extent; fines rows left out. Sets
+// the pitch (m).
+Ledger gallery_ledger(const Ledger &ledger, const BodyShapes &shapes, double &pitch) {
+  Ledger out;
+  out.header = ledger.header;
+  double extent = 0.0;
+  for (const LedgerRow &row : ledger.rows) {
+    if (row.kind == LedgerKind::fines) continue;
+    out.rows.push_back(row);
+    if (const auto found = shapes.find(row.id); found != shapes.end())
+      for (const Eigen::Vector3d &v : found->second) extent = std::max(extent, 2.0 * v.norm());
+  }
+  std::sort(out.rows.begin(), out.rows.end(), [](const LedgerRow &a, const LedgerRow &b) { return a.mass > b.mass; });
+  pitch = 1.25 * std::max(extent, 1e-6);
+  const int columns = std::max(1, static_cast<int>(std::ceil(std::sqrt(1.5 * out.rows.size()))));
+  for (std::size_t i = 0; i < out.rows.size(); ++i) {
+    out.rows[i].position = Eigen::Vector3d(pitch * static_cast<double>(i % columns),
+                                           -pitch * static_cast<double>(i / columns), 0.0);
+    out.rows[i].orientation = Eigen::Quaterniond::Identity();
+  }
+  return out;
+}
+
+// A scale bar below the gallery: a bar of a round length (1, 2 or 5 x 10^k mm, about a third of a
+// row's width) and its label.
+struct ScaleBar {
+  vtkNew<vtkActor> bar;
+  vtkNew<vtkTextActor> label;
+};
+
+void add_scale_bar(vtkRenderer *renderer, vtkPolyData *data, ScaleBar &scale) {
+  double b[6];
+  data->GetBounds(b);
+  const double wanted = (b[1] - b[0]) / 3.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(wanted)));
+  double length = decade;
+  for (double f : {2.0, 5.0, 10.0})
+    if (f * decade <= wanted) length = f * decade;
+  vtkNew<vtkCubeSource> box;
+  const double height = 0.04 * length;
+  const double y = b[2] - 0.15 * (b[3] - b[2] + length);
+  box->SetBounds(b[0], b[0] + length, y - height, y + height, b[5], b[5] + height);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(box->GetOutputPort());
+  scale.bar->SetMapper(mapper);
+  scale.bar->GetProperty()->SetColor(0, 0, 0);
+  renderer->AddActor(scale.bar);
+  char text[64];
+  std::snprintf(text, sizeof text, "%g mm", 1e3 * length);
+  scale.label->SetInput(text);
+  scale.label->GetTextProperty()->SetColor(0, 0, 0);
+  scale.label->GetTextProperty()->SetFontSize(18);
+  scale.label->GetPositionCoordinate()->SetCoordinateSystemToWorld();
+  scale.label->GetPositionCoordinate()->SetValue(b[0] + length * 1.1, y - 2.0 * height, b[5]);
+  renderer->AddActor2D(scale.label);
+}
+
+void render_png(vtkPolyData *data, const std::string &path, int width, int height, const std::string &title,
+                bool gallery = false) {
   double range[2];
   data->GetCellData()->GetScalars()->GetRange(range);
   if (range[1] <= range[0]) range[1] = range[0] * 1.01 + 1e-12;
@@ -155,10 +219,17 @@ void render_png(vtkPolyData *data, const std::string &path, int width, int heigh
   renderer->AddActor(actor);
   renderer->AddActor2D(bar);
   renderer->SetBackground(1, 1, 1);
-  renderer->ResetCamera();
-  renderer->GetActiveCamera()->Azimuth(30);
-  renderer->GetActiveCamera()->Elevation(25);
-  renderer->ResetCamera();
+  ScaleBar scale;
+  if (gallery) {  // from above, to scale
+    add_scale_bar(renderer, data, scale);
+    renderer->GetActiveCamera()->ParallelProjectionOn();
+    renderer->ResetCamera();
+  } else {
+    renderer->ResetCamera();
+    renderer->GetActiveCamera()->Azimuth(30);
+    renderer->GetActiveCamera()->Elevation(25);
+    renderer->ResetCamera();
+  }
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->AddRenderer(renderer);
@@ -184,7 +255,7 @@ void render_png(vtkPolyData *data, const std::string &path, int width, int heigh
 
 void setup_shapes(CLI::App &app) {
   struct Options {
-    std::string ledger, shapes, vtp, png, size = "d_eq";
+    std::string ledger, shapes, vtp, png, gallery, size = "d_eq";
     int width = 1000, height = 750;
   };
   auto o = std::make_shared<Options>();
@@ -193,15 +264,18 @@ void setup_shapes(CLI::App &app) {
   cmd->add_option("--shapes", o->shapes, "shapes.csv (default: beside the ledger)");
   cmd->add_option("--vtp", o->vtp, "write the fragment polyhedra to FILE.vtp");
   cmd->add_option("--png", o->png, "render the fragment cloud off-screen to FILE.png");
+  cmd->add_option("--gallery", o->gallery,
+                  "render the fragments side by side by size, from above to scale with a scale bar, to FILE.png");
   cmd->add_option("--size", o->size, "size shown and coloured: d_eq or d_sieve")
       ->check(CLI::IsMember({"d_eq", "d_sieve"}))
       ->capture_default_str();
   cmd->add_option("--width", o->width, "PNG width in pixels")->check(CLI::Range(64, 8192))->capture_default_str();
   cmd->add_option("--height", o->height, "PNG height in pixels")->check(CLI::Range(64, 8192))->capture_default_str();
   cmd->callback([o] {
-    if (o->vtp.empty() && o->png.empty()) throw std::runtime_error("shapes: give --vtp FILE, --png FILE or both");
+    if (o->vtp.empty() && o->png.empty() && o->gallery.empty())
+      throw std::runtime_error("shapes: give --vtp FILE, --png FILE, --gallery FILE or several");
     const char *display = std::getenv("DISPLAY");
-    if (!o->png.empty() && (!display || !*display) && !std::getenv("CRUSH_POST_UNDER_XVFB")) {
+    if ((!o->png.empty() || !o->gallery.empty()) && (!display || !*display) && !std::getenv("CRUSH_POST_UNDER_XVFB")) {
       setenv("CRUSH_POST_UNDER_XVFB", "1", 1);
       std::vector<std::string> argv = {"xvfb-run", "-a"};
       const std::vector<std::string> &self = command_line();
@@ -224,6 +298,13 @@ void setup_shapes(CLI::App &app) {
     if (!o->png.empty()) {
       render_png(data, o->png, o->width, o->height, to_string(size) + " (mm)");
       std::cout << o->png << "\n";
+    }
+    if (!o->gallery.empty()) {
+      double pitch = 0.0;
+      const Ledger laid_out = gallery_ledger(ledger, shapes, pitch);
+      const vtkSmartPointer<vtkPolyData> shown = fragment_polydata(laid_out, shapes, shapes_path, size);
+      render_png(shown, o->gallery, o->width, o->height, to_string(size) + " (mm)", true);
+      std::cout << o->gallery << "\n";
     }
   });
 }

@@ -501,6 +501,12 @@ TEST(PostShapes, PolyhedraAtTheirPosesWithCellDataAndAPicture) {
   EXPECT_NEAR(bounds[0], -6e-3, 1e-9);  // body 2 at the origin, half-width 6 mm
   EXPECT_NEAR(bounds[1], 0.06 + 1e-3, 1e-9);  // body 5 at x = 60 mm, half-width 1 mm
   expect_png(dir / "f.png");
+  // the gallery: the four fragments side by side by size, to scale with a scale bar
+  const Result gallery = crush_post("shapes " + (dir / "ledger.csv").string() + " --gallery " + (dir / "g.png").string() +
+                                        " --width 320 --height 240",
+                                    dir);
+  ASSERT_EQ(gallery.status, 0) << gallery.err;
+  expect_png(dir / "g.png");
 
   write(dir / "missing.csv", "# crush-shapes v1\nid,x,y,z\n2,0,0,0\n");
   const Result bad = crush_post("shapes " + (dir / "ledger.csv").string() + " --shapes " + (dir / "missing.csv").string() +
