@@ -103,6 +103,7 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
   ignored.insert("e_dissipated");
   ignored.insert("interrupted");  // incomplete runs (--allow-incomplete) join their parameter set
   ignored.insert("tend");
+  ignored.insert("failed");
   std::map<std::vector<std::pair<std::string, std::string>>, BatchGroup> groups;
   for (const std::string &path : find_ledgers(dirs)) {
     const Ledger ledger = read_run_ledger(path);

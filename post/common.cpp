@@ -81,6 +81,9 @@ std::optional<std::string> incomplete_reason(const std::string &path, const Ledg
     if (const auto tend = header.number("tend")) reason += format(" of tend %.6g s", *tend);
     return reason + " (resume it from its restart.interrupted, README: interrupted runs)";
   }
+  if (const auto failed = header.find("failed"))
+    return "the run failed (failed=" + *failed + " in its header: it ended with an error at time " +
+           format("%.6g", header.time) + " s; see its log)";
   const std::filesystem::path mark = std::filesystem::path(path).parent_path() / "FAILED";
   if (std::filesystem::exists(mark))
     return "the run failed: its folder has the mark " + mark.string() + " of scripts/sweep (see the run's log)";

@@ -1,6 +1,7 @@
 // crush-post: the ledgers of runs that ended as planned. A run that was interrupted (its ledger
-// header has interrupted=SIGNAL, written by liggghts-crush on SIGTERM/SIGINT) or failed (its folder
-// has the FAILED mark of scripts/sweep) left a product that is not the run's: reading one is an
+// header has interrupted=SIGNAL, written by liggghts-crush on SIGTERM/SIGINT) or failed (failed=error
+// in its header, or its folder has the FAILED mark of scripts/sweep) left a product that is not the
+// run's: reading one is an
 // error unless the command line says --allow-incomplete (then a warning names it).
 #ifndef CRUSH_POST_RUN_LEDGER_H
 #define CRUSH_POST_RUN_LEDGER_H

@@ -51,6 +51,7 @@ int main(int argc, char **argv) {
   lmp->input->file();
   const int signal = crush::glue::interruption_signal();
   if (signal) crush::glue::finish_interrupted(lmp, signal);
+  crush::glue::finished();  // the input ran to its end: no failed mark on the ledger
   delete lmp;
 
   MPI_Finalize();

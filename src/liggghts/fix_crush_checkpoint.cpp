@@ -42,6 +42,7 @@ FixCrushCheckpoint::FixCrushCheckpoint(LAMMPS *lmp, int narg, char **arg) : Fix(
   }
   restart_global = 1;
   crush::glue::set_synchronised_stop(true);
+  if (!ledger_file_.empty()) crush::glue::watch_ledger(ledger_file_, comm->me);
 }
 
 FixCrushCheckpoint::~FixCrushCheckpoint() {

@@ -5,7 +5,8 @@
 // When SIGTERM or SIGINT stops the run (liggghts-crush stops at the end of the current step, see
 // src/liggghts/interruption.h), liggghts-crush writes the restart file FILE, adds
 // `interrupted=SIGTERM tend=T` to the header of the ledger FILE (docs/model.md §9.1) and exits with
-// 128 + the signal number. Under MPI the ranks agree every 20 steps whether one got a signal, so all
+// 128 + the signal number. A run that ends with an error instead gets `failed=error` in that
+// ledger's header (src/liggghts/interruption.h). Under MPI the ranks agree every 20 steps whether one got a signal, so all
 // stop at the same step (src/liggghts/interruption.h). The fix's own restart record carries the simulated time and the values of
 // the equal-style variables named by `keep` (numbers the deck computed once, e.g. the mechanical
 // energy at the start); the same fix defined after read_restart sets LIGGGHTS's clock (thermo

@@ -8,6 +8,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "comm.h"
 #include "input.h"
@@ -27,6 +29,36 @@ namespace {
 
 volatile std::sig_atomic_t g_signal = 0;
 volatile std::sig_atomic_t g_synchronised = 0;
+
+struct WatchedLedger {
+  std::string path;
+  int rank = -1;
+  bool finished = false;
+};
+WatchedLedger g_watched;
+
+// Adds key=value to the ledger's header if the file is there and readable; what happened, in words.
+std::string mark_header(const std::string &path, const std::vector<std::pair<std::string, std::string>> &keys) {
+  if (FILE *f = std::fopen(path.c_str(), "r")) std::fclose(f);
+  else return "no ledger " + path + " yet";
+  try {
+    crush::Ledger ledger = crush::read_ledger(path);
+    for (const auto &[key, value] : keys) ledger.header.set(key, value);
+    crush::write_ledger(path, ledger);
+    return "ledger " + path + " marked " + keys.front().first;
+  } catch (const std::exception &e) {
+    return std::string("could not mark the ledger: ") + e.what();
+  }
+}
+
+// In a process that ends before main() said finished() (error->all: MPI_Finalize and exit;
+// error->one: MPI_Abort): the watched ledger marked failed.
+void mark_failed() {
+  if (g_watched.finished || g_watched.path.empty() || g_watched.rank != 0 || g_signal) return;
+  g_watched.finished = true;
+  const std::string what = mark_header(g_watched.path, {{"failed", "error"}});
+  std::fprintf(stderr, "liggghts-crush: the run ended before its input did: %s\n", what.c_str());
+}
 
 void write_text(int fd, const char *text) {
   const ssize_t ignored = write(fd, text, std::strlen(text));
@@ -56,19 +88,10 @@ void say(LAMMPS_NS::LAMMPS *lmp, const std::string &line) {
 
 // Adds interrupted=SIGNAL (and tend) to the ledger's header; the rows stay as the fix wrote them.
 std::string mark_ledger(const LAMMPS_NS::FixCrushCheckpoint &fix, int signal) {
-  const std::string &path = fix.ledger_file();
-  if (path.empty()) return "";
-  if (FILE *f = std::fopen(path.c_str(), "r")) std::fclose(f);
-  else return "no ledger " + path + " yet";
-  try {
-    Ledger ledger = read_ledger(path);
-    ledger.header.set("interrupted", signal_name(signal));
-    if (!fix.tend().empty()) ledger.header.set("tend", fix.tend());
-    write_ledger(path, ledger);
-    return "ledger " + path + " marked interrupted";
-  } catch (const std::exception &e) {
-    return std::string("could not mark the ledger: ") + e.what();
-  }
+  if (fix.ledger_file().empty()) return "";
+  std::vector<std::pair<std::string, std::string>> keys = {{"interrupted", signal_name(signal)}};
+  if (!fix.tend().empty()) keys.emplace_back("tend", fix.tend());
+  return mark_header(fix.ledger_file(), keys);
 }
 
 }  // namespace
@@ -122,6 +145,13 @@ void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal) {
   }
 }
 
+void watch_ledger(const std::string &path, int rank) {
+  g_watched.path = path;
+  g_watched.rank = rank;
+}
+
+void finished() { g_watched.finished = true; }
+
 void silence_special_messages(LAMMPS_NS::LAMMPS *lmp) {
   char *version = lmp->universe->version;
   if (char *at = std::strstr(version, "PUBLIC")) std::memcpy(at, "Public", 6);
@@ -129,8 +159,19 @@ void silence_special_messages(LAMMPS_NS::LAMMPS *lmp) {
 
 }  // namespace crush::glue
 
+// See interruption.h: a ledger that looks complete after an error is marked failed (error->all
+// calls MPI_Finalize and exit(1); main() calls finished() before its own MPI_Finalize).
+extern "C" int MPI_Finalize() {
+  crush::glue::mark_failed();
+  return PMPI_Finalize();
+}
+
 // See interruption.h: error->one's message reaches the screen and the log before the abort.
 extern "C" int MPI_Abort(MPI_Comm comm, int errorcode) {
+  std::fflush(nullptr);
+  // The aborting rank marks the ledger (the others are killed with it).
+  if (crush::glue::g_watched.rank >= 0) crush::glue::g_watched.rank = 0;
+  crush::glue::mark_failed();
   std::fflush(nullptr);
   return PMPI_Abort(comm, errorcode);
 }

@@ -7,6 +7,8 @@
 #ifndef CRUSH_LIGGGHTS_INTERRUPTION_H
 #define CRUSH_LIGGGHTS_INTERRUPTION_H
 
+#include <string>
+
 namespace LAMMPS_NS {
 class LAMMPS;
 }
@@ -35,9 +37,16 @@ void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal);
 // version text with "PUBLIC" in it, so this makes the instance's version text say "Public".
 void silence_special_messages(LAMMPS_NS::LAMMPS *lmp);
 
-// (interruption.cpp also defines MPI_Abort, over Open MPI's through the MPI profiling interface: it
-// flushes every stdio stream first, so the message of LIGGGHTS's error->one, still in the buffer of
-// a piped stdout or of the log file, is not lost when MPI_Abort ends the process.)
+// A run that ends with an error must not leave a ledger that looks complete either: fix
+// crush/checkpoint names its ledger here, and unless main() calls finished() first, the ledger is
+// marked failed=error when the process ends (LIGGGHTS's error->all finalizes MPI and exits,
+// error->one aborts; also a deck's `quit`, which ends it before its planned end). interruption.cpp
+// defines MPI_Finalize and MPI_Abort over Open MPI's (the MPI profiling interface) for this.
+void watch_ledger(const std::string &path, int rank);
+void finished();
+
+// (Its MPI_Abort also flushes every stdio stream first, so the message of LIGGGHTS's error->one,
+// still in the buffer of a piped stdout or of the log file, is not lost when the process ends.)
 
 }  // namespace crush::glue
 

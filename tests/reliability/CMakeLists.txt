@@ -158,8 +158,9 @@ add_test(NAME reliability.post.allow_incomplete_batch
          WORKING_DIRECTORY ${POST_FILES})
 
 # Interruption: SIGTERM/SIGINT mid-run and in set-up, the marked ledger refused by crush-post, and
-# the run resumed with -var restart to the uninterrupted run's ledger (interrupt.sh says more).
-foreach(case resume sigint setup mpi)
+# the run resumed with -var restart to the uninterrupted run's ledger; a run ending with an error
+# marks its ledger failed (interrupt.sh says more).
+foreach(case resume sigint setup mpi error)
   add_test(NAME reliability.interrupt.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
                    ${CMAKE_CURRENT_BINARY_DIR}/interrupt.${case} ${CMAKE_SOURCE_DIR}/scripts/mpirun

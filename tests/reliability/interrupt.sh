@@ -9,6 +9,9 @@
 #   mpi      SIGTERM to mpirun of 2 ranks: both stop at the same step, non-zero exit, the marked
 #            ledger and the restart file; resumed on 2 ranks, the same ledger and event log as the
 #            uninterrupted serial run
+#   error    a deck that writes its ledger in a first run and then stops with an error (error->all,
+#            and error->one, which aborts): exit 1, the ledger marked failed=error, crush-post
+#            refuses it
 #   interrupt.sh EXE CRUSH_POST CASE WORK [MPIRUN]
 set -uo pipefail
 exe=$1 post=$2 case=$3 work=$4 mpirun=${5:-}
@@ -93,6 +96,22 @@ setup)
   grep -q "setup: went on" "$work/setup.screen" && fail "the input went on after the signal"
   grep -q "interrupted by SIGTERM during set-up" "$work/setup.screen" || fail "no interruption line"
   echo "SIGTERM during set-up: exit 143, the input stopped"
+  ;;
+error)
+  for ending in 'crush/error deck: stopped on purpose' 'print "${no_such_variable}"'; do
+    rm -f "$work/ledger.csv"
+    sed "s|^\${line}$|fix checkpoint all crush/checkpoint restart $work/r.restart ledger $work/ledger.csv|" \
+        tests/reliability/in.bad_line | sed "s|^fix             b all breakage/tavares$|fix b all breakage/tavares out $work|" > "$work/in.error"
+    printf '%s\n' "crush/feed b shape input/shapes/particle5.stl density 2700 position 0 0 0" "run 10" "$ending" > "$work/tail.in"
+    sed -i "s|^run             10$|include $work/tail.in|" "$work/in.error"
+    "$exe" -in "$work/in.error" -log none -echo none > "$work/error.screen" 2>&1
+    rc=$?
+    ((rc == 1)) || { tail -5 "$work/error.screen"; fail "exit $rc after '$ending', want 1"; }
+    [[ $(head -n1 "$work/ledger.csv") == *" failed=error"* ]] || fail "ledger not marked failed after '$ending'"
+    "$post" product "$work/ledger.csv" > "$work/post.txt" 2>&1 && fail "crush-post took the failed run's ledger"
+    grep -q "the run failed (failed=error" "$work/post.txt" || fail "crush-post does not say why: $(cat "$work/post.txt")"
+    echo "'$ending': exit 1, ledger marked failed=error, crush-post refuses it"
+  done
   ;;
 *) fail "unknown case $case" ;;
 esac
