@@ -535,8 +535,9 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
 
   Fit best;
   std::vector<double> best_unit;
-  // Every candidate evaluated, by its unit coordinates: for the quadratic fit and the final choice.
+  // Every candidate evaluated, by its values: for the quadratic fit and the final choice.
   struct Candidate {
+    std::vector<double> unit;
     Parameters parameters;
     std::vector<double> values;
     Residuals residuals;
@@ -554,6 +555,13 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     p.inherited = variant.inherited;
     for (std::size_t i = 0; i < free.size(); ++i) set_parameter(p, free[i].name, free[i].to_value(u[i]));
     return p;
+  };
+  // Points are the same candidate when their values agree to the 10 digits of breakage.in (NLopt
+  // proposes points 1e-12 apart).
+  const auto key_of = [&](const std::vector<double> &u) {
+    std::vector<double> key;
+    for (std::size_t i = 0; i < free.size(); ++i) key.push_back(std::stod(number_text(free[i].to_value(u[i]), 10)));
+    return key;
   };
   // All runs of a batch of candidates go to the runner at once (so it can run them side by side).
   const auto evaluate_batch = [&](const std::vector<std::vector<double>> &points) {
@@ -578,7 +586,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
       for (std::size_t i = 0; i < free.size(); ++i) ev.values.push_back(free[i].to_value(points[c][i]));
       ev.objective = r.objective;
       ev.best = r.objective < best.objective;
-      evaluated[points[c]] = {candidates[c], ev.values, r, simulated};
+      evaluated[key_of(points[c])] = {points[c], candidates[c], ev.values, r, simulated};
       if (ev.best) {
         best.parameters = candidates[c];
         best.values = ev.values;
@@ -598,10 +606,10 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
   std::map<std::vector<double>, double> seen;
   int limit = options.budget;
   const std::function<double(const std::vector<double> &)> evaluate = [&](const std::vector<double> &u) {
-    const auto it = seen.find(u);
+    const auto it = seen.find(key_of(u));
     if (it != seen.end()) return it->second;
     if (static_cast<int>(history.size()) >= limit) throw nlopt::forced_stop();
-    return seen[u] = evaluate_batch({u})[0];
+    return seen[key_of(u)] = evaluate_batch({u})[0];
   };
 
   std::vector<double> u;
@@ -628,7 +636,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     std::vector<std::vector<double>> points = {u};
     for (int n = 1; n < design; ++n) points.push_back(halton_point(n, free.size()));
     const std::vector<double> design_objectives = evaluate_batch(points);
-    for (std::size_t i = 0; i < points.size(); ++i) seen[points[i]] = design_objectives[i];
+    for (std::size_t i = 0; i < points.size(); ++i) seen[key_of(points[i])] = design_objectives[i];
     u = best_unit;
     // One candidate is kept for the minimum of the quadratic fit (stage 3) when the budget allows.
     const int quadratic_points = 1 + static_cast<int>(free.size()) + static_cast<int>(free.size() * (free.size() + 1) / 2);
@@ -672,12 +680,12 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     // best candidates points at the middle of the low valley. Its minimum is run as one more
     // candidate, the fit when its J is lower than the best so far.
     std::vector<std::pair<std::vector<double>, double>> points_j;
-    for (const auto &[point, c] : evaluated) points_j.emplace_back(point, c.residuals.objective);
+    for (const auto &entry : evaluated) points_j.emplace_back(entry.second.unit, entry.second.residuals.objective);
     const std::optional<std::vector<double>> q = quadratic_minimum(points_j, free.size());
     if (q && static_cast<int>(history.size()) < options.budget) {
       limit = options.budget;
       const double jq = evaluate(*q);
-      const Candidate &c = evaluated.at(*q);
+      const Candidate &c = evaluated.at(key_of(*q));
       best.quadratic = c.values;
       best.quadratic_objective = jq;
       if (jq < best.objective) {
