@@ -11,6 +11,7 @@
 //           choice WORD...                                    one of the words
 //           restart                                           none, or a readable restart file;
 //                                                             defines NAME_given = 0 or 1
+//           folder                                            a folder this process can write into
 //
 //   crush/check impact_plate speed real above 0 max 200 unit m/s
 //   -> ERROR: impact_plate: variable speed: -25.2 is not allowed; allowed is in (0, 200] m/s
@@ -20,6 +21,9 @@
 //     it are shortened to 6 significant digits; no quotes around it, or ${...} stays as it is):
 //     if "${a} > ${b}" then "crush/error deck: variable a: ${a} is not allowed; allowed is <= ${b}"
 #include "liggghts/command_crush_check.h"
+
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <climits>
 #include <cmath>
@@ -46,7 +50,7 @@ using crush::args::Range;
 
 const char *const kUsage =
     "use crush/check WHO NAME real [min X|above X] [max X|below X] [unit U] | integer [min A] [max B] | "
-    "choice WORD... | restart";
+    "choice WORD... | restart | folder";
 
 void check_real(const std::string &name, const std::string &value, const std::vector<std::string> &words) {
   Range range = Range::any();
@@ -92,6 +96,14 @@ void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::s
   lmp->input->variable->set(3, set);
 }
 
+// A folder that exists and can be written into (the decks create `out` first).
+void check_folder(const std::string &name, const std::string &value) {
+  struct stat info {};
+  if (stat(value.c_str(), &info) != 0 || !S_ISDIR(info.st_mode) || access(value.c_str(), W_OK | X_OK) != 0)
+    throw std::invalid_argument("keyword " + name + ": cannot write into '" + value +
+                                "'; allowed is a folder that can be created and written");
+}
+
 void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   if (narg < 3) throw std::logic_error(kUsage);
   const std::string who = arg[0], name = arg[1], rule = arg[2];
@@ -104,6 +116,7 @@ void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
     else if (rule == "integer") check_integer(name, value, words);
     else if (rule == "choice") args::choice(name, value, words);
     else if (rule == "restart") check_restart(lmp, name, value);
+    else if (rule == "folder") check_folder(name, value);
     else throw std::logic_error("unknown rule " + rule + "; " + kUsage);
   } catch (const std::invalid_argument &e) {
     // The refusal names "keyword NAME"; here NAME is a deck variable (-var NAME VALUE).

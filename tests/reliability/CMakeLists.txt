@@ -11,8 +11,8 @@ function(crush_bad_deck_table prefix deck)
     crush_bad_input_entry("${entry}" name argument pattern)
     separate_arguments(vars UNIX_COMMAND "${argument}")
     add_test(NAME reliability.${prefix}.${name}
-             COMMAND ${REFUSE} 1 "ERROR: ${pattern}" ${CRUSH_EXE} -in ${deck} -log none -echo none
-                     -var out ${BAD_OUT}/${prefix}.${name} ${vars}
+             COMMAND ${REFUSE} 1 "ERROR: ${pattern}" ${CRUSH_EXE} -in ${deck} -log none -echo none ${vars}
+                     -var out ${BAD_OUT}/${prefix}.${name}  # the first -var of a name wins
              WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
     set_tests_properties(reliability.${prefix}.${name} PROPERTIES TIMEOUT 120 LABELS bad_input)
   endforeach()
@@ -46,7 +46,8 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "spheres|-var spheres 0|feed.in: variable spheres: 0 is not allowed. allowed is an integer from 1 to 1000"
   "feed_spheres|-var feed_spheres 1.5|feed.in: variable feed_spheres: '1.5' is not an integer. allowed is an integer from 1 to 1000"
   "min_size|-var min_size -1|fix breakage/tavares: tavares: min_size = -1 is not allowed. min_size must be finite and > 0"
-  "restart_missing|-var restart nowhere.restart|impact_plate: variable restart: cannot read 'nowhere.restart'. allowed is none or a restart file")
+  "restart_missing|-var restart nowhere.restart|impact_plate: variable restart: cannot read 'nowhere.restart'. allowed is none or a restart file"
+  "out_unwritable|-var out /proc/nowhere|impact_plate: variable out: cannot write into '/proc/nowhere'. allowed is a folder that can be created and written")
 
 crush_bad_deck_table(rotary input/rotary_impact/in.rotary_impact
   "rpm_zero|-var rpm 0|rotary_impact: variable rpm: 0 is not allowed. allowed is in (0, 5000? rev/min"
