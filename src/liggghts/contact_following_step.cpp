@@ -31,7 +31,6 @@ namespace {
 
 using LAMMPS_NS::FixPropertyGlobal;
 using NodeVelocity = LAMMPS_NS::MultiVectorContainer<double, 3, 3>;
-constexpr double kNever = std::numeric_limits<double>::infinity();
 
 double norm3(const double *a) { return std::sqrt(a[0] * a[0] + a[1] * a[1] + a[2] * a[2]); }
 
@@ -136,94 +135,100 @@ void ContactFollowingStep::read_mesh_lists() {
   fastest_mesh_ = fastest_mesh_node();
 }
 
-double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &in_contact,
-                                       bool &rebuild) {
+// Pair partners in the neighbour list: their gaps and closing speeds now.
+void ContactFollowingStep::approach_of_pairs(Approach &approach) const {
+  LAMMPS_NS::NeighList *list = lmp_->force->pair ? lmp_->force->pair->list : nullptr;
+  if (!list) return;
   LAMMPS_NS::Atom *atom = lmp_->atom;
-  const int nlocal = atom->nlocal;
-  double **x = atom->x, **v = atom->v;
-  const double ahead = settings_.lookahead;
-  rebuild = false;
-  if (!lists_read_) read_mesh_lists();
-
-  // Nearest approach per owned atom: the smallest time to contact / lookahead over its partners.
-  std::vector<double> clear(nlocal, kNever);
-  std::vector<char> touching(in_contact.begin(), in_contact.end());
-  touching.resize(nlocal, 0);
-  const auto closer = [&](int i, double limit) {
-    if (i < nlocal) clear[i] = std::min(clear[i], limit);
-  };
-  if (LAMMPS_NS::NeighList *list = lmp_->force->pair ? lmp_->force->pair->list : nullptr) {
-    double *radius = atom->radius;
-    for (int ii = 0; ii < list->inum; ++ii) {
-      const int i = list->ilist[ii];
-      const int *neighbours = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; ++jj) {
-        const int j = neighbours[jj] & NEIGHMASK;
-        const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
-        const double r = norm3(d);
-        const double gap = r - radius[i] - radius[j];
-        if (gap <= 0.0) {
-          if (i < nlocal) touching[i] = 1;
-          if (j < nlocal) touching[j] = 1;
-          continue;
-        }
-        const double closing = -((v[i][0] - v[j][0]) * d[0] + (v[i][1] - v[j][1]) * d[1] +
-                                 (v[i][2] - v[j][2]) * d[2]) / r;
-        if (closing <= 0.0) continue;
-        closer(i, gap / (ahead * closing));
-        closer(j, gap / (ahead * closing));
+  double **x = atom->x, **v = atom->v, *radius = atom->radius;
+  for (int ii = 0; ii < list->inum; ++ii) {
+    const int i = list->ilist[ii];
+    const int *neighbours = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; ++jj) {
+      const int j = neighbours[jj] & NEIGHMASK;
+      const double d[3] = {x[i][0] - x[j][0], x[i][1] - x[j][1], x[i][2] - x[j][2]};
+      const double r = norm3(d);
+      const double gap = r - radius[i] - radius[j];
+      if (gap <= 0.0) {
+        approach.touch(i);
+        approach.touch(j);
+        continue;
       }
+      const double closing = -((v[i][0] - v[j][0]) * d[0] + (v[i][1] - v[j][1]) * d[1] +
+                               (v[i][2] - v[j][2]) * d[2]) / r;
+      if (closing <= 0.0) continue;
+      approach.closer(i, gap / closing);
+      approach.closer(j, gap / closing);
     }
   }
+}
 
+// Mesh elements in the meshes' lists: gaps now, closing at most at the atom's speed plus the
+// element's fastest node.
+void ContactFollowingStep::approach_of_meshes(Approach &approach) const {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
   for (const NearElement &near : near_) {
     LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
     const int i = near.atom;
     double point[3], bary[3];
     int sign = 0;
-    const double gap = mesh->resolveTriSphereContactBary(i, near.element, atom->radius[i], x[i],
-                                                         point, bary, sign, false);
+    const double gap = mesh->resolveTriSphereContactBary(i, near.element, atom->radius[i],
+                                                         atom->x[i], point, bary, sign, false);
     if (gap <= 0.0) {
-      touching[i] = 1;
+      approach.touch(i);
       continue;
     }
     double wall_speed = 0.0;
     if (auto *nodes = mesh->prop().getElementProperty<NodeVelocity>("v"))
-      for (int n = 0; n < 3; ++n) wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[n]));
-    closer(i, gap / (ahead * (norm3(v[i]) + wall_speed)));
+      for (int n = 0; n < 3; ++n)
+        wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[n]));
+    approach.closer(i, gap / (norm3(atom->v[i]) + wall_speed));
   }
+}
 
-  double fastest_atom = 0.0;
+double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &in_contact,
+                                       bool &rebuild) {
+  if (!lists_read_) read_mesh_lists();
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  const int nlocal = atom->nlocal;
+  double **x = atom->x, **v = atom->v;
+  const double ahead = settings_.lookahead;
+
+  Approach approach(nlocal);
+  for (int i = 0; i < nlocal && i < static_cast<int>(in_contact.size()); ++i)
+    if (in_contact[i]) approach.touch(i);
+  approach_of_pairs(approach);
+  approach_of_meshes(approach);
+
+  double fastest_atom = 0.0, fastest = 0.0;
   for (int i = 0; i < nlocal; ++i) fastest_atom = std::max(fastest_atom, norm3(v[i]));
-  double fastest = 0.0;
   MPI_Allreduce(&fastest_atom, &fastest, 1, MPI_DOUBLE, MPI_MAX, lmp_->world);
   fastest = std::max(fastest, fastest_mesh_);
 
   const double half_skin = 0.5 * lmp_->neighbor->skin;
   const bool built = static_cast<int>(x_built_.size()) == 3 * nlocal;
   double step = ceiling;
-  bool bound_limits = false;
+  int skin_bound_sets_it = 0;
   for (int i = 0; i < nlocal; ++i) {
     const double t_c = table_.critical_time(atom->rmass[i], atom->density[i], atom->type[i]);
     const double contact_step = settings_.fraction * t_c;
-    if (touching[i] || !built) {
+    if (approach.touching[i] || !built) {
       step = std::min(step, contact_step);
       continue;
     }
     const double speed = norm3(v[i]);
     const double *x0 = &x_built_[3 * i];
     const double d0[3] = {x[i][0] - x0[0], x[i][1] - x0[1], x[i][2] - x0[2]};
-    const double moved = norm3(d0);
-    double limit = clear[i];
-    const double unlisted = std::max(0.0, half_skin - moved) / (ahead * (speed + fastest));
-    if (unlisted < std::min(limit, ceiling)) bound_limits = true;
-    limit = std::min(limit, unlisted);
+    const double listed = approach.time_to_contact[i] / ahead;
+    const double unlisted = std::max(0.0, half_skin - norm3(d0)) / (ahead * (speed + fastest));
+    if (unlisted < std::min(listed, ceiling)) skin_bound_sets_it = 1;
+    double limit = std::min(listed, unlisted);
     if (speed > 0.0) limit = std::min(limit, settings_.travel * atom->radius[i] / speed);
     step = std::min(step, std::max(contact_step, limit));
   }
-  int local_rebuild = bound_limits ? 1 : 0, any_rebuild = 0;
-  MPI_Allreduce(&local_rebuild, &any_rebuild, 1, MPI_INT, MPI_MAX, lmp_->world);
-  rebuild = any_rebuild != 0;
+  int any = 0;
+  MPI_Allreduce(&skin_bound_sets_it, &any, 1, MPI_INT, MPI_MAX, lmp_->world);
+  rebuild = any != 0;
   double global = step;
   MPI_Allreduce(&step, &global, 1, MPI_DOUBLE, MPI_MIN, lmp_->world);
   return global;

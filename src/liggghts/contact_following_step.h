@@ -18,6 +18,8 @@
 #ifndef CRUSH_LIGGGHTS_CONTACT_FOLLOWING_STEP_H
 #define CRUSH_LIGGGHTS_CONTACT_FOLLOWING_STEP_H
 
+#include <algorithm>
+#include <limits>
 #include <vector>
 
 #include "pointers.h"
@@ -67,6 +69,23 @@ class ContactFollowingStep {
   struct NearElement {
     int mesh = 0, element = 0, atom = 0;
   };
+  static constexpr double kNoContact = std::numeric_limits<double>::infinity();
+  // Per owned atom: in contact (or overlapping a listed partner), and the shortest time to a
+  // contact at the closing speeds now.
+  struct Approach {
+    std::vector<char> touching;
+    std::vector<double> time_to_contact;
+    explicit Approach(int n) : touching(n, 0), time_to_contact(n, kNoContact) {}
+    void touch(int i) {
+      if (i < static_cast<int>(touching.size())) touching[i] = 1;
+    }
+    void closer(int i, double time) {
+      if (i < static_cast<int>(time_to_contact.size()))
+        time_to_contact[i] = std::min(time_to_contact[i], time);
+    }
+  };
+  void approach_of_pairs(Approach &approach) const;
+  void approach_of_meshes(Approach &approach) const;
   void gather_meshes();
   void read_mesh_lists();
   double fastest_mesh_node() const;

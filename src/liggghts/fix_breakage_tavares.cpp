@@ -118,7 +118,7 @@ FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(
   next_reneighbor = -1;
   restart_global = 1;
   peratom_flag = 1;
-  size_peratom_cols = 3;
+  size_peratom_cols = kPerAtom;
   peratom_freq = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
@@ -130,11 +130,11 @@ FixBreakageTavares::~FixBreakageTavares() {
 }
 
 void FixBreakageTavares::grow_arrays(int nmax) {
-  memory->grow(per_atom_, nmax, 3, "breakage/tavares:per_atom");
+  memory->grow(per_atom_, nmax, kPerAtom, "breakage/tavares:per_atom");
   array_atom = per_atom_;
 }
 
-double FixBreakageTavares::memory_usage() { return 3.0 * atom->nmax * sizeof(double); }
+double FixBreakageTavares::memory_usage() { return kPerAtom * atom->nmax * sizeof(double); }
 
 void FixBreakageTavares::fail(const std::string &message) {
   error->all(FLERR, ("fix breakage/tavares: " + message).c_str());
@@ -167,12 +167,15 @@ void FixBreakageTavares::parse(int narg, char **arg) {
       "e_inf", "d0", "phi", "sigma2", "emax_ratio", "gamma", "A", "b_prime", "e_min", "t10_norm",
       "progeny", "beta_table", "min_size", "spheres", "single_sphere_size",
       "impact_concentration", "fines_cells", "fragment_fill", "inherited", "seed", "out",
-      "ledger_every", "breakage", "label", "retire_below", "retire_rest", "retire_every"};
+      "ledger_every", "breakage", "label", "retire_below", "retire_rest", "retire_every",
+      "clock_offset"};
   args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg));
   while (!list.done()) {
     const std::string key = list.keyword();
     if (const auto real = reals.find(key); real != reals.end()) {
       *real->second.first = args::real(key, list.value(), real->second.second);
+    } else if (key == "clock_offset") {
+      clock_ = args::real(key, list.value(), Range::at_least(0.0));
     } else if (key == "retire_below") {
       retirement_.below_z = args::real(key, list.value(), Range::any());
     } else if (key == "t10_norm") {
@@ -263,13 +266,15 @@ void FixBreakageTavares::refresh_tag_map() {
 void FixBreakageTavares::fill_per_atom() {
   const double *ids = body_id_ ? body_id_->vector_atom : nullptr;
   for (int i = 0; i < atom->nlocal; ++i) {
-    per_atom_[i][0] = per_atom_[i][1] = per_atom_[i][2] = 0.0;
+    for (int k = 0; k < kPerAtom; ++k) per_atom_[i][k] = 0.0;
     if (!ids || ids[i] <= 0.0) continue;
     const crush::tavares::Body *body = population_.find(std::llround(ids[i]));
     if (!body) continue;
     per_atom_[i][0] = ids[i];
     per_atom_[i][1] = body->generation;
     per_atom_[i][2] = body->size;
+    per_atom_[i][3] = body->fracture_energy;
+    per_atom_[i][4] = 1.0 - body->fracture_energy / body->initial_fracture_energy;
   }
 }
 
@@ -630,8 +635,10 @@ void FixBreakageTavares::end_of_step() {
   }
   if (!contact_ || population_.bodies().empty()) return;
   auto contacts = gather_contacts();
+  const int damaged_before = population_.damage_events();
   const std::vector<long long> breaking =
       population_.follow_cycles(contacts, update->ntimestep, clock_, breakage_);
+  if (population_.damage_events() != damaged_before) fill_per_atom();  // damage in the dumps
   if (!breaking.empty()) {
     gather_held_contacts(breaking, contacts);
     break_bodies(breaking, contacts);

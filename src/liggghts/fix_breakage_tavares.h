@@ -16,14 +16,16 @@
 //                speed of the centre plus |ω|·reach), retire_every T (s between checks, default
 //                0.01: for retire_rest above 2·V/g, so that the top of a bounce is not rest)
 //     run:       seed N, out DIR, ledger_every N (steps; 0: end of each run only),
+//                clock_offset T (s: the clock of events and ledger starts at T, the deck's time
+//                before the simulation),
 //                breakage yes|no (no: energies and damage only), label KEY VALUE (ledger header;
 //                a VALUE v_NAME is the equal-style variable NAME, evaluated when the ledger is written)
 //
 // It tracks the multisphere bodies it creates itself (fed by the crush/feed command, and every
 // fragment) and the plain sphere atoms of its group (fed by the deck's own insertion; each is
 // given the polyhedron inscribed in it, with the sphere's mass and its diameter as size).
-// Per atom (f_ID[1..3], for dumps): id, generation and size (m) of the body the sphere belongs to
-// (0 for atoms the fix does not track).
+// Per atom (f_ID[1..5], for dumps): id, generation, size (m), current fracture energy E_n (J/kg)
+// and damage 1 − E_n/E_0 of the body the sphere belongs to (0 for atoms the fix does not track).
 // Bodies with an atom outside the box at a neighbour build are taken out as lost (ledger kind
 // lost), before LIGGGHTS drops their atoms.
 // Global vector: 1 bodies (simulated, retired and lost), 2 breakage events, 3 damage events, 4 fines mass (kg),
@@ -136,7 +138,8 @@ class FixBreakageTavares : public Fix {
   class FixPropertyAtom *body_id_ = nullptr;  // per-atom id of the tracked body (0: none)
   class FixCrushContact *contact_ = nullptr;
   class FixMultisphere *multisphere_ = nullptr;
-  double **per_atom_ = nullptr;           // id, generation, size of each atom's body
+  static constexpr int kPerAtom = 5;
+  double **per_atom_ = nullptr;  // id, generation, size, fracture energy, damage of each atom's body
   std::map<int, long long> id_of_tag_;    // multisphere body tag -> body id
 };
 

@@ -43,6 +43,7 @@ long long Population::add_body(long long parent, int generation, const ConvexPol
   body.size = size > 0.0 ? size : volume_equivalent_size(shape.volume());
   const StrengthDistribution strength(parameters_, body.size);
   body.fracture_energy = strength.sample(body_quantile(seed_, id, generation));
+  body.initial_fracture_energy = body.fracture_energy;
   bodies_.emplace(id, std::move(body));
   return id;
 }

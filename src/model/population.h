@@ -41,6 +41,7 @@ struct Body {
   long long parent = 0;  // 0 for a fed body
   int generation = 0;
   double fracture_energy = 0.0;   // current E_n, J/kg
+  double initial_fracture_energy = 0.0;  // E_0 at its birth, J/kg (damage = 1 − E_n/E_0)
   double mass = 0.0;              // kg
   double size = 0.0;              // L, m (volume-equivalent diameter unless given)
   ConvexPolyhedron shape;         // body frame: principal axes, centroid at the origin

@@ -158,7 +158,8 @@ std::vector<double> Population::serialise() const {
   w.put(static_cast<double>(bodies_.size()));
   for (const auto &[id, b] : bodies_) {
     for (double x : {static_cast<double>(id), static_cast<double>(b.parent),
-                     static_cast<double>(b.generation), b.fracture_energy, b.mass, b.size,
+                     static_cast<double>(b.generation), b.fracture_energy,
+                     b.initial_fracture_energy, b.mass, b.size,
                      b.cycle.loading() ? 1.0 : 0.0, b.cycle.peak(), b.cycle.inherited(),
                      b.newborn ? 1.0 : 0.0, static_cast<double>(b.birth_step),
                      static_cast<double>(b.fate), b.slow ? 1.0 : 0.0})
@@ -219,6 +220,7 @@ void Population::restore(const std::vector<double> &state) {
     b.parent = r.integer();
     b.generation = static_cast<int>(r.integer());
     b.fracture_energy = r.get();
+    b.initial_fracture_energy = r.get();
     b.mass = r.get();
     b.size = r.get();
     const bool loading = r.get() != 0.0;

@@ -15,7 +15,7 @@ extra=()
 tend=0.03
 [[ $mode == retire ]] && extra=(-var speed 1 -var retire 1 -var retire_v 1 -var v_rest 0) tend=0.05
 run_deck "$exe" input/impact_plate/in.impact_plate "$out" -var tend $tend "${extra[@]}"
-"$root/build/crush-post" product "$out/ledger.csv" > /dev/null || fail "crush-post refuses the ledger"
+"$(dirname "$exe")/crush-post" product "$out/ledger.csv" > /dev/null || fail "crush-post refuses the ledger"
 header=$(head -1 "$out/ledger.csv")
 lost=$(grep -c "^lost," "$out/ledger.csv" || true)
 retired=$(grep -c "^retired," "$out/ledger.csv" || true)
