@@ -143,7 +143,9 @@ TEST(OutputFiles, TimeSeriesRowsEverySeriesDtWithStepAndPeakForce) {
   for (std::size_t k = 0; k < time.size(); ++k) {
     EXPECT_GE(time[k], 1e-5 * (k + 1) - 1e-12) << k;
     EXPECT_LT(time[k] - 1e-5 * (k + 1), 2e-7) << k;
-    if (k) EXPECT_GT(step[k], step[k - 1]);
+    if (k) {
+      EXPECT_GT(step[k], step[k - 1]);
+    }
   }
   // the peak since the last row is never below the force of the row's own step, and sees impacts
   // between the sampled steps
