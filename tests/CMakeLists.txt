@@ -145,6 +145,10 @@ crush_contact_expect(negative_modulus
   "ERROR: model hysteretic/linear: youngsModulus -1e+07 of type 1 must be > 0" 1 1)
 crush_contact_expect(dt_fraction
   "ERROR: fix crush/contact: keyword dt_fraction: 2 is not allowed; allowed is in (0, 1]" 1 1)
+crush_contact_expect(dt_fraction_high
+  "WARNING: fix crush/contact: dt_fraction 0.5 is above 0.2: the stiffest unloading (restitution 0.1) spans fewer than 4 steps, and rebounds depend on the step" 1 0)
+crush_contact_expect(dt_follow_primitive
+  "ERROR: fix crush/contact: dt_action follow works with mesh walls only; fix wall is a primitive wall (use a mesh, or dt_action adapt)" 1 1)
 crush_contact_expect(dt_fraction_text
   "ERROR: fix crush/contact: keyword dt_fraction: '0.1abc' is not a number; allowed is a number in (0, 1]" 1 1)
 crush_contact_expect(dt_action
