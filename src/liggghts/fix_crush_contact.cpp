@@ -312,25 +312,30 @@ void FixCrushContact::copy_arrays(int i, int j, int) {
 
 // Restart record: the wall work and the cumulative budget terms (work, created, lost: normal and
 // tangential) summed over the ranks, written by rank 0; read back by rank 0 alone, so that the sum
-// over the ranks of any run that reads it is the same.
+// over the ranks of any run that reads it is the same. Then the deck's timestep and the last one
+// this fix set, so that a resumed run adapts below the same ceiling.
 void FixCrushContact::write_restart(FILE *fp) {
   const double local[8] = {wall_work_, budget_[0], budget_[1], budget_[2],
                            budget_[3], budget_[4], budget_[5], wall_trapezoid_};
-  double total[8];
+  double total[kRestartValues];
   MPI_Allreduce(local, total, 8, MPI_DOUBLE, MPI_SUM, world);
+  total[8] = deck_dt_;
+  total[9] = adapted_dt_;
   if (comm->me != 0) return;
   const int bytes = sizeof total;
   fwrite(&bytes, sizeof(int), 1, fp);
-  fwrite(total, sizeof(double), 8, fp);
+  fwrite(total, sizeof(double), kRestartValues, fp);
 }
 
 void FixCrushContact::restart(char *buf) {
-  double total[8];
+  double total[kRestartValues];
   std::memcpy(total, buf, sizeof total);
   const bool mine = comm->me == 0;
   wall_work_ = mine ? total[0] : 0.0;
   for (int k = 0; k < 6; ++k) budget_[k] = mine ? total[k + 1] : 0.0;
   wall_trapezoid_ = mine ? total[7] : 0.0;
+  deck_dt_ = total[8];
+  adapted_dt_ = total[9];
 }
 
 double FixCrushContact::memory_usage() {

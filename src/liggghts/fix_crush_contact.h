@@ -29,7 +29,8 @@
 //      step's first half update (with the wall velocity of the force's step); f_ID[5] is the plain
 //      sum Σ dt·F·v_wall, ahead of it by the half step still to come
 // so that W + C − L = E + D_n + D_t at every step; the net energy breakage took out of the contacts
-// is L − C. Cumulative terms are kept in restart files with the wall work.
+// is L − C. Cumulative terms are kept in restart files with the wall work, and so are the deck's
+// timestep and the last one the fix set (a resumed run adapts below the same ceiling).
 // t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
 // (or stops).
 // dt_action adapt sets the timestep to min(dt of the deck, dt_fraction·t_c) instead, at once when
@@ -188,6 +189,7 @@ class FixCrushContact : public Fix {
   double adapted_dt_ = -1.0;  // the last timestep this fix set
   double pending_dt_ = -1.0;  // to set at the end of this step
   double judged_dt_ = -1.0;   // the timestep of the last report
+  static constexpr int kRestartValues = 10;  // wall work, 6 budget terms, trapezoid, deck_dt_, adapted_dt_
   double travel_ = 0.1;       // follow: largest displacement per step / sphere radius
   crush::glue::ContactFollowingStep follower_;
   void follow_contacts();
