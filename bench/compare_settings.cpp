@@ -1,9 +1,9 @@
 // compare_settings SAMPLES.csv REFERENCE OUT_PREFIX: speed against error of every setting of one
 // scene, from one row per run (bench/speed_error.sh writes them).
 //
-// SAMPLES.csv: a header row `setting,seed,wall_s,steps,<measure>...,passing_<mm>...`, then one row
-// per run. For each setting: the runs, the mean wall time and its speed-up over REFERENCE (ratio
-// of the means), and per measure the mean ± 95 % CI over the seeds, the difference from REFERENCE
+// SAMPLES.csv: a header row `setting,seed,<time>,steps,<measure>...,passing_<mm>...` (time: the
+// cost of a run in s, e.g. cpu_s; empty for a run without it), then one row per run. For each
+// setting: the runs, the mean time and its speed-up over REFERENCE (ratio of the means), and per measure the mean ± 95 % CI over the seeds, the difference from REFERENCE
 // ± 95 % CI (Welch) and the two-sided p of Welch's t-test; the passing curve's largest difference
 // from REFERENCE's mean curve over the sieves (% points, at which sieve). Student t from
 // Boost.Math, as crush-post batch. Writes OUT_PREFIX.csv (one row per setting) and OUT_PREFIX.md.
@@ -29,8 +29,12 @@ struct Sample {
 Sample sample_of(const std::vector<double> &values) {
   Sample s;
   s.n = static_cast<int>(values.size());
+  if (s.n == 0) {
+    s.mean = s.variance = NAN;
+    return s;
+  }
   for (double v : values) s.mean += v;
-  if (s.n > 0) s.mean /= s.n;
+  s.mean /= s.n;
   for (double v : values) s.variance += (v - s.mean) * (v - s.mean);
   if (s.n > 1) s.variance /= (s.n - 1);
   return s;
@@ -95,8 +99,9 @@ int main(int argc, char **argv) {
     std::string line;
     std::getline(in, line);
     const std::vector<std::string> columns = split(line);
-    if (columns.size() < 4 || columns[0] != "setting" || columns[2] != "wall_s")
-      throw std::runtime_error("SAMPLES.csv needs the header setting,seed,wall_s,steps,...");
+    if (columns.size() < 4 || columns[0] != "setting" || columns[3] != "steps")
+      throw std::runtime_error("SAMPLES.csv needs the header setting,seed,TIME,steps,...");
+    const std::string time = columns[2];
     std::vector<std::string> order;  // settings in file order
     std::map<std::string, std::vector<std::vector<double>>> values;  // setting -> column -> runs
     for (int row = 2; std::getline(in, line); ++row) {
@@ -130,8 +135,8 @@ int main(int argc, char **argv) {
       (columns[c].rfind("passing_", 0) == 0 ? sieves : measures).push_back(c);
 
     std::ofstream csv(prefix + ".csv"), md(prefix + ".md");
-    csv << "setting,runs,wall_mean_s,wall_ci95_s,speedup,steps_mean";
-    md << "| setting | runs | wall s | speed-up | steps |";
+    csv << "setting,runs," << time << "_mean," << time << "_ci95,speedup,steps_mean";
+    md << "| setting | runs | " << time << " | speed-up | steps |";
     for (size_t c : measures) {
       const std::string &m = columns[c];
       csv << ',' << m << "_mean," << m << "_ci95," << m << "_diff," << m << "_diff_ci95," << m
@@ -146,12 +151,13 @@ int main(int argc, char **argv) {
     for (const std::string &name : order) {
       const auto &cols = values.at(name);
       const Sample wall = sample_of(cols[2]), steps = sample_of(cols[3]);
+      const int runs = static_cast<int>(cols[4].size());
       const double speedup = ref_wall.mean / wall.mean;
-      csv << name << ',' << wall.n << ',' << number(wall.mean) << ',' << number(ci95(wall)) << ','
+      csv << name << ',' << runs << ',' << number(wall.mean) << ',' << number(ci95(wall)) << ','
           << number(speedup) << ',' << number(steps.mean, "%.0f");
-      md << "| " << name << " | " << wall.n << " | " << number(wall.mean, "%.1f") << " ± "
-         << number(ci95(wall), "%.2g") << " | " << number(speedup, "%.2f") << " | "
-         << number(steps.mean, "%.3g") << " |";
+      md << "| " << name << " | " << runs << " | " << number(wall.mean, "%.1f") << " ± "
+         << number(ci95(wall), "%.2g") << " (" << wall.n << ") | " << number(speedup, "%.2f")
+         << " | " << number(steps.mean, "%.3g") << " |";
       for (size_t c : measures) {
         const Sample s = sample_of(cols[c]), r = sample_of(ref[c]);
         const Difference d = welch(s, r);

@@ -7,18 +7,20 @@
 # (speed-up against |Δ eta| and the largest passing difference).
 #
 #   bench/speed_error.sh [--scene plate|rotary] [--seeds "1 2 ..."] [--settings "NAME ..."]
-#                        [--runs DIR] [--results DIR] [--jobs N] [--list]
+#                        [--runs DIR] [--results DIR] [--jobs N] [--no-run NAME...] [--list]
 #
 # Defaults: --scene plate, seeds 1..10, every setting of the scene, runs under out/speed_error,
-# results in bench/results/speed_error, jobs = number of cores. Runs already finished (their
-# wall.txt exists) are not run again, so an interrupted sweep resumes and more seeds or settings
-# can be added later. Every run of the rotary scene stops 0.1 s after its last breakage event
+# results in bench/results/speed_error, jobs = number of cores. The cost of a run is its CPU time
+# (user + system). Runs already finished (their cpu.txt exists) are not run again, so an interrupted sweep resumes and more seeds or settings
+# can be added later (a run folder with a file `reused` holds the product of an identical earlier
+# run, without its time); --no-run "NAME ..." leaves those settings' missing runs alone (another sweep
+# is making them) and only analyses what is there. Every run of the rotary scene stops 0.1 s after its last breakage event
 # (settle 0.1), the reference too. Timings compare only runs of one sweep on one machine.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 build=$root/${CRUSH_BUILD:-build}
 scene=plate seeds=$(seq -s' ' 1 10) only="" runs=$root/out/speed_error
-results=$root/bench/results/speed_error jobs=$(nproc) list=0
+results=$root/bench/results/speed_error jobs=$(nproc) list=0 no_run=" "
 while (($#)); do
   case $1 in
     --scene) scene=$2; shift 2 ;;
@@ -28,7 +30,8 @@ while (($#)); do
     --results) results=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --list) list=1; shift ;;
-    *) echo "speed_error: unknown option '$1'; allowed: --scene, --seeds, --settings, --runs, --results, --jobs, --list" >&2; exit 2 ;;
+    --no-run) no_run+="$2 "; shift 2 ;;
+    *) echo "speed_error: unknown option '$1'; allowed: --scene, --seeds, --settings, --runs, --results, --jobs, --no-run, --list" >&2; exit 2 ;;
   esac
 done
 
@@ -87,16 +90,20 @@ for tool in "$build/liggghts-crush" "$build/crush-post" "$build/bench/compare_se
   [[ -x $tool ]] || { echo "speed_error: $tool is missing; build the project first (scripts/setup)" >&2; exit 1; }
 done
 
-# One run: NAME SEED VARIABLES. Its folder gets wall.txt only when the run succeeded.
+# One run: NAME SEED VARIABLES. Its folder gets cpu.txt (user + system seconds: less sensitive to
+# other work on the machine than the wall time, in wall.txt) only when the run succeeded.
 run_one() {
   local name=$1 seed=$2 settings=$3 dir=$runs/$scene/$1/seed$2
-  [[ -f $dir/wall.txt ]] && return 0
+  [[ -f $dir/cpu.txt ]] && return 0
   rm -rf "$dir" && mkdir -p "$dir"
   # shellcheck disable=SC2086
-  if (cd "$root" && /usr/bin/time -f %e -o "$dir/wall.tmp" "$build/liggghts-crush" -in "$deck" \
+  if (cd "$root" && /usr/bin/time -f "%e %U %S" -o "$dir/time.tmp" "$build/liggghts-crush" -in "$deck" \
         -var seed "$seed" -var out "$dir" $common $settings -log none > "$dir/screen.txt" 2>&1); then
-    mv "$dir/wall.tmp" "$dir/wall.txt"
-    echo "speed_error: $scene $name seed $seed: $(cat "$dir/wall.txt") s"
+    read -r wall user system < "$dir/time.tmp"
+    echo "$wall" > "$dir/wall.txt"
+    awk -v u="$user" -v s="$system" 'BEGIN { print u + s }' > "$dir/cpu.txt"
+    rm -f "$dir/time.tmp"
+    echo "speed_error: $scene $name seed $seed: $(cat "$dir/cpu.txt") s CPU, $wall s wall"
   else
     echo "speed_error: $scene $name seed $seed FAILED (see $dir/screen.txt)" >&2
   fi
@@ -104,25 +111,27 @@ run_one() {
 export -f run_one
 export runs scene deck common build root
 for seed in $seeds; do
-  for n in "${selected[@]}"; do printf "%s\0%s\0%s\0" "$n" "$seed" "${vars[$n]}"; done
-done | xargs -0 -n 3 -P "$jobs" bash -c 'run_one "$0" "$1" "$2"'
+  for n in "${selected[@]}"; do
+    [[ $no_run == *" $n "* ]] || printf "%s\0%s\0%s\0" "$n" "$seed" "${vars[$n]}"
+  done
+done | xargs -0 -r -n 3 -P "$jobs" bash -c 'run_one "$0" "$1" "$2"'
 
 # One row per finished run: wall, steps, product measures, passing at the sieves.
 sieves=0.85,1.18,1.7,2.36,3.35,4.75,6.7,9.5,13.2,16
 mkdir -p "$results"
 samples=$results/${scene}_samples.csv
 {
-  printf "setting,seed,wall_s,steps,eta,t10_percent,largest_mm,count,e_dissipated_J_per_kg"
+  printf "setting,seed,cpu_s,steps,eta,t10_percent,largest_mm,count,e_dissipated_J_per_kg"
   for s in ${sieves//,/ }; do printf ",passing_%s" "$s"; done
   printf "\n"
   for n in "${selected[@]}"; do
     for seed in $seeds; do
       dir=$runs/$scene/$n/seed$seed
-      [[ -f $dir/wall.txt ]] || continue
+      [[ -f $dir/ledger.csv && ( -f $dir/cpu.txt || -f $dir/reused ) ]] || continue
       "$build/crush-post" product "$dir/ledger.csv" --sieves $sieves --json "$dir/product.json" \
           --sieve-csv "$dir/sieves.csv" > /dev/null
-      steps=$(grep -o "step [0-9]*" "$dir/screen.txt" | tail -1 | cut -d' ' -f2)
-      printf "%s,%s,%s,%s" "$n" "$seed" "$(cat "$dir/wall.txt")" "${steps:-0}"
+      steps=$(grep -so "step [0-9]*" "$dir/screen.txt" | tail -1 | cut -d" " -f2 || true)
+      printf "%s,%s,%s,%s" "$n" "$seed" "$(cat "$dir/cpu.txt" 2> /dev/null)" "${steps:-}"
       for key in eta t10_percent largest_mm count e_dissipated_J_per_kg; do
         v=$(grep -E "^  \"$key\":" "$dir/product.json" | sed -E 's/.*: *([^,]*),?$/\1/')
         [[ $v == null ]] && v=""
@@ -141,23 +150,23 @@ cat "$results/$scene.md"
 # Speed-up against error: |Δ eta| and the largest passing difference, one point per setting.
 if command -v gnuplot > /dev/null; then
   awk -F, 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-    { d = $c["eta_diff"]; p = $c["passing_max_diff_points"]
-      printf "%s %s %s %s\n", $1, $c["speedup"], (d < 0 ? -d : d), (p < 0 ? -p : p) }' \
+    $c["speedup"] != "" { d = $c["eta_diff"]; p = $c["passing_max_diff_points"]
+      printf "%s %s %s %s %s\n", $1, $c["speedup"], (d < 0 ? -d : d), (p < 0 ? -p : p), $c["eta_diff_ci95"] + 0 }' \
       "$results/$scene.csv" > "$results/$scene.dat"
   span=$(echo "$seeds" | awk '{ print $1 ".." $NF }')
   for format in png svg; do
     term="pngcairo size 900,420 font 'Sans,10'"
     [[ $format == svg ]] && term="svg size 900,420 font 'Sans,10'"
     gnuplot <<EOF
-set terminal $term
+set terminal $term noenhanced
 set output "$results/speed_error_$scene.$format"
 set multiplot layout 1,2 title "$scene scene: speed-up over the reference against the error of the product (means over seeds $span)"
 set logscale x
-set xlabel "speed-up (reference wall time / wall time)"
+set xlabel "speed-up (reference CPU time / CPU time)"
 set grid
 set key off
-set ylabel "|Δ eta| from the reference"
-plot "$results/$scene.dat" using 2:3 with points pt 7 ps 1.2, "" using 2:3:1 with labels offset 0,0.8 font ",8"
+set ylabel "|Δ eta| from the reference (bars: 95 % interval of Δ)"
+plot "$results/$scene.dat" using 2:3:5 with yerrorbars pt 7 ps 1.2, "" using 2:3:1 with labels offset 0,0.8 font ",8"
 set ylabel "largest |Δ passing| (% points)"
 plot "$results/$scene.dat" using 2:4 with points pt 7 ps 1.2, "" using 2:4:1 with labels offset 0,0.8 font ",8"
 unset multiplot
