@@ -58,8 +58,7 @@ CriticalTimeTable CriticalTimeTable::read(LAMMPS_NS::LAMMPS *lmp, const char *ca
   return table;
 }
 
-double CriticalTimeTable::critical_time(double mass, double density, int type) const {
-  const double size = contact::body_size(mass, density);
+double CriticalTimeTable::critical_time(double mass, double size, int type) const {
   const double loading = contact::body_stiffness(youngs[type - 1], size, softening);
   const double e = e_min[type - 1];
   return contact::critical_time(mass, loading / (e * e));
@@ -210,7 +209,9 @@ double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &
   double step = ceiling;
   int skin_bound_sets_it = 0;
   for (int i = 0; i < nlocal; ++i) {
-    const double t_c = table_.critical_time(atom->rmass[i], atom->density[i], atom->type[i]);
+    // The size as the contact model takes it (no cube root for a plain sphere).
+    const double size = contact::body_size(atom->rmass[i], atom->density[i], atom->radius[i]);
+    const double t_c = table_.critical_time(atom->rmass[i], size, atom->type[i]);
     const double contact_step = settings_.fraction * t_c;
     if (approach.touching[i] || !built) {
       step = std::min(step, contact_step);

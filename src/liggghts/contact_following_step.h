@@ -39,8 +39,8 @@ struct CriticalTimeTable {
   bool found = false;                 // false: not a hysteretic/linear deck
 
   static CriticalTimeTable read(LAMMPS_NS::LAMMPS *lmp, const char *caller);
-  // t_c = 2·√(m/K_nu), K_nu = E·L·softening / e_min², L the size of a body of mass m, density ρ.
-  double critical_time(double mass, double density, int type) const;
+  // t_c = 2·√(m/K_nu), K_nu = E·L·softening / e_min², for a body of mass m and size L.
+  double critical_time(double mass, double size, int type) const;
 };
 
 class ContactFollowingStep {

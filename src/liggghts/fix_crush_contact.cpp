@@ -207,7 +207,7 @@ void FixCrushContact::judge_timestep(double mass, double density, int type, bool
   const auto table = crush::glue::CriticalTimeTable::read(lmp, style);
   if (!table.found) return;  // not a hysteretic/linear deck: nothing to check
   const double size = crush::contact::body_size(mass, density);
-  critical_time_ = table.critical_time(mass, density, type);
+  critical_time_ = table.critical_time(mass, size, type);
   double dt = update->dt;
   if (dt_action_ == DtAction::adapt) {
     dt = std::min(deck_dt_ > 0.0 ? deck_dt_ : update->dt, dt_fraction_ * critical_time_);
