@@ -209,6 +209,8 @@ endforeach()
 add_test(NAME scene.impact_plate.sphere
          COMMAND ${SCENES}/scene_impact_plate.sh ${CRUSH_EXE} ${SCENE_OUT}/impact_plate.sphere 25.2 5
                  -var particle sphere)
+# Messages: timesteps in 4 significant digits, LIGGGHTS's repeated multisphere warning once.
+add_test(NAME scene.messages COMMAND ${SCENES}/scene_messages.sh ${CRUSH_EXE} ${SCENE_OUT}/messages)
 add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
 # The rotary scene with breakage (quick preset): rotor work into the particle, dissipation at the
 # anvils, breakage, ledger mass balance.
