@@ -73,12 +73,14 @@ void stop_handler(int signum) {
   }
   g_signal = signum;
   if (!g_synchronised) LAMMPS_NS::SignalHandler::request_quit = true;
-  write_text(STDOUT_FILENO,
-             signum == SIGINT ? "\nliggghts-crush: SIGINT: stopping at the end of this step\n"
-                              : "\nliggghts-crush: SIGTERM: stopping at the end of this step\n");
+  write_text(STDOUT_FILENO, signum == SIGINT    ? "\nliggghts-crush: SIGINT: stopping at the end of this step\n"
+                            : signum == SIGUSR2 ? "\nliggghts-crush: SIGUSR2: stopping at the end of this step\n"
+                                                : "\nliggghts-crush: SIGTERM: stopping at the end of this step\n");
 }
 
-const char *signal_name(int signal) { return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : "signal"; }
+const char *signal_name(int signal) {
+  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : signal == SIGUSR2 ? "SIGUSR2" : "signal";
+}
 
 void say(LAMMPS_NS::LAMMPS *lmp, const std::string &line) {
   if (lmp->comm->me != 0) return;
@@ -102,7 +104,14 @@ void install_signal_handlers() {
   usr1.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
   sigaction(SIGINT, &stop, nullptr);
   sigaction(SIGTERM, &stop, nullptr);
+  // mpirun (Open MPI) answers SIGTERM and SIGINT by ending the job itself: it stops forwarding the
+  // ranks' output at once and kills them a second later. It forwards SIGUSR2 to every rank as it
+  // is: under mpirun, SIGUSR2 is the stop request (scripts/mpirun turns SIGTERM and SIGINT into it).
+  sigaction(SIGUSR2, &stop, nullptr);
   sigaction(SIGUSR1, &usr1, nullptr);
+  // A screen that went away must not kill the run before it wrote its files: under mpirun, SIGTERM
+  // ends the forwarding of the ranks' output, and the next line a rank prints would raise SIGPIPE.
+  std::signal(SIGPIPE, SIG_IGN);
 }
 
 int interruption_signal() { return g_signal; }
@@ -151,6 +160,10 @@ void watch_ledger(const std::string &path, int rank) {
 }
 
 void finished() { g_watched.finished = true; }
+
+void unwatch_ledger(const std::string &path) {
+  if (g_watched.path == path) g_watched = WatchedLedger{};
+}
 
 void silence_special_messages(LAMMPS_NS::LAMMPS *lmp) {
   char *version = lmp->universe->version;

@@ -15,7 +15,8 @@ class LAMMPS;
 
 namespace crush::glue {
 
-// SIGINT, SIGTERM: stop request (above); SIGUSR1: LIGGGHTS's forced restart file.
+// SIGINT, SIGTERM, SIGUSR2 (what mpirun forwards): stop request (above); SIGUSR1: LIGGGHTS's forced
+// restart file.
 void install_signal_handlers();
 
 // The signal that asked the run to stop, 0 if none.

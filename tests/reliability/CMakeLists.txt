@@ -170,10 +170,6 @@ foreach(case resume sigint setup mpi error)
   set_tests_properties(reliability.interrupt.${case} PROPERTIES TIMEOUT 300 LABELS interrupt)
 endforeach()
 set_tests_properties(reliability.interrupt.mpi PROPERTIES PROCESSORS 2)
-# On an idle machine the 2-rank run does not stop after SIGTERM to mpirun (one rank reports the
-# signal, the runs go on until mpirun ends them, no restart file): a known defect, kept out of the
-# suite until it is fixed (it passed only on a loaded machine); drop this line to run it.
-set_tests_properties(reliability.interrupt.mpi PROPERTIES DISABLED TRUE)
 
 # scripts/sweep with one run refused (rpm 99999): the other run completes and enters the batch, the
 # failed one is listed with its reason and the sweep exits 1.

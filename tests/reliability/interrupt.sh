@@ -6,9 +6,10 @@
 #            uninterrupted run, byte for byte
 #   sigint   the same with SIGINT: exit 130
 #   setup    SIGTERM during set-up (a shell sleep before the box exists): exit 143, nothing run
-#   mpi      SIGTERM to mpirun of 2 ranks: both stop at the same step, non-zero exit, the marked
-#            ledger and the restart file; resumed on 2 ranks, the same ledger and event log as the
-#            uninterrupted serial run
+#   mpi      SIGTERM to scripts/mpirun of 2 ranks (which passes it on as SIGUSR2, what mpirun
+#            forwards): both ranks stop at the same step, non-zero exit, the ledger marked
+#            interrupted=SIGUSR2 and the restart file; resumed on 2 ranks, the same ledger and event
+#            log as the uninterrupted serial run
 #   error    a deck that writes its ledger in a first run and then stops with an error (error->all,
 #            and error->one, which aborts): exit 1, the ledger marked failed=error, crush-post
 #            refuses it
@@ -70,9 +71,9 @@ resume|sigint)
 mpi)
   rc=$(interrupt "$work/cut" 8 TERM)
   ((rc != 0)) || fail "mpirun exit 0 after SIGTERM"
-  (($(grep -ac "liggghts-crush: SIGTERM: stopping" "$work/cut.screen") == 2)) || fail "not both ranks got the signal"
+  (($(grep -ac "liggghts-crush: SIGUSR2: stopping" "$work/cut.screen") == 2)) || { tail -5 "$work/cut.screen"; fail "not both ranks got the stop request"; }
   grep -aq "Segmentation\|signal 11" "$work/cut.screen" && fail "crashed"
-  [[ $(head -n1 "$work/cut/ledger.csv") == *" interrupted=SIGTERM tend=0.004"* ]] || fail "ledger header not marked"
+  [[ $(head -n1 "$work/cut/ledger.csv") == *" interrupted=SIGUSR2 tend=0.004"* ]] || fail "ledger header not marked"
   [[ -s $work/cut/restart.interrupted ]] || fail "no restart file under out"
   "$exe" -in $deck "${args[@]}" -var out "$work/full" > "$work/full.screen" 2>&1 || fail "uninterrupted run failed"
   mkdir -p "$work/resumed"
@@ -81,7 +82,7 @@ mpi)
   for f in ledger.csv events.csv; do
     cmp -s "$work/full/$f" "$work/resumed/$f" || { diff "$work/full/$f" "$work/resumed/$f" | head -5; fail "$f differs from the uninterrupted serial run"; }
   done
-  echo "2 ranks: exit $rc after SIGTERM, resumed on 2 ranks: same ledger and events as the uninterrupted serial run"
+  echo "2 ranks: exit $rc after SIGTERM to scripts/mpirun, resumed on 2 ranks: same ledger and events as the uninterrupted serial run"
   ;;
 setup)
   printf 'shell touch %s/ready\nshell sleep 3\nregion box block 0 1 0 1 0 1\ncreate_box 1 box\nprint "setup: went on"\n' \
