@@ -25,6 +25,7 @@ int main(int argc, char **argv) {
   crush::post::setup_events(app);
   crush::post::setup_shapes(app);
   crush::post::setup_series(app);
+  crush::post::setup_stream(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {

@@ -82,6 +82,7 @@ void setup_plot(CLI::App &app);
 void setup_events(CLI::App &app);
 void setup_shapes(CLI::App &app);
 void setup_series(CLI::App &app);
+void setup_stream(CLI::App &app);
 
 }  // namespace crush::post
 

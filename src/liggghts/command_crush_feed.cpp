@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <climits>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -72,7 +73,8 @@ std::string vector_text(const Eigen::Vector3d &v) {
   return number_text(v.x(), 6) + " " + number_text(v.y(), 6) + " " + number_text(v.z(), 6);
 }
 
-// What the placed particle overlaps first (in the order below) on any rank, in words, or "".
+}  // namespace
+
 std::string first_overlap(LAMMPS_NS::LAMMPS *lmp, const ConvexPolyhedron &placed) {
   std::string partner;
   // Box: every vertex inside along the non-periodic directions.
@@ -127,6 +129,8 @@ std::string first_overlap(LAMMPS_NS::LAMMPS *lmp, const ConvexPolyhedron &placed
   if (atom_hit) return "overlaps atom " + std::to_string(atom_hit) + " (a sphere of a body or a plain sphere already there)";
   return "";
 }
+
+namespace {
 
 void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   if (narg < 1) throw std::invalid_argument("needs the ID of a fix breakage/tavares");
@@ -207,6 +211,10 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 }
 
 }  // namespace
+
+void forget_feeds(LAMMPS_NS::LAMMPS *lmp) {
+  for (auto it = g_feeds.begin(); it != g_feeds.end();) it = it->first.first == lmp ? g_feeds.erase(it) : std::next(it);
+}
 
 void crush_feed_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   try {

@@ -240,11 +240,12 @@ void FixBreakageTavares::init() {
   refresh_tag_map();
 }
 
-void FixBreakageTavares::add_feed(const Feed &feed) {
-  population_.feed(feed.shape, feed.density, feed.spheres, feed.atom_type, feed.pose);
+long long FixBreakageTavares::add_feed(const Feed &feed) {
+  const long long id = population_.feed(feed.shape, feed.density, feed.spheres, feed.atom_type, feed.pose);
   min_type_ = min_type_ ? std::min(min_type_, feed.atom_type) : feed.atom_type;
   max_type_ = std::max(max_type_, feed.atom_type);
   next_reneighbor = update->ntimestep + 1;
+  return id;
 }
 
 // Multisphere body tag -> body id, from the atoms (a body's owner may hold none of its atoms).

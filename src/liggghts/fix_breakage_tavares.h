@@ -91,7 +91,8 @@ class FixBreakageTavares : public Fix {
     int atom_type = 1;
     crush::Pose pose;
   };
-  void add_feed(const Feed &feed);
+  long long add_feed(const Feed &feed);  // returns the body's id
+  const crush::tavares::Population &population() const { return population_; }
 
  private:
   // Where a tracked body is, how it moves, which rank owns it (holds the multisphere body or, for

@@ -14,6 +14,7 @@ enum class RandomStream : std::uint64_t {
   strength = 0,   // the strength quantile u of docs/model.md §3.2
   fragments = 1,  // fragment mass sampling when the body breaks (docs/model.md §3.6)
   geometry = 2,   // Voronoi seeds and other geometry of the breakage
+  feed = 3,       // class, start point and orientation of a stream's k-th particle (the id is k)
 };
 
 // The splitmix64 finaliser: a bijective 64-bit mix with full avalanche.
