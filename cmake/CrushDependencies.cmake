@@ -46,7 +46,7 @@ find_program(MPIEXEC_PROGRAM NAMES mpirun mpiexec)
 crush_require(MPIEXEC_PROGRAM "mpirun" openmpi-bin)
 
 find_package(VTK 9 QUIET COMPONENTS CommonCore CommonDataModel IOGeometry IOXML IOImage
-             RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType)
+             RenderingCore RenderingOpenGL2 InteractionStyle RenderingFreeType ParallelMPI)
 crush_require(VTK_FOUND "VTK 9" libvtk9-dev)
 
 # Figures (crush-post plot, series; crush-calibrate): gnuplot with the pngcairo and svg terminals;

@@ -10,6 +10,7 @@
 
 #include "liggghts/deck_root.h"
 #include "liggghts/interruption.h"
+#include "liggghts/partitions.h"
 #include "liggghts/style_registry.h"
 #include "model/version.h"
 
@@ -46,6 +47,7 @@ int main(int argc, char **argv) {
 
   auto *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   crush::glue::silence_special_messages(lmp);
+  crush::glue::keep_vtk_in_partition(lmp);  // -partition: VTK dumps within each partition
   crush::glue::register_styles(lmp);
   crush::glue::define_deck_root(lmp);  // ${crush_root}: where the decks find their includes
   lmp->input->file();

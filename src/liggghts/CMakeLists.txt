@@ -3,7 +3,7 @@ file(GLOB CRUSH_GLUE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp
 add_library(crush_liggghts STATIC ${CRUSH_GLUE_SOURCES})
 target_include_directories(crush_liggghts PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(crush_liggghts PUBLIC liggghts::liggghts crush_model ${CMAKE_DL_LIBS}
-                      PRIVATE crush_warnings)
+                      PRIVATE crush_warnings VTK::ParallelMPI)
 # Where the decks are (src/liggghts/deck_root.cpp): the installed share folder relative to the
 # executable's prefix, else this source tree.
 target_compile_definitions(crush_liggghts PRIVATE CRUSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -18,6 +18,7 @@
 #include <Eigen/Geometry>
 #include <climits>
 #include <cmath>
+#include <iterator>
 #include <map>
 #include <stdexcept>
 #include <string>
@@ -210,6 +211,10 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 }
 
 }  // namespace
+
+void forget_feeds(LAMMPS_NS::LAMMPS *lmp) {
+  for (auto it = g_feeds.begin(); it != g_feeds.end();) it = it->first.first == lmp ? g_feeds.erase(it) : std::next(it);
+}
 
 void crush_feed_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   try {

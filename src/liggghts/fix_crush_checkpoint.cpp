@@ -50,6 +50,7 @@ FixCrushCheckpoint::~FixCrushCheckpoint() {
   for (int i = 0; i < modify->nfix; ++i)
     if (modify->fix[i] != this && dynamic_cast<FixCrushCheckpoint *>(modify->fix[i])) another = true;
   if (!another) crush::glue::set_synchronised_stop(false);
+  if (!ledger_file_.empty()) crush::glue::unwatch_ledger(ledger_file_);
 }
 
 int FixCrushCheckpoint::setmask() { return FixConst::END_OF_STEP; }

@@ -45,6 +45,8 @@ void silence_special_messages(LAMMPS_NS::LAMMPS *lmp);
 // defines MPI_Finalize and MPI_Abort over Open MPI's (the MPI profiling interface) for this.
 void watch_ledger(const std::string &path, int rank);
 void finished();
+// The fix that named the ledger is gone (`clear`, `unfix`): a later error is not that run's.
+void unwatch_ledger(const std::string &path);
 
 // (Its MPI_Abort also flushes every stdio stream first, so the message of LIGGGHTS's error->one,
 // still in the buffer of a piped stdout or of the log file, is not lost when the process ends.)

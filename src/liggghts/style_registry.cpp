@@ -1,6 +1,7 @@
-// The only file that reaches into LIGGGHTS's private style maps.
+// The only file that reaches into LIGGGHTS's private members.
 //
-// Modify::fix_map is private and Input::command_map is protected. The
+// Modify::fix_map is private and Input::command_map is protected; so are the variable names and
+// the random generators of Variable (crush/run_scope). The
 // explicit-instantiation access idiom below is the one legal way to name them from outside: access
 // checks do not apply to the template arguments of an explicit instantiation.
 //
@@ -9,6 +10,7 @@
 // post_create() in this executable (which exports its symbols) interposes on the library's: it runs
 // the library's own post_create() and registers our styles again. The LAMMPS constructor calls it
 // too; main() registers explicitly as well, so nothing depends on how the library binds that call.
+// After `clear` it also forgets the particles crush/feed queued for the fixes that are gone.
 
 #include "liggghts/style_registry.h"
 
@@ -21,7 +23,11 @@
 #include "lammps.h"
 #include "modify.h"
 
+#include "random_mars.h"
+#include "variable.h"
+
 #include "liggghts/command_crush_check.h"
+#include "liggghts/command_crush_run_scope.h"
 #include "liggghts/command_crush_feed.h"
 #include "liggghts/command_crush_stl.h"
 #include "liggghts/contact_styles.h"
@@ -49,8 +55,29 @@ struct CommandMapTag {
   friend type stolen(CommandMapTag);
 };
 
+struct VariableCountTag {
+  using type = int LAMMPS_NS::Variable::*;
+  friend type stolen(VariableCountTag);
+};
+struct VariableNamesTag {
+  using type = char **LAMMPS_NS::Variable::*;
+  friend type stolen(VariableNamesTag);
+};
+struct RandomEqualTag {
+  using type = LAMMPS_NS::RanMars *LAMMPS_NS::Variable::*;
+  friend type stolen(RandomEqualTag);
+};
+struct RandomAtomTag {
+  using type = LAMMPS_NS::RanMars *LAMMPS_NS::Variable::*;
+  friend type stolen(RandomAtomTag);
+};
+
 template struct MemberThief<FixMapTag, &LAMMPS_NS::Modify::fix_map>;
 template struct MemberThief<CommandMapTag, &LAMMPS_NS::Input::command_map>;
+template struct MemberThief<VariableCountTag, &LAMMPS_NS::Variable::nvar>;
+template struct MemberThief<VariableNamesTag, &LAMMPS_NS::Variable::names>;
+template struct MemberThief<RandomEqualTag, &LAMMPS_NS::Variable::randomequal>;
+template struct MemberThief<RandomAtomTag, &LAMMPS_NS::Variable::randomatom>;
 
 struct FixStyle {
   const char *name;
@@ -83,6 +110,8 @@ const CommandStyle kCommands[] = {
     {"crush/check", &crush_check_command,
      "checks a deck variable (number range, integer, choice, restart file); error names it and what is allowed"},
     {"crush/error", &crush_error_command, "ends the run with an error message (exit status 1)"},
+    {"crush/run_scope", &crush_run_scope_command,
+     "mark | restore: a driver deck's next run as in a fresh process (its variables dropped, random() reseeded)"},
     {"crush/feed", &crush_feed_command,
      "creates a particle (STL polyhedron as a sphere clump) tracked by fix breakage/tavares"},
     {"crush/stl", &crush_stl_command,
@@ -111,6 +140,25 @@ void register_styles(LAMMPS_NS::LAMMPS *lmp) {
   }
 }
 
+std::vector<std::string> variable_names(LAMMPS_NS::LAMMPS *lmp) {
+  std::vector<std::string> out;
+  if (!lmp || !lmp->input || !lmp->input->variable) return out;
+  LAMMPS_NS::Variable *v = lmp->input->variable;
+  const int n = v->*stolen(VariableCountTag{});
+  char **names = v->*stolen(VariableNamesTag{});
+  for (int i = 0; i < n; ++i) out.emplace_back(names[i]);
+  return out;
+}
+
+void reset_variable_random(LAMMPS_NS::LAMMPS *lmp) {
+  if (!lmp || !lmp->input || !lmp->input->variable) return;
+  LAMMPS_NS::Variable *v = lmp->input->variable;
+  for (LAMMPS_NS::RanMars *LAMMPS_NS::Variable::*member : {stolen(RandomEqualTag{}), stolen(RandomAtomTag{})}) {
+    delete (v->*member);
+    (v->*member) = nullptr;
+  }
+}
+
 std::vector<StyleInfo> registered_styles() {
   std::vector<StyleInfo> out;
   for (const FixStyle &f : kFixes) out.push_back({"fix", f.name, f.summary});
@@ -128,4 +176,5 @@ void LAMMPS_NS::LAMMPS::post_create() {
       reinterpret_cast<PostCreate>(dlsym(RTLD_NEXT, "_ZN9LAMMPS_NS6LAMMPS11post_createEv"));
   if (library_post_create) library_post_create(this);
   crush::glue::register_styles(this);
+  crush::glue::forget_feeds(this);  // after `clear`: the fixes they were fed to are gone
 }

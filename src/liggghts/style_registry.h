@@ -32,6 +32,13 @@ struct StyleInfo {
 // after `clear` (see style_registry.cpp).
 void register_styles(LAMMPS_NS::LAMMPS *lmp);
 
+// The names of the variables defined now, in definition order (Variable keeps them private).
+std::vector<std::string> variable_names(LAMMPS_NS::LAMMPS *lmp);
+
+// Drops the generators of random()/normal() in equal- and atom-style variables: the next use seeds
+// them again with its own seed, as in a fresh process (LIGGGHTS seeds them once per process).
+void reset_variable_random(LAMMPS_NS::LAMMPS *lmp);
+
 // The styles register_styles adds, for the help text.
 std::vector<StyleInfo> registered_styles();
 

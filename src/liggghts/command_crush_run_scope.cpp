@@ -1,0 +1,42 @@
+#include "liggghts/command_crush_run_scope.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "error.h"
+#include "input.h"
+#include "lammps.h"
+
+#include "liggghts/style_registry.h"
+
+namespace crush::glue {
+
+namespace {
+// Per process: one LAMMPS instance per process (and per partition) in liggghts-crush.
+std::set<std::string> g_marked;
+bool g_has_mark = false;
+}  // namespace
+
+void crush_run_scope_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  const std::string what = narg == 1 ? arg[0] : "";
+  if (what == "mark") {
+    const std::vector<std::string> names = variable_names(lmp);
+    g_marked = std::set<std::string>(names.begin(), names.end());
+    g_has_mark = true;
+  } else if (what == "restore") {
+    if (!g_has_mark) lmp->error->all(FLERR, "crush/run_scope restore: no crush/run_scope mark before it");
+    for (const std::string &name : variable_names(lmp))
+      if (!g_marked.count(name)) {
+        const std::string command = "variable " + name + " delete";
+        lmp->input->one(command.c_str());
+      }
+    reset_variable_random(lmp);
+  } else {
+    std::string given;
+    for (int i = 0; i < narg; ++i) given += (i ? " " : "") + std::string(arg[i]);
+    lmp->error->all(FLERR, ("crush/run_scope: '" + given + "' is not allowed; allowed is mark or restore").c_str());
+  }
+}
+
+}  // namespace crush::glue
