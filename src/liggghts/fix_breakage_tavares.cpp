@@ -98,6 +98,13 @@ struct SphereMessage {
   long long tag;
 };
 
+// Adds the wall time of a scope to a sum (the fix's own cost, f_ID[14]).
+struct Stopwatch {
+  double &sum;
+  double start = MPI_Wtime();
+  ~Stopwatch() { sum += MPI_Wtime() - start; }
+};
+
 void copy3(const Eigen::Vector3d &v, double *out) {
   for (int k = 0; k < 3; ++k) out[k] = v[k];
 }
@@ -111,7 +118,7 @@ FixBreakageTavares::FixBreakageTavares(LAMMPS *lmp, int narg, char **arg) : Fix(
     fail(e.what());
   }
   vector_flag = 1;
-  size_vector = 13;
+  size_vector = 14;
   global_freq = 1;
   extvector = 0;
   force_reneighbor = 1;
@@ -450,6 +457,7 @@ void FixBreakageTavares::setup_pre_exchange() {
 // LIGGGHTS drops their atoms; at the builds this fix asks for, broken bodies are replaced and the
 // bodies chosen for retirement taken out.
 void FixBreakageTavares::pre_exchange() {
+  const Stopwatch watch{busy_seconds_};
   if (next_reneighbor == update->ntimestep) {
     next_reneighbor = -1;
     if (population_.replacement_pending()) replace_bodies();
@@ -629,6 +637,7 @@ void FixBreakageTavares::break_bodies(
 }
 
 void FixBreakageTavares::end_of_step() {
+  const Stopwatch watch{busy_seconds_};
   clock_ += update->dt;
   if (neighbor->ago == 0) {  // atoms appear, vanish and move between ranks only then
     adopt_plain_spheres();
@@ -687,7 +696,12 @@ double FixBreakageTavares::compute_vector(int n) {
     case 9: return mass_moment_z();
     case 10: return population_.count(crush::tavares::Fate::simulated);
     case 11: return population_.count(crush::tavares::Fate::retired);
-    default: return population_.count(crush::tavares::Fate::lost);
+    case 12: return population_.count(crush::tavares::Fate::lost);
+    default: {
+      double slowest = 0.0;
+      MPI_Allreduce(&busy_seconds_, &slowest, 1, MPI_DOUBLE, MPI_MAX, world);
+      return slowest;
+    }
   }
 }
 

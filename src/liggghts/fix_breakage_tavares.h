@@ -38,7 +38,8 @@
 // energy is g·moment under gravity g along −z), 10 Σ m·z of the simulated bodies (kg·m;
 // multisphere bodies at their centre of mass with their own mass: thermo's per-sphere mass of a
 // clump sphere is its body's, so a sum over the spheres counts a body once per sphere),
-// 11 simulated bodies, 12 retired bodies, 13 lost bodies.
+// 11 simulated bodies, 12 retired bodies, 13 lost bodies, 14 wall seconds this fix spent in its
+// steps (gathering contacts and poses, breakage, replacement, retirement; the slowest rank's).
 #ifndef CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 #define CRUSH_LIGGGHTS_FIX_BREAKAGE_TAVARES_H
 
@@ -135,6 +136,7 @@ class FixBreakageTavares : public Fix {
   double retire_every_ = 0.01;       // s between retirement checks
   double next_retire_check_ = 0.0;   // clock of the next check
   std::vector<long long> retiring_;  // chosen at the last check, taken out at the next build
+  double busy_seconds_ = 0.0;       // wall time in end_of_step and pre_exchange, this rank
 
   class FixPropertyAtom *body_id_ = nullptr;  // per-atom id of the tracked body (0: none)
   class FixCrushContact *contact_ = nullptr;
