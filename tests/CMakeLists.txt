@@ -211,7 +211,35 @@ add_test(NAME scene.impact_plate.sphere
                  -var particle sphere)
 # Messages: timesteps in 4 significant digits, LIGGGHTS's repeated multisphere warning once.
 add_test(NAME scene.messages COMMAND ${SCENES}/scene_messages.sh ${CRUSH_EXE} ${SCENE_OUT}/messages)
-add_test(NAME scene.stream COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${SCENE_OUT}/stream)
+# The stream of breakable polyhedra (input/stream, quick settings) with breakage on 2 ranks, and a
+# restart written on 1 rank read on 2: mass balance exact, no body lost, bodies broken on both sides
+# of the rank boundary, the feed at the rate asked and going on after the restart.
+add_test(NAME scene.stream.np2
+         COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/stream.np2 np2)
+add_test(NAME scene.stream.restart_np1_to_np2
+         COMMAND ${SCENES}/scene_stream.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/stream.restart restart)
+set_tests_properties(scene.stream.np2 scene.stream.restart_np1_to_np2 PROPERTIES PROCESSORS 2)
+# Bad feed rates, mixes and sizes of the stream deck: the error names the variable (keyword), the
+# value and what is allowed. NAME|VARIABLE|VALUE|MESSAGE
+foreach(case "rate_zero|rate|0|stream: variable rate: 0 is not allowed. allowed is > 0 kg/s"
+             "rate_unit|rate_unit|kg/h|stream: variable rate_unit: 'kg/h' is not allowed. allowed are kg/s, t/h"
+             "rate_too_high|rate|100|keyword rate: 100 kg/s is not allowed: the feed tube .radius 20 mm. takes one particle every .* allowed is above 0 and at most .* kg/s"
+             "mix_sum|mix|5:0.5,7:0.6|keyword mix: '5:0.5,7:0.6' is not allowed: the fractions add up to 1.1. allowed is VALUE:FRACTION"
+             "mix_shape|mix|8:1|keyword mix: '8:1' is not allowed: entry '8:1': 8 is not one of integers 1 to 7"
+             "mix_twice|mix|7:0.5,7:0.5|keyword mix: '7:0.5,7:0.5' is not allowed: 7 appears twice"
+             "mix_form|mix|5-7|keyword mix: '5-7' is not allowed: entry '5-7' is not VALUE:FRACTION"
+             "sizes_too_big|sizes|40:1|keyword sizes: '40:1' is not allowed: particle 7 at 40 mm reaches .* allowed for this shape are sizes below")
+  string(REPLACE "|" ";" fields "${case}")
+  list(GET fields 0 name)
+  list(GET fields 1 variable)
+  list(GET fields 2 value)
+  list(GET fields 3 message)
+  add_test(NAME scene.stream.input.${name}
+           COMMAND ${CRUSH_EXE} -in input/stream/in.stream -var ${variable} ${value} -log none
+                   -var out ${SCENE_OUT}/stream.input.${name}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(scene.stream.input.${name} PROPERTIES PASS_REGULAR_EXPRESSION "ERROR: .*${message}")
+endforeach()
 # The rotary scene with breakage (quick preset): rotor work into the particle, dissipation at the
 # anvils, breakage, ledger mass balance.
 add_test(NAME scene.rotary_breakage
