@@ -104,6 +104,8 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
   ignored.insert("interrupted");  // incomplete runs (--allow-incomplete) join their parameter set
   ignored.insert("tend");
   ignored.insert("failed");
+  ignored.insert("retired");  // counts of bodies taken out (retire_below/retire_rest): results, not parameters
+  ignored.insert("lost");
   std::map<std::vector<std::pair<std::string, std::string>>, BatchGroup> groups;
   for (const std::string &path : find_ledgers(dirs)) {
     const Ledger ledger = read_run_ledger(path);
@@ -116,6 +118,7 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
     g.ledgers.push_back(path);
     g.seeds.push_back(ledger.header.seed);
     g.products.push_back(compute_product(ledger, options));
+    g.pieces.push_back(ledger_pieces(ledger, options.size));
   }
   std::vector<BatchGroup> out;
   for (auto &[key, g] : groups) {
@@ -140,6 +143,46 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
       std::cerr << "crush-post: warning: runs with the same seed in parameter set " << parameters_text(g)
                 << " (the same run twice?)\n";
     out.push_back(std::move(g));
+  }
+  return out;
+}
+
+std::vector<double> batch_class_edges(const std::vector<BatchGroup> &groups) {
+  double smallest = 0.0, largest = 0.0;
+  bool any = false;
+  for (const BatchGroup &g : groups)
+    for (const std::vector<Piece> &run : g.pieces)
+      for (const Piece &p : run) {
+        smallest = any ? std::min(smallest, p.size_mm) : p.size_mm;
+        largest = any ? std::max(largest, p.size_mm) : p.size_mm;
+        any = true;
+      }
+  return any ? root2_edges(smallest, largest) : standard_sieves_mm();
+}
+
+std::vector<ClassStatistic> class_statistics(const BatchGroup &group, const std::vector<double> &edges) {
+  std::vector<std::vector<double>> counts(edges.size()), masses(edges.size());
+  for (const std::vector<Piece> &run : group.pieces) {
+    double total = 0.0;
+    for (const Piece &p : run) total += p.mass_kg;
+    std::vector<double> count(edges.size(), 0.0), mass(edges.size(), 0.0);
+    for (const Piece &p : run) {
+      const auto at = std::lower_bound(edges.begin(), edges.end(), p.size_mm * (1.0 - 1e-9));
+      const std::size_t k = std::min(static_cast<std::size_t>(at - edges.begin()), edges.size() - 1);
+      if (!p.fines) count[k] += 1.0;
+      if (total > 0.0) mass[k] += 100.0 * p.mass_kg / total;
+    }
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      counts[k].push_back(count[k]);
+      masses[k].push_back(mass[k]);
+    }
+  }
+  std::vector<ClassStatistic> out(edges.size());
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    out[k].lower_mm = k ? edges[k - 1] : edges[0] / std::sqrt(2.0);
+    out[k].upper_mm = edges[k];
+    out[k].count = statistic(counts[k]);
+    out[k].mass_percent = statistic(masses[k]);
   }
   return out;
 }
@@ -210,6 +253,25 @@ nlohmann::json batch_json(const std::vector<BatchGroup> &groups, const ProductOp
   return j;
 }
 
+// Per parameter set and √2 size class: fragments (number) and mass % with their 95 % intervals.
+std::string classes_csv(const std::vector<BatchGroup> &groups, const std::set<std::string> &keys,
+                        const ProductOptions &options) {
+  const std::vector<double> edges = batch_class_edges(groups);
+  std::string text = "# size=" + to_string(options.size) +
+                     " units=mm classes=sqrt(2) (lower, upper] mass_percent=fragments+fines of the product"
+                     " ci95=Student-t half-width over the runs\n";
+  for (const std::string &k : keys) text += k + ",";
+  text += "runs,lower_mm,upper_mm,count_mean,count_ci95,mass_percent_mean,mass_percent_ci95\n";
+  auto ci = [](const Statistic &s) { return s.ci95 ? format("%.9g", *s.ci95) : std::string(); };
+  for (const BatchGroup &g : groups)
+    for (const ClassStatistic &c : class_statistics(g, edges)) {
+      for (const std::string &k : keys) text += g.parameter(k).value_or("") + ",";
+      text += std::to_string(g.products.size()) + format(",%.9g,%.9g,%.9g,", c.lower_mm, c.upper_mm, c.count.mean) +
+              ci(c.count) + format(",%.9g,", c.mass_percent.mean) + ci(c.mass_percent) + "\n";
+    }
+  return text;
+}
+
 size_t run_count(const std::vector<BatchGroup> &groups) {
   size_t n = 0;
   for (const BatchGroup &g : groups) n += g.products.size();
@@ -260,7 +322,8 @@ void setup_batch(CLI::App &app) {
       ->capture_default_str();
   cmd->add_option("--json", o->json, "write groups and statistics as JSON to FILE");
   cmd->add_option("--csv", o->csv, "write one row per parameter set (mean and ci95 of every measure) to FILE");
-  cmd->add_option("--out", o->out, "write batch.json, batch.csv and batch_<axis>.csv into folder DIR");
+  cmd->add_option("--out", o->out,
+                  "write batch.json, batch.csv, batch_<axis>.csv and batch_classes.csv into folder DIR");
   cmd->callback([o] {
     const ProductOptions options = o->measure.product_options();
     const std::vector<BatchGroup> groups = collect_batch(o->dirs, options, o->ignore);
@@ -290,6 +353,7 @@ void setup_batch(CLI::App &app) {
       std::filesystem::create_directories(o->out);
       outputs.push_back({o->out + "/batch.json", json});
       outputs.push_back({o->out + "/batch.csv", batch_csv(all, keys, names, options)});
+      outputs.push_back({o->out + "/batch_classes.csv", classes_csv(groups, keys, options)});
     }
     write_outputs(outputs);
     std::cout << table;

@@ -15,6 +15,15 @@
 #include <stdexcept>
 
 namespace crush::post {
+
+std::vector<double> root2_edges(double smallest_mm, double largest_mm) {
+  std::vector<double> edges = standard_sieves_mm();
+  while (edges.front() >= smallest_mm * (1.0 - 1e-9) && edges.front() > 1e-3)
+    edges.insert(edges.begin(), edges.front() / std::sqrt(2.0));
+  while (edges.back() < largest_mm * (1.0 - 1e-9)) edges.push_back(edges.back() * std::sqrt(2.0));
+  return edges;
+}
+
 namespace {
 
 std::string number(double v) { return format("%.9g", v); }
@@ -50,16 +59,6 @@ std::string fines_band(double x_mm) {
          ", graph 1 behind fc rgb '#e8e8e8' fs solid 1.0 noborder\n" + "set label 1 " +
          gnuplot_string(format("fines < %.3g mm\n(not simulated)", x_mm)) + " at first " + number(x_mm) +
          ", graph 0.97 right offset -0.5,0 font ',9' tc rgb '#606060'\n";
-}
-
-// Edges of the √2 size classes (mm): the standard sieves 0.85 .. 19 mm (a √2 series) continued by
-// factors of √2 both ways until they hold every piece.
-std::vector<double> root2_edges(double smallest_mm, double largest_mm) {
-  std::vector<double> edges = standard_sieves_mm();
-  while (edges.front() >= smallest_mm * (1.0 - 1e-9) && edges.front() > 1e-3)
-    edges.insert(edges.begin(), edges.front() / std::sqrt(2.0));
-  while (edges.back() < largest_mm * (1.0 - 1e-9)) edges.push_back(edges.back() * std::sqrt(2.0));
-  return edges;
 }
 
 struct Extent {
@@ -231,14 +230,19 @@ std::vector<std::string> series_keys(const std::vector<const BatchGroup *> &rows
   return keys;
 }
 
-std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups) {
+std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups, const std::vector<std::string> &axes) {
   struct Measure {
     std::string key, stem, label;
     double low, high;  // physical range
   };
-  const std::vector<Measure> measures = {{"eta", "eta", "η", 0.0, 1.0}, {"t10_percent", "t10", "t10 (%)", 0.0, 100.0}};
+  double feed_mm = 0.0;
+  for (const BatchGroup &g : groups)
+    for (const Product &p : g.products) feed_mm = std::max(feed_mm, p.feed_size_mm);
+  const std::vector<Measure> measures = {{"eta", "eta", "η", 0.0, 1.0},
+                                         {"t10_percent", "t10", "t10 (%)", 0.0, 100.0},
+                                         {"largest_mm", "largest", "largest fragment (mm)", 0.0, feed_mm}};
   std::vector<Figure> figures;
-  for (const std::string axis : {"rpm", "V", "C"}) {
+  for (const std::string &axis : axes) {
     const std::vector<const BatchGroup *> rows = sorted_by(groups, axis);
     if (rows.empty()) continue;
     const std::vector<std::string> keys = series_keys(rows, axis);
@@ -281,6 +285,60 @@ std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups) {
   return figures;
 }
 
+// Number and mass distributions per √2 size class, mean ± 95 % CI over the runs of each parameter
+// set: one figure pair per shape (all sets when no run has a shape key), one series per set.
+std::vector<Figure> batch_class_figures(const std::vector<BatchGroup> &groups) {
+  const std::vector<double> edges = batch_class_edges(groups);
+  std::map<std::string, std::vector<const BatchGroup *>> by_shape;
+  for (const BatchGroup *g : sorted_by(groups, "rpm")) by_shape[g->parameter("shape").value_or("")].push_back(g);
+  for (const BatchGroup &g : groups)
+    if (!g.parameter("rpm")) by_shape[g.parameter("shape").value_or("")].push_back(&g);
+  std::vector<Figure> figures;
+  for (const auto &[shape, rows] : by_shape) {
+    std::vector<std::string> keys;
+    for (const std::string &k : series_keys(rows, "shape"))
+      if (k != "V" && k != "C") keys.push_back(k);
+    const std::string suffix = shape.empty() ? "" : "_shape" + shape;
+    struct Kind {
+      std::string stem, label;
+      bool mass;
+    };
+    for (const Kind &kind : {Kind{"mass_classes", "mass (% of the product) per class", true},
+                             Kind{"number_classes", "fragments per class", false}}) {
+      const std::string name = kind.stem + suffix;
+      std::string data = "# centre_mm lower_mm upper_mm mean low high ci95 runs (√2 classes (lower, upper]; " +
+                         std::string(kind.mass ? "mass % of fragments and fines" : "number of fragments") +
+                         "; low/high: mean ± ci95 clipped to the physical range); one block per parameter set\n";
+      std::string plot = "plot ";
+      for (std::size_t i = 0; i < rows.size(); ++i) {
+        std::string label;
+        for (const std::string &k : keys) label += (label.empty() ? "" : " ") + k + "=" + rows[i]->parameter(k).value_or("-");
+        if (label.empty()) label = "mean ± 95 % CI";
+        data += "# set: " + label + format(" (%zu runs)\n", rows[i]->products.size());
+        const double shift = std::pow(1.04, static_cast<double>(i) - 0.5 * static_cast<double>(rows.size() - 1));
+        for (const ClassStatistic &c : class_statistics(*rows[i], edges)) {
+          const Statistic &st = kind.mass ? c.mass_percent : c.count;
+          const double half = st.ci95.value_or(0.0);
+          const double high = kind.mass ? std::min(100.0, st.mean + half) : st.mean + half;
+          data += format("%.9g %.9g %.9g %.9g %.9g %.9g %.9g %d\n", std::sqrt(c.lower_mm * c.upper_mm) * shift,
+                         c.lower_mm, c.upper_mm, st.mean, std::max(0.0, st.mean - half), high, half, st.n);
+        }
+        data += "\n\n";
+        plot += (i ? ", " : "") + std::string("'") + name + ".dat' index " + std::to_string(i) +
+                " using 1:4:5:6 with yerrorlines pt 7 ps 0.8 title " + gnuplot_string(label) + " noenhanced";
+      }
+      const std::string title = std::string(kind.mass ? "mass" : "number") + " distribution" +
+                                (shape.empty() ? "" : ", shape " + shape) + " (mean ± 95 % CI over seeds)";
+      figures.push_back({name, data,
+                         "set title " + gnuplot_string(title) + " noenhanced\nset xlabel 'size (mm), √2 classes'\n" +
+                             "set ylabel " + gnuplot_string(kind.label) + "\nset logscale x\nset grid\n" +
+                             format("set xrange [%.9g:%.9g]\n", edges.front() / std::sqrt(2.0), edges.back() * 1.1) +
+                             "set yrange [0:*]\nset key below font ',10'\n" + plot + "\n"});
+    }
+  }
+  return figures;
+}
+
 }  // namespace
 
 void setup_plot(CLI::App &app) {
@@ -291,11 +349,19 @@ void setup_plot(CLI::App &app) {
     MeasureOptions measure;
     std::string out;
     std::vector<std::string> formats = {"png", "svg"};
+    std::vector<std::string> axes = {"rpm", "V", "C"};
+    bool classes = false;
   };
   auto o = std::make_shared<Options>();
   CLI::App *cmd = app.add_subcommand("plot", "PNG and SVG figures (gnuplot) of a ledger or, with --batch, of run folders");
   cmd->add_option("INPUT", o->inputs, "ledger.csv, or run folders with --batch");
-  cmd->add_flag("--batch", o->batch, "INPUT are run folders: plot eta and t10 against rpm, V and C");
+  cmd->add_flag("--batch", o->batch, "INPUT are run folders: plot eta, t10 and the largest fragment against rpm, V and C");
+  cmd->add_option("--axes", o->axes, "with --batch: header keys to plot against (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"rpm", "V", "C"}))
+      ->capture_default_str();
+  cmd->add_flag("--classes", o->classes,
+                "with --batch: also the number and mass distributions per √2 size class of each parameter set, one pair per shape");
   cmd->add_option("--energy", o->energy,
                   "a run's timeseries.txt: plot its energy budget over time (energy_budget.png/svg)");
   add_measure_options(*cmd, o->measure);
@@ -313,8 +379,11 @@ void setup_plot(CLI::App &app) {
     } else if (o->inputs.empty()) {
       throw std::runtime_error("plot: give a ledger, run folders with --batch, or --energy TIMESERIES");
     } else if (o->batch) {
-      std::vector<Figure> batch = batch_figures(collect_batch(o->inputs, options, {}));
+      const std::vector<BatchGroup> groups = collect_batch(o->inputs, options, {});
+      std::vector<Figure> batch = batch_figures(groups, o->axes);
       if (batch.empty()) throw std::runtime_error("plot --batch: no run has an rpm, V or C header key");
+      if (o->classes)
+        for (Figure &f : batch_class_figures(groups)) batch.push_back(std::move(f));
       figures.insert(figures.end(), batch.begin(), batch.end());
     } else {
       if (o->inputs.size() != 1)

@@ -66,6 +66,7 @@ struct BatchGroup {
   std::vector<std::string> ledgers;
   std::vector<long long> seeds;
   std::vector<Product> products;
+  std::vector<std::vector<Piece>> pieces;     // per run: fragments and fines rows, sizes in mm
   std::map<std::string, Statistic> measures;  // eta, t10_percent, largest_mm, ... passing_<s>
   std::optional<std::string> parameter(const std::string &key) const;
 };
@@ -75,6 +76,20 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
                                       const std::vector<std::string> &ignored_keys);
 // Groups having the key, sorted by its value (numerically where it is a number).
 std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups, const std::string &key);
+
+// Edges of the √2 size classes (mm): the standard sieves 0.85 .. 19 mm continued by factors of √2
+// both ways until they hold sizes smallest_mm .. largest_mm; class k is (edges[k-1], edges[k]].
+std::vector<double> root2_edges(double smallest_mm, double largest_mm);
+
+// The size distributions of a parameter set over its runs, per √2 class: the number of fragments
+// and the mass % of the product (fragments and fines), each as mean and 95 % interval over runs.
+struct ClassStatistic {
+  double lower_mm = 0.0, upper_mm = 0.0;
+  Statistic count, mass_percent;
+};
+// The classes of all groups on common edges (those of every piece of every run).
+std::vector<double> batch_class_edges(const std::vector<BatchGroup> &groups);
+std::vector<ClassStatistic> class_statistics(const BatchGroup &group, const std::vector<double> &edges);
 
 void setup_product(CLI::App &app);
 void setup_batch(CLI::App &app);
