@@ -29,31 +29,30 @@ ProductOptions MeasureOptions::product_options() const {
   return o;
 }
 
-namespace {
-// A positive number in mm, refused with a readable message (CLI::PositiveNumber prints its range
-// with 309 digits).
-const CLI::Validator kPositiveMm(
-    [](std::string &text) -> std::string {
-      try {
-        args::real("", text, args::Range::above(0.0), "mm");
-        return "";
-      } catch (const std::invalid_argument &) {
-        return "'" + text + "' is not allowed; allowed is a number > 0 (mm)";
-      }
-    },
-    "MM > 0");
-}  // namespace
+// CLI::PositiveNumber would print its range with 309 digits.
+CLI::Validator positive_number(const std::string &unit) {
+  return CLI::Validator(
+      [unit](std::string &text) -> std::string {
+        try {
+          args::real("", text, args::Range::above(0.0), unit);
+          return "";
+        } catch (const std::invalid_argument &) {
+          return "'" + text + "' is not allowed; allowed is a number > 0 (" + unit + ")";
+        }
+      },
+      "> 0 " + unit);
+}
 
 void add_measure_options(CLI::App &command, MeasureOptions &options) {
   command.add_option("--size", options.size, "size of a fragment: d_eq (volume-equivalent diameter) or d_sieve")
       ->check(CLI::IsMember({"d_eq", "d_sieve"}))
       ->capture_default_str();
   command.add_option("--bin", options.bin_mm, "width in mm of the distribution and eta bins (from 0)")
-      ->check(kPositiveMm)
+      ->check(positive_number("mm"))
       ->capture_default_str();
   command.add_option("--sieves", options.sieves_mm, "sieve apertures in mm, comma-separated")
       ->delimiter(',')
-      ->check(kPositiveMm);
+      ->check(positive_number("mm"));
 }
 
 void write_outputs(const std::vector<OutputFile> &files) {

@@ -5,6 +5,7 @@
 // intervals clipped to the physical range; --energy the energy budget over time (series_command.cpp).
 #include "post/figure.h"
 #include "post/post.h"
+#include "post/run_ledger.h"
 
 #include <algorithm>
 #include <cmath>
@@ -389,7 +390,7 @@ void setup_plot(CLI::App &app) {
       if (o->inputs.size() != 1)
         throw std::runtime_error("plot: give one ledger (or run folders with --batch), given " +
                                  std::to_string(o->inputs.size()));
-      const Ledger ledger = read_ledger(o->inputs[0]);
+      const Ledger ledger = read_run_ledger(o->inputs[0]);
       std::vector<Figure> product = product_figures(ledger, compute_product(ledger, options));
       figures.insert(figures.end(), product.begin(), product.end());
     }

@@ -24,6 +24,8 @@ struct MeasureOptions {
   ProductOptions product_options() const;
 };
 void add_measure_options(CLI::App &command, MeasureOptions &options);
+// An option's check: a number > 0 in the given unit, refused with a readable message.
+CLI::Validator positive_number(const std::string &unit);
 
 // One file to write; all outputs of a command are prepared first and written at the end, each
 // atomically, so a bad input leaves nothing behind.

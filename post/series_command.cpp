@@ -237,7 +237,7 @@ void setup_series(CLI::App &app) {
   cmd->add_option("--timeseries", o->timeseries, "the time series (default RUN/timeseries.txt)");
   cmd->add_option("--events", o->events, "the event log (default RUN/events.csv when it exists)");
   cmd->add_option("--window", o->window_ms, "averaging window of the rotor power in ms (default: 1/200 of the run)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number("ms"));
   cmd->add_option("--out", o->out, "folder for the figures, their data and gnuplot scripts")->required();
   cmd->add_option("--format", o->formats, "png, svg or both (comma-separated)")
       ->delimiter(',')

@@ -139,9 +139,11 @@ crush_bad_post_table(2
   "sieves_text|product good/ledger.csv --sieves 1,abc|--sieves: 'abc' is not allowed. allowed is a number > 0 (mm)"
   "size|product good/ledger.csv --size d_max|--size: d_max not in {d_eq,d_sieve}"
   "missing_ledger|product nowhere.csv|LEDGER: File does not exist: nowhere.csv"
-  "batch_no_dir|batch|DIR is required")
+  "batch_no_dir|batch|DIR is required"
+  "series_window|series good --window 0 --out series|--window: '0' is not allowed. allowed is a number > 0 (ms)")
 crush_bad_post_table(1
   "interrupted|product interrupted/ledger.csv|interrupted/ledger.csv: the run was interrupted by SIGTERM at time 0.0012 s of tend 0.004 s"
+  "interrupted_plot|plot interrupted/ledger.csv --out plot|interrupted/ledger.csv: the run was interrupted by SIGTERM at time 0.0012 s of tend 0.004 s"
   "interrupted_batch|batch interrupted good|interrupted/ledger.csv: the run was interrupted by SIGTERM. --allow-incomplete reads it anyway"
   "failed_folder|batch failed|failed/ledger.csv: the run failed: its folder has the mark failed/FAILED of scripts/sweep"
   "failed_shapes|shapes failed/ledger.csv --vtp x.vtp|the run failed: its folder has the mark"
