@@ -353,6 +353,14 @@ set_tests_properties(scripts.sweep PROPERTIES PROCESSORS 2 ENVIRONMENT CRUSH_BUI
 # ones (no semicolon in a regular expression: CMake would split it into a list of alternatives).
 add_test(NAME scripts.sweep_help COMMAND ${CMAKE_SOURCE_DIR}/scripts/sweep --help)
 set_tests_properties(scripts.sweep_help PROPERTIES PASS_REGULAR_EXPRESSION "^Batch sweep .*scripts/sweep \\[--rpm")
+# scripts/sweep and scripts/study on a 2 x 2 x 2 mini-matrix of short runs (tests/scenes/sweep_matrix.sh):
+# as partitions on 2 ranks and as processes, relaunches that keep the finished runs, a broken run,
+# the study's tables and figures, the SLURM dry run, bad matrix options.
+foreach(case partitions processes broken study slurm bad)
+  add_test(NAME scripts.sweep_matrix.${case}
+           COMMAND ${SCENES}/sweep_matrix.sh ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/sweep_matrix.${case} ${case})
+  set_tests_properties(scripts.sweep_matrix.${case} PROPERTIES PROCESSORS 2 TIMEOUT 300 PASS_REGULAR_EXPRESSION "PASS ${case}")
+endforeach()
 add_test(NAME scripts.sweep_bad_option
          COMMAND bash -c "msg=$(\"$0\" --speed 1000 2>&1); echo \"exit $? $msg\"" ${CMAKE_SOURCE_DIR}/scripts/sweep)
 set_tests_properties(scripts.sweep_bad_option PROPERTIES
