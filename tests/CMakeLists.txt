@@ -280,6 +280,16 @@ add_test(NAME scene.rotary_bad_rotor
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
                      "ERROR: rotary_impact: variable rotor: 'spinning' is not allowed. allowed are fast, reference, static")
+# Stability on hard cases (label hard; tests/scenes/hard/hard_case.sh says what each asserts): no
+# NaN/inf, no body through a mesh or lost, mass exact, energy budget within 1 %, and the hard
+# condition itself happened.
+foreach(case rpm3000 stiff_unloading light_fragments glancing same_step_ranks pile cross_rank)
+  add_test(NAME scene.hard.${case}
+           COMMAND ${SCENES}/hard/hard_case.sh ${case} ${CRUSH_EXE} $<TARGET_FILE:crush-post>
+                   ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/hard.${case})
+  set_tests_properties(scene.hard.${case} PROPERTIES LABELS hard)
+endforeach()
+set_tests_properties(scene.hard.same_step_ranks scene.hard.cross_rank PROPERTIES PROCESSORS 2)
 # (end of the scene checks)
 
 # fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage,
@@ -353,6 +363,17 @@ set_tests_properties(scripts.sweep PROPERTIES PROCESSORS 2 ENVIRONMENT CRUSH_BUI
 # ones (no semicolon in a regular expression: CMake would split it into a list of alternatives).
 add_test(NAME scripts.sweep_help COMMAND ${CMAKE_SOURCE_DIR}/scripts/sweep --help)
 set_tests_properties(scripts.sweep_help PROPERTIES PASS_REGULAR_EXPRESSION "^Batch sweep .*scripts/sweep \\[--rpm")
+# crush/run_scope (the driver deck of sweep --mode partitions): a bad word and restore without mark.
+foreach(entry "word|crush/run_scope sideways|crush/run_scope: 'sideways' is not allowed. allowed is mark or restore"
+              "unmarked|crush/run_scope restore|crush/run_scope restore: no crush/run_scope mark before it")
+  string(REPLACE "|" ";" parts "${entry}")
+  list(GET parts 0 name)
+  list(GET parts 1 line)
+  list(GET parts 2 pattern)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/run_scope_bad/in.${name} "${line}\n")
+  add_test(NAME registry.run_scope_${name}
+           COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/run_scope_bad/in.${name} "ERROR: ${pattern}" 1 1)
+endforeach()
 # scripts/sweep and scripts/study on a 2 x 2 x 2 mini-matrix of short runs (tests/scenes/sweep_matrix.sh):
 # as partitions on 2 ranks and as processes, relaunches that keep the finished runs, a broken run,
 # the study's tables and figures, the SLURM dry run, bad matrix options.
