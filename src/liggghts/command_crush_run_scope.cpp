@@ -1,9 +1,11 @@
 #include "liggghts/command_crush_run_scope.h"
 
+#include <cstdio>
 #include <set>
 #include <string>
 #include <vector>
 
+#include "comm.h"
 #include "error.h"
 #include "input.h"
 #include "lammps.h"
@@ -37,6 +39,16 @@ void crush_run_scope_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
     for (int i = 0; i < narg; ++i) given += (i ? " " : "") + std::string(arg[i]);
     lmp->error->all(FLERR, ("crush/run_scope: '" + given + "' is not allowed; allowed is mark or restore").c_str());
   }
+}
+
+void crush_screen_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  if (narg != 1) lmp->error->all(FLERR, "crush/screen: needs one FILE; allowed is crush/screen FILE");
+  if (lmp->comm->me != 0) return;  // as in LIGGGHTS, only a world's first rank has a screen
+  FILE *file = std::fopen(arg[0], "w");
+  if (!file) lmp->error->one(FLERR, (std::string("crush/screen: cannot write '") + arg[0] + "'; allowed is a file in a folder that exists").c_str());
+  std::setvbuf(file, nullptr, _IOLBF, BUFSIZ);
+  if (lmp->screen && lmp->screen != stdout) std::fclose(lmp->screen);
+  lmp->screen = file;
 }
 
 }  // namespace crush::glue

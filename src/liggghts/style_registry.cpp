@@ -112,6 +112,7 @@ const CommandStyle kCommands[] = {
     {"crush/error", &crush_error_command, "ends the run with an error message (exit status 1)"},
     {"crush/run_scope", &crush_run_scope_command,
      "mark | restore: a driver deck's next run as in a fresh process (its variables dropped, random() reseeded)"},
+    {"crush/screen", &crush_screen_command, "the screen output of this world (partition) goes to FILE from now on"},
     {"crush/feed", &crush_feed_command,
      "creates a particle (STL polyhedron as a sphere clump) tracked by fix breakage/tavares"},
     {"crush/stl", &crush_stl_command,

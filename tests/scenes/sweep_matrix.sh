@@ -25,7 +25,8 @@ folders() { for r in 1000 1300; do for s in 5 7; do for n in 1 2; do echo "$1/rp
 check_runs() {
   local d head
   for d in $(folders "$1"); do
-    [[ -f $d/ledger.csv && -f $d/log.liggghts ]] || fail "$d: no ledger.csv or log.liggghts"
+    [[ -f $d/ledger.csv && -f $d/log.liggghts && -s $d/screen.txt ]] || fail "$d: no ledger.csv, log.liggghts or screen.txt"
+    grep -q "^finish: wrote under $d" "$d/screen.txt" || fail "$d: screen.txt is not the run's screen"
     [[ ! -e $d/FAILED && ! -e $d/RUNNING ]] || fail "$d: marked $(ls "$d" | grep -E '^(FAILED|RUNNING)$')"
     head=$(head -n1 "$d/ledger.csv")
     [[ $head =~ \ seed=([0-9]+)\  && ${BASH_REMATCH[1]} == "${d##*seed}" ]] || fail "$d: ledger header seed: $head"
@@ -62,7 +63,6 @@ case $case in
     "$root/scripts/sweep" "${matrix[@]}" --jobs 2 --out "$out/m" "${short[@]}" > "$out/first.txt" 2>&1 ||
       { tail -20 "$out/first.txt"; fail "the process sweep failed"; }
     check_runs "$out/m"
-    for d in $(folders "$out/m"); do [[ -f $d/screen.txt ]] || fail "$d: no screen.txt"; done
     grep -q "progress: done [1-7]/8, .*left" "$out/first.txt" || fail "no progress line with the time left"
     # Three runs not finished, in the three ways a relaunch must see.
     rm "$out/m/rpm1000_shape5_seed2/ledger.csv"
