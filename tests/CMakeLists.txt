@@ -363,9 +363,12 @@ set_tests_properties(scripts.sweep PROPERTIES PROCESSORS 2 ENVIRONMENT CRUSH_BUI
 # ones (no semicolon in a regular expression: CMake would split it into a list of alternatives).
 add_test(NAME scripts.sweep_help COMMAND ${CMAKE_SOURCE_DIR}/scripts/sweep --help)
 set_tests_properties(scripts.sweep_help PROPERTIES PASS_REGULAR_EXPRESSION "^Batch sweep .*scripts/sweep \\[--rpm")
-# crush/run_scope (the driver deck of sweep --mode partitions): a bad word and restore without mark.
+# crush/run_scope and crush/screen (the driver deck of sweep --mode partitions): a bad word, restore
+# without mark, crush/screen without a file or into a missing folder.
 foreach(entry "word|crush/run_scope sideways|crush/run_scope: 'sideways' is not allowed. allowed is mark or restore"
-              "unmarked|crush/run_scope restore|crush/run_scope restore: no crush/run_scope mark before it")
+              "unmarked|crush/run_scope restore|crush/run_scope restore: no crush/run_scope mark before it"
+              "screen_args|crush/screen|crush/screen: needs one FILE. allowed is crush/screen FILE"
+              "screen_folder|crush/screen /nonexistent/folder/screen.txt|crush/screen: cannot write '/nonexistent/folder/screen.txt'. allowed is a file in a folder that exists")
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 name)
   list(GET parts 1 line)

@@ -1,5 +1,7 @@
 #include "liggghts/command_crush_run_scope.h"
 
+#include <mpi.h>
+
 #include <cstdio>
 #include <set>
 #include <string>
@@ -43,9 +45,14 @@ void crush_run_scope_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 
 void crush_screen_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   if (narg != 1) lmp->error->all(FLERR, "crush/screen: needs one FILE; allowed is crush/screen FILE");
-  if (lmp->comm->me != 0) return;  // as in LIGGGHTS, only a world's first rank has a screen
-  FILE *file = std::fopen(arg[0], "w");
-  if (!file) lmp->error->one(FLERR, (std::string("crush/screen: cannot write '") + arg[0] + "'; allowed is a file in a folder that exists").c_str());
+  // As in LIGGGHTS, only a world's first rank has a screen.
+  FILE *file = lmp->comm->me == 0 ? std::fopen(arg[0], "w") : nullptr;
+  int opened = file != nullptr;
+  MPI_Bcast(&opened, 1, MPI_INT, 0, lmp->world);
+  if (!opened)
+    lmp->error->all(FLERR, (std::string("crush/screen: cannot write '") + arg[0] +
+                            "'; allowed is a file in a folder that exists").c_str());
+  if (lmp->comm->me != 0) return;
   std::setvbuf(file, nullptr, _IOLBF, BUFSIZ);
   if (lmp->screen && lmp->screen != stdout) std::fclose(lmp->screen);
   lmp->screen = file;
