@@ -58,6 +58,7 @@ case $scene in
     setting follow "-var dt_action follow"
     setting retire "-var retire 1"
     setting recommended "-var dt_action follow -var retire 1 -var softening 0.1"
+    setting recommended_ceiling_8 "-var dt_action follow -var retire 1 -var softening 0.1 -var dt_ceiling 8"
     ;;
   rotary)
     deck=$root/input/rotary_impact/in.rotary_impact
@@ -71,6 +72,7 @@ case $scene in
     setting spheres_4 "-var spheres 4"
     setting quick_preset "-var fast 1"
     setting recommended "-var dt_action follow -var retire 1 -var softening 0.1"
+    setting recommended_ceiling_8 "-var dt_action follow -var retire 1 -var softening 0.1 -var dt_ceiling 8"
     ;;
   *) echo "speed_error: --scene $scene is not allowed; allowed: plate, rotary" >&2; exit 2 ;;
 esac

@@ -154,7 +154,11 @@ crush_contact_expect(dt_fraction_text
 crush_contact_expect(dt_action
   "ERROR: fix crush/contact: keyword dt_action: 'loud' is not allowed; allowed are warn, error, none, adapt, follow" 1 1)
 crush_contact_expect(unknown_keyword
-  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction, dt_action, travel" 1 1)
+  "ERROR: fix crush/contact: unknown keyword dt_fractoin; allowed are dt_fraction, dt_action, travel, dt_ceiling" 1 1)
+crush_contact_expect(dt_ceiling_adapt
+  "ERROR: fix crush/contact: dt_ceiling 4 needs dt_action follow .the other actions never go above the deck's timestep." 1 1)
+crush_contact_expect(dt_ceiling_range
+  "ERROR: fix crush/contact: keyword dt_ceiling: 0.5 is not allowed; allowed is 1 to 64" 1 1)
 crush_contact_expect(dt_warn
   "WARNING: fix crush/contact: timestep 5e-05 s is 0.210261 of the critical time 0.0002378 s, above dt_fraction 0.1" 1 0)
 crush_contact_expect(dt_error

@@ -20,6 +20,7 @@
 
 #include "model/arguments.h"
 #include "model/contact_law.h"
+#include "model/text.h"
 
 namespace LAMMPS_NS {
 
@@ -79,12 +80,17 @@ void FixCrushContact::read_arguments(const std::vector<std::string> &words) {
           choice(a.keyword(), a.value(), {"warn", "error", "none", "adapt", "follow"}));
     } else if (a.keyword() == "travel") {
       travel_ = real(a.keyword(), a.value(), Range{0.0, 1.0, true, false});
+    } else if (a.keyword() == "dt_ceiling") {
+      dt_ceiling_ = real(a.keyword(), a.value(), Range::between(1.0, 64.0));
     } else {
       throw std::invalid_argument(
-          unknown_keyword(a.keyword(), {"dt_fraction", "dt_action", "travel"}));
+          unknown_keyword(a.keyword(), {"dt_fraction", "dt_action", "travel", "dt_ceiling"}));
     }
     a.next(1);
   }
+  if (dt_ceiling_ > 1.0 && dt_action_ != DtAction::follow)
+    throw std::invalid_argument("dt_ceiling " + crush::number_text(dt_ceiling_, 6) +
+                                " needs dt_action follow (the other actions never go above the deck's timestep)");
 }
 
 FixCrushContact::~FixCrushContact() {
@@ -151,13 +157,14 @@ void FixCrushContact::pre_force(int) {
 }
 
 // dt_action follow: the step of the next step from this step's contacts and the free atoms' gaps,
-// rounded down to the deck's dt times a power of 2^(1/4), so that it changes only when a contact
-// begins or ends (every change resets the integrators' step factors).
+// at most dt_ceiling times the deck's dt, rounded down to that ceiling times a power of 2^(1/4), so
+// that it changes only when a contact begins or ends (every change resets the integrators' step
+// factors).
 void FixCrushContact::follow_contacts() {
   std::vector<char> in_contact(atom->nlocal);
   for (int i = 0; i < atom->nlocal; ++i) in_contact[i] = contacts_[i][0] > 0.0;
   bool rebuild = false;
-  const double ceiling = deck_dt_ > 0.0 ? deck_dt_ : update->dt;
+  const double ceiling = dt_ceiling_ * (deck_dt_ > 0.0 ? deck_dt_ : update->dt);
   const double step = follower_.next_step(ceiling, in_contact, rebuild);
   const double level = std::ceil(4.0 * std::log2(ceiling / step) - 1e-9);
   apply_timestep(level > 0.0 ? ceiling * std::exp2(-0.25 * level) : ceiling);

@@ -191,6 +191,7 @@ class FixCrushContact : public Fix {
   double judged_dt_ = -1.0;   // the timestep of the last report
   static constexpr int kRestartValues = 10;  // wall work, 6 budget terms, trapezoid, deck_dt_, adapted_dt_
   double travel_ = 0.1;       // follow: largest displacement per step / sphere radius
+  double dt_ceiling_ = 1.0;   // follow: largest step / the deck's timestep
   crush::glue::ContactFollowingStep follower_;
   void follow_contacts();
 };
