@@ -17,6 +17,7 @@
 #include "comm.h"
 #include "domain.h"
 #include "error.h"
+#include "fix_mesh_surface.h"
 #include "fix_multisphere.h"
 #include "fix_property_atom.h"
 #include "input.h"
@@ -24,12 +25,14 @@
 #include "modify.h"
 #include "multisphere.h"
 #include "neighbor.h"
+#include "tri_mesh.h"
 #include "update.h"
 #include "variable.h"
 
 #include "liggghts/body_builder.h"
 #include "liggghts/fix_crush_contact.h"
 #include "model/arguments.h"
+#include "model/overlap.h"
 #include "model/text.h"
 
 namespace LAMMPS_NS {
@@ -76,6 +79,12 @@ struct ContactMessage {
 struct HeldMessage {
   long long id;
   double point[3], normal[3], overlap, loaded_overlap, radius, force;
+};
+
+// A wall plane near a breaking body, from a mesh triangle one rank holds.
+struct WallMessage {
+  long long id;
+  double normal[3], offset;
 };
 
 // A body as its owner rank has it.
@@ -168,12 +177,13 @@ void FixBreakageTavares::parse(int narg, char **arg) {
       {"min_size", {&p.min_size, Range::any()}},
       {"single_sphere_size", {&fragments.single_sphere_size, Range::at_least(0.0)}},
       {"impact_concentration", {&fragments.impact_concentration, Range::at_least(0.0)}},
+      {"min_sphere_ratio", {&fragments.min_sphere_ratio, Range::between(0.0, 0.5)}},
       {"retire_rest", {&retirement_.rest_speed, Range::at_least(0.0)}},
       {"retire_every", {&retire_every_, Range{0.0, INFINITY, true, false}}}};
   const std::vector<std::string> keywords = {
       "e_inf", "d0", "phi", "sigma2", "emax_ratio", "gamma", "A", "b_prime", "e_min", "t10_norm",
       "progeny", "beta_table", "min_size", "spheres", "single_sphere_size",
-      "impact_concentration", "fines_cells", "fragment_fill", "inherited", "seed", "out",
+      "impact_concentration", "min_sphere_ratio", "fines_cells", "fragment_fill", "inherited", "seed", "out",
       "ledger_every", "breakage", "label", "retire_below", "retire_rest", "retire_every",
       "clock_offset"};
   args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg));
@@ -572,6 +582,7 @@ void FixBreakageTavares::replace_bodies() {
 
   remove_atoms_of(plan.remove);
   std::map<long long, long long> parent_of_new;
+  int handed_over = 0;  // fragments made by their parent's rank with their centre in another sub-domain
   for (const crush::tavares::NewBody &b : plan.create) {
     crush::glue::BodySpec spec;
     spec.spheres = b.spheres;
@@ -591,12 +602,14 @@ void FixBreakageTavares::replace_bodies() {
       mine = domain->is_in_subdomain(const_cast<double *>(b.pose.centre.data()));
     }
     if (!mine) continue;
+    if (b.parent && !domain->is_in_subdomain(const_cast<double *>(b.pose.centre.data()))) ++handed_over;
     const int first = crush::glue::create_body(lmp, spec);
     double *ids = body_id_->vector_atom;
     for (size_t k = 0; k < b.spheres.size(); ++k) ids[first + k] = static_cast<double>(b.id);
   }
   crush::glue::finalize_new_bodies(lmp, multisphere_);
   refresh_tag_map();
+  report_handed_over(handed_over);
 
   std::map<long long, crush::tavares::Motion> before;
   for (const long long id : plan.remove)
@@ -604,16 +617,75 @@ void FixBreakageTavares::replace_bodies() {
   population_.replacement_done(update->ntimestep, before, motion_by_parent(parent_of_new));
 }
 
+// Says how many fragments of this step were created on their parent's rank with their centre in
+// another rank's sub-domain: LIGGGHTS's exchange that follows hands them over in the same step.
+void FixBreakageTavares::report_handed_over(int local) {
+  int total = 0;
+  MPI_Allreduce(&local, &total, 1, MPI_INT, MPI_SUM, world);
+  if (total == 0 || comm->me != 0) return;
+  char line[200];
+  std::snprintf(line, sizeof line,
+                "breakage/tavares: step %lld: %d fragments created across a rank boundary, handed to "
+                "the rank of their centre\n",
+                static_cast<long long>(update->ntimestep), total);
+  if (screen) fputs(line, screen);
+  if (logfile) fputs(line, logfile);
+}
+
+// The planes of the mesh triangles within reach of each breaking body (its farthest vertex from its
+// centre of mass, plus the skin), facing the body's sphere nearest to each (its centre of mass may
+// lie behind the wall: the polyhedron reaches where the spheres do not); every rank gets all.
+std::map<long long, std::vector<crush::Plane>> FixBreakageTavares::walls_near(
+    const std::map<long long, OwnedBody> &owners) {
+  std::vector<WallMessage> local;
+  for (const auto &[id, owner] : owners) {
+    const crush::tavares::Body &body = population_.bodies().at(id);
+    double reach = 0.0;
+    for (const Eigen::Vector3d &v : body.shape.vertices()) reach = std::max(reach, v.norm());
+    reach += neighbor->skin;
+    const Eigen::Vector3d &centre = owner.pose.centre;
+    std::vector<Eigen::Vector3d> spheres;
+    for (const crush::Sphere &s : body.clump) spheres.push_back(centre + owner.pose.rotation * s.centre);
+    if (spheres.empty()) spheres.push_back(centre);
+    for (int f = 0; f < modify->nfix; ++f) {
+      auto *mesh = dynamic_cast<FixMeshSurface *>(modify->fix[f]);
+      if (!mesh) continue;
+      TriMesh *triangles = mesh->triMesh();
+      for (int t = 0; t < triangles->sizeLocal(); ++t) {
+        double node[3][3];
+        for (int j = 0; j < 3; ++j) triangles->node(t, j, node[j]);
+        const Eigen::Vector3d a(node[0]), b(node[1]), c(node[2]);
+        if (crush::distance_to_triangle(centre, a, b, c) > reach) continue;
+        Eigen::Vector3d n = (b - a).cross(c - a);
+        if (!(n.norm() > 0.0)) continue;
+        n.normalize();
+        const Eigen::Vector3d *nearest = &spheres.front();
+        for (const Eigen::Vector3d &x : spheres)
+          if (crush::distance_to_triangle(x, a, b, c) < crush::distance_to_triangle(*nearest, a, b, c)) nearest = &x;
+        if (n.dot(*nearest - a) < 0.0) n = -n;
+        WallMessage w{id, {n.x(), n.y(), n.z()}, n.dot(a)};
+        local.push_back(w);
+      }
+    }
+  }
+  std::map<long long, std::vector<crush::Plane>> walls;
+  for (const WallMessage &w : gather_everywhere(local, world))
+    walls[w.id].push_back({Eigen::Vector3d(w.normal), w.offset});
+  return walls;
+}
+
 void FixBreakageTavares::break_bodies(
     const std::vector<long long> &ids,
     const std::map<long long, crush::tavares::BodyContact> &contacts) {
   const auto owners = gather_bodies(ids);
+  auto walls = walls_near(owners);
   for (const long long id : ids) {
     const OwnedBody &owner = owners.at(id);
+    crush::tavares::BodyContact contact = contacts.at(id);
+    contact.walls = std::move(walls[id]);
     crush::tavares::BreakageReport report;
     try {
-      report = population_.break_body(id, owner.pose, contacts.at(id), update->ntimestep,
-                                      clock_);
+      report = population_.break_body(id, owner.pose, contact, update->ntimestep, clock_);
     } catch (const std::exception &e) {
       fail("body " + std::to_string(id) + " cannot break: " + e.what());
     }

@@ -114,6 +114,8 @@ class FixBreakageTavares : public Fix {
   void break_bodies(const std::vector<long long> &ids,
                     const std::map<long long, crush::tavares::BodyContact> &contacts);
   void replace_bodies();
+  std::map<long long, std::vector<crush::Plane>> walls_near(const std::map<long long, OwnedBody> &owners);
+  void report_handed_over(int local);
   std::vector<long long> bodies_outside_box();
   void take_out(const std::vector<long long> &ids, crush::tavares::Fate fate);
   void choose_retirements();

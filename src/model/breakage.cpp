@@ -44,10 +44,12 @@ double room_in_clump(const std::vector<Sphere> &clump, const Eigen::Vector3d &x)
 
 // Largest radius of a sphere centred at x (parent frame) that stays clear of the partner of every
 // held contact: the partner is the half-space beyond the plane through q − δ·n normal to n, so the
-// sphere may touch it but not overlap it (only the contact's holder keeps the overlap).
-double room_before_partners(const std::vector<HeldContact> &contacts, const Eigen::Vector3d &x) {
+// sphere may touch it but not overlap it (only the contact's holder keeps the overlap); and clear
+// of every wall near the parent.
+double room_before_partners(const BreakingBody &parent, const Eigen::Vector3d &x) {
   double room = std::numeric_limits<double>::infinity();
-  for (const HeldContact &c : contacts) room = std::min(room, c.normal.dot(c.point - x) - c.overlap);
+  for (const HeldContact &c : parent.contacts) room = std::min(room, c.normal.dot(c.point - x) - c.overlap);
+  for (const Plane &wall : parent.walls) room = std::min(room, wall.signed_distance(x));
   return room;
 }
 
@@ -72,12 +74,11 @@ FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
   };
   if (options.fill == FragmentOptions::Fill::clump && !parent.clump.empty()) {
     f.spheres = fill_within(f.shape, n, [&](const Eigen::Vector3d &x) {
-      return std::min(room_in_clump(parent.clump, in_parent(x)),
-                      room_before_partners(parent.contacts, in_parent(x)));
+      return std::min(room_in_clump(parent.clump, in_parent(x)), room_before_partners(parent, in_parent(x)));
     });
-  } else if (!parent.contacts.empty()) {
+  } else if (!parent.contacts.empty() || !parent.walls.empty()) {
     f.spheres = fill_within(f.shape, n, [&](const Eigen::Vector3d &x) {
-      return room_before_partners(parent.contacts, in_parent(x));
+      return room_before_partners(parent, in_parent(x));
     });
   } else {
     f.spheres = fill(f.shape, n);
@@ -206,10 +207,14 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
     fines_cells_of_split.assign(split.cells.begin() + resolved, split.cells.end());
   }
   carry_contacts(body.contacts, cells, out);
-  // A cell is simulated when it has spheres and is larger than min_size (cells carry exact
-  // volumes, not the sampled ones: the size that decides is the breakage model's own).
+  // A cell is simulated when it is larger than min_size (cells carry exact volumes, not the
+  // sampled ones: the size that decides is the breakage model's own) and has a sphere of at least
+  // min_sphere_ratio of its size.
   for (FragmentBody &f : cells) {
-    const bool simulated = !f.spheres.empty() && f.size > parameters.min_size;
+    double largest = 0.0;
+    for (const Sphere &s : f.spheres) largest = std::max(largest, s.radius);
+    const bool simulated = largest > 0.0 && largest >= options.min_sphere_ratio * f.size &&
+                           f.size > parameters.min_size;
     if (!simulated) {
       out.carried_contacts -= f.held_contacts;
       out.dropped_contacts += f.held_contacts;

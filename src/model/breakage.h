@@ -27,6 +27,13 @@ struct FragmentOptions {
   // own clump as well (cells without room there become unresolved pieces).
   enum class Fill { cell, clump };
   Fill fill = Fill::cell;
+  // A fragment is simulated only if its largest sphere has a radius of at least this fraction of
+  // its size; smaller ones are unresolved pieces. An impact at speed v overlaps a body of size L
+  // by about v·√(ρπ/(6·S·E))·L (limestone: 0.05 L at 52 m/s with softening S = 0.1, at 166 m/s
+  // with S = 1), and a sphere smaller than its overlap has its centre pushed through the
+  // partner's surface (a mesh wall then lets it through). Free Voronoi cells fill to 0.075 and
+  // more; the thin ones squeezed against a partner of the parent's contact can get far less.
+  double min_sphere_ratio = 0.05;
 };
 
 // "cell" or "clump"; throws std::invalid_argument naming the keyword otherwise.
@@ -62,6 +69,10 @@ struct BreakingBody {
   // same partner with the same overlap (docs/model.md §3.6): its clump gets a sphere inside its cell
   // with that deepest point.
   std::vector<HeldContact> contacts;
+  // Walls near the body (the planes of the mesh triangles within its reach), whether its spheres
+  // touch them or not: its polyhedron may reach into a wall where its clump does not, and no
+  // fragment sphere may be placed beyond one. signed_distance ≥ 0 on the body's side.
+  std::vector<Plane> walls;
   double size = 0.0;  // L, m; 0: the volume-equivalent diameter of the shape
 };
 

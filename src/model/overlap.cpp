@@ -23,6 +23,18 @@ Polygon clip(const Polygon &polygon, const Plane &plane) {
   return out;
 }
 
+
+// The polygon left after clipping has an extent beyond tolerance (not a point or a sliver).
+bool substantial(const Polygon &polygon, double tolerance) {
+  if (polygon.size() < 3) return false;
+  double extent = 0.0;
+  for (const auto &p : polygon)
+    for (const auto &q : polygon) extent = std::max(extent, (p - q).norm());
+  return extent > tolerance;
+}
+
+}  // namespace
+
 // Closest distance from x to the triangle a, b, c (Ericson, Real-Time Collision Detection §5.1.5).
 double distance_to_triangle(const Eigen::Vector3d &x, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                             const Eigen::Vector3d &c) {
@@ -45,17 +57,6 @@ double distance_to_triangle(const Eigen::Vector3d &x, const Eigen::Vector3d &a, 
   const double denom = 1.0 / (va + vb + vc);
   return (x - (a + ab * (vb * denom) + ac * (vc * denom))).norm();
 }
-
-// The polygon left after clipping has an extent beyond tolerance (not a point or a sliver).
-bool substantial(const Polygon &polygon, double tolerance) {
-  if (polygon.size() < 3) return false;
-  double extent = 0.0;
-  for (const auto &p : polygon)
-    for (const auto &q : polygon) extent = std::max(extent, (p - q).norm());
-  return extent > tolerance;
-}
-
-}  // namespace
 
 bool triangle_overlaps(const ConvexPolyhedron &body, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                        const Eigen::Vector3d &c, double tolerance) {

@@ -15,6 +15,10 @@ namespace crush {
 bool triangle_overlaps(const ConvexPolyhedron &body, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                        const Eigen::Vector3d &c, double tolerance = 1e-9);
 
+// Distance from x to the nearest point of the triangle a, b, c.
+double distance_to_triangle(const Eigen::Vector3d &x, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                            const Eigen::Vector3d &c);
+
 // Distance from x to the polyhedron's surface when x is outside, 0 inside.
 double distance_outside(const ConvexPolyhedron &body, const Eigen::Vector3d &x);
 

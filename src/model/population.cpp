@@ -184,6 +184,8 @@ BreakageReport Population::break_body(long long id, const Pose &pose, const Body
       breaking.impact = c.point;
     }
   }
+  for (const Plane &wall : contact.walls)  // n·x = d with x = c + R·x_b
+    breaking.walls.push_back({pose.rotation.transpose() * wall.normal, wall.offset - wall.normal.dot(pose.centre)});
   const BreakageOutcome outcome = tavares::break_body(parameters_, options_, breaking, seed_);
 
   for (const FragmentBody &f : outcome.fragments) {

@@ -74,6 +74,7 @@ struct BodyContact {
   double largest_force = 0.0;     // N
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // where the largest force acts, space
   std::vector<HeldContact> held;  // per sphere in contact, its largest contact (space frame)
+  std::vector<Plane> walls;       // walls within its reach (space frame, BreakingBody::walls)
 };
 
 // Mass, linear momentum and kinetic energy (translation + rotation) of a set of bodies, as the

@@ -308,3 +308,79 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
 
 }  // namespace
 }  // namespace crush::tavares
+
+namespace crush::tavares {
+namespace {
+
+// A thin slab pressed into a wall across its whole face (a held contact deep into the cells near
+// it): cells squeezed between their faces and the partner get tiny spheres. None of those is
+// simulated: every simulated fragment's largest sphere is at least min_sphere_ratio of its size
+// (a smaller sphere is pushed through a mesh by its own impact overlap); the mass stays exact.
+TEST(Breakage, FragmentsWithTooSmallASphereAreUnresolvedPieces) {
+  Parameters p;
+  p.min_size = 1e-3;
+  BreakingBody body = box_body(7, 1500.0);
+  HeldContact held;
+  held.normal = {1.0, 0.0, 0.0};
+  held.point = {0.012, 0.0, 0.0};
+  held.overlap = 1.5e-3;
+  held.loaded_overlap = 1.5e-3;
+  held.radius = 0.004;
+  held.force = 10.0;
+  body.contacts = {held};
+  FragmentOptions none;
+  none.min_sphere_ratio = 0.0;
+  const auto smallest_ratio = [](const BreakageOutcome &o) {
+    double lowest = 1.0;
+    for (const FragmentBody &f : o.fragments) {
+      double largest = 0.0;
+      for (const Sphere &s : f.spheres) largest = std::max(largest, s.radius);
+      lowest = std::min(lowest, largest / f.size);
+    }
+    return lowest;
+  };
+  const BreakageOutcome unguarded = break_body(p, none, body, 11);
+  const double ratio = FragmentOptions{}.min_sphere_ratio;
+  ASSERT_LT(smallest_ratio(unguarded), ratio);  // the case occurs without the rule
+  const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 11);
+  EXPECT_GE(smallest_ratio(out), ratio);
+  EXPECT_LT(out.fragments.size(), unguarded.fragments.size());
+  double mass = out.fines.mass;
+  for (const FragmentBody &f : out.fragments) mass += f.mass;
+  for (const FragmentBody &f : out.unsimulated) mass += f.mass;
+  EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
+}
+
+}  // namespace
+}  // namespace crush::tavares
+
+namespace crush::tavares {
+namespace {
+
+// A wall the parent's spheres do not touch but its polyhedron reaches into (the plate below a
+// fragment whose cell pokes past its clump): no fragment sphere reaches beyond the wall's plane,
+// which a sphere placed there would cross (a mesh wall then pushes it through).
+TEST(Breakage, FragmentSpheresStayClearOfNearbyWalls) {
+  Parameters p;
+  p.min_size = 1e-3;
+  BreakingBody body = box_body(5, 1200.0);
+  const Plane wall{{-1.0, 0.0, 0.0}, -0.010};  // free side x <= 0.010: the body reaches 2 mm beyond
+  const BreakageOutcome free = break_body(p, FragmentOptions{}, body, 3);
+  const auto deepest = [&](const BreakageOutcome &o) {
+    double worst = -1.0;
+    for (const FragmentBody &f : o.fragments)
+      for (const Sphere &s : f.spheres) worst = std::max(worst, s.radius - wall.signed_distance(f.offset + f.axes * s.centre));
+    return worst;
+  };
+  ASSERT_GT(deepest(free), 1e-4);  // without the wall, spheres fill the part beyond it
+  body.walls = {wall};
+  const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 3);
+  EXPECT_LE(deepest(out), 1e-12);
+  double mass = out.fines.mass;
+  for (const FragmentBody &f : out.fragments) mass += f.mass;
+  for (const FragmentBody &f : out.unsimulated) mass += f.mass;
+  EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
+}
+
+}  // namespace
+}  // namespace crush::tavares
