@@ -37,15 +37,15 @@ done
 [[ -x $exe ]] || { echo "stream_scaling: no executable $exe (build target liggghts-crush)"; exit 2; }
 for n in $ranks; do [[ $n =~ ^[1-9][0-9]*$ ]] || { echo "stream_scaling: --ranks: '$n' is not a rank count >= 1"; exit 2; }; done
 for s in $seeds; do [[ $s =~ ^[1-9][0-9]*$ ]] || { echo "stream_scaling: --seeds: '$s' is not a seed >= 1"; exit 2; }; done
-# The bench scene: quick settings (tests/scenes/scene_stream.sh) over a longer feed, about 16 particles.
+# The bench scene: quick settings (tests/scenes/scene_stream.sh) over a longer feed, about 12 particles.
 scene=(-var preset recommended -var rate 1.5 -var z0 0.075 -var zone_height 0.02 -var v0 8 -var rpm 2000
-       -var min_size 6e-3 -var feed_spheres 8 -var spheres 4 -var duration 0.08 -var tend 0.1 -var dump_dt 1
+       -var min_size 6e-3 -var feed_spheres 8 -var spheres 4 -var duration 0.06 -var tend 0.08 -var dump_dt 1
        -var progress_dt 0.005 -var run_post yes)
 mkdir -p "$out/runs"
 csv=$out/scaling.csv
 echo "ranks,seed,wall_s,cpu_s,steps,loop_s,pair_s,neigh_s,comm_s,output_s,modify_s,other_s,breakage_fix_s,fed,breakage_events,pieces" > "$csv.tmp"
-for n in $ranks; do
-  for s in $seeds; do
+for s in $seeds; do  # the rank counts of a seed one after the other: under the same load
+  for n in $ranks; do
     dir=$out/runs/np$n.seed$s
     if ! [[ -f $dir/ledger.csv && -f $dir/cost.txt ]] || head -1 "$dir/ledger.csv" | grep -q "interrupted=\|failed="; then
       rm -rf "$dir" && mkdir -p "$dir"
@@ -111,7 +111,7 @@ mv "$csv.tmp" "$csv"
             if (na < 2 || nb < 2) { print "Welch: needs 2 seeds or more per rank count"; exit }
             va /= na - 1; vb /= nb - 1; se = sqrt(va / na + vb / nb)
             printf "Welch fraction finer than 4.75 mm, ranks '"$first"' vs '"$n"': %.4f +- %.4f vs %.4f +- %.4f (sd), t = %.3g\n",
-                   ma, sqrt(va), mb, sqrt(vb), se > 0 ? (ma - mb) / se : 0 }' "$out/fine.np$first.txt" "$out/fine.np$n.txt"
+                   ma, sqrt(va), mb, sqrt(vb), (se > 0 ? (ma - mb) / se : 0) }' "$out/fine.np$first.txt" "$out/fine.np$n.txt"
   done
 } > "$out/summary.txt.tmp"
 mv "$out/summary.txt.tmp" "$out/summary.txt"
