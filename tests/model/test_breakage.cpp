@@ -23,6 +23,26 @@ BreakingBody box_body(long long id, double breakage_energy) {
   return b;
 }
 
+// A contact of the box's +x face with a partner beyond it (a wall), overlapping by `overlap`.
+HeldContact face_contact(double overlap, double radius, double force) {
+  HeldContact held;
+  held.normal = {1.0, 0.0, 0.0};
+  held.point = {0.012, 0.0, 0.0};
+  held.overlap = overlap;
+  held.loaded_overlap = overlap;
+  held.radius = radius;
+  held.force = force;
+  return held;
+}
+
+// Fragments + unresolved pieces + fines.
+double outcome_mass(const BreakageOutcome &o) {
+  double mass = o.fines.mass;
+  for (const FragmentBody &f : o.fragments) mass += f.mass;
+  for (const FragmentBody &f : o.unsimulated) mass += f.mass;
+  return mass;
+}
+
 TEST(Breakage, ConservesMassMomentumAndDoesNotAddKineticEnergy) {
   Parameters p;
   p.min_size = 2e-3;
@@ -172,13 +192,7 @@ TEST(Breakage, CellFillLeavesNoResolvedCellWithoutABodyAndKeepsClearOfThePartner
   p.min_size = 2e-3;
   BreakingBody body = box_body(4, 900.0);
   body.clump = fill(body.shape, 12);
-  HeldContact held;
-  held.normal = {1.0, 0.0, 0.0};
-  held.point = {0.012, 0.0, 0.0};
-  held.overlap = 5e-5;
-  held.loaded_overlap = 5e-5;
-  held.radius = 0.005;
-  held.force = 1.0;
+  const HeldContact held = face_contact(5e-5, 0.005, 1.0);
   body.contacts = {held};
   const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 5);
   // Resolved cells (above min_size) left without a body. With clump fill this body has some (cells
@@ -306,12 +320,6 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
   EXPECT_GE(carried, 14);  // most contacts lie in a resolved fragment's cell
 }
 
-}  // namespace
-}  // namespace crush::tavares
-
-namespace crush::tavares {
-namespace {
-
 // A thin slab pressed into a wall across its whole face (a held contact deep into the cells near
 // it): cells squeezed between their faces and the partner get tiny spheres. None of those is
 // simulated: every simulated fragment's largest sphere is at least min_sphere_ratio of its size
@@ -320,14 +328,7 @@ TEST(Breakage, FragmentsWithTooSmallASphereAreUnresolvedPieces) {
   Parameters p;
   p.min_size = 1e-3;
   BreakingBody body = box_body(7, 1500.0);
-  HeldContact held;
-  held.normal = {1.0, 0.0, 0.0};
-  held.point = {0.012, 0.0, 0.0};
-  held.overlap = 1.5e-3;
-  held.loaded_overlap = 1.5e-3;
-  held.radius = 0.004;
-  held.force = 10.0;
-  body.contacts = {held};
+  body.contacts = {face_contact(1.5e-3, 0.004, 10.0)};
   FragmentOptions none;
   none.min_sphere_ratio = 0.0;
   const auto smallest_ratio = [](const BreakageOutcome &o) {
@@ -345,17 +346,8 @@ TEST(Breakage, FragmentsWithTooSmallASphereAreUnresolvedPieces) {
   const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 11);
   EXPECT_GE(smallest_ratio(out), ratio);
   EXPECT_LT(out.fragments.size(), unguarded.fragments.size());
-  double mass = out.fines.mass;
-  for (const FragmentBody &f : out.fragments) mass += f.mass;
-  for (const FragmentBody &f : out.unsimulated) mass += f.mass;
-  EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
+  EXPECT_NEAR(outcome_mass(out), body.mass, 1e-12 * body.mass);
 }
-
-}  // namespace
-}  // namespace crush::tavares
-
-namespace crush::tavares {
-namespace {
 
 // A wall the parent's spheres do not touch but its polyhedron reaches into (the plate below a
 // fragment whose cell pokes past its clump): no fragment sphere reaches beyond the wall's plane,
@@ -376,10 +368,7 @@ TEST(Breakage, FragmentSpheresStayClearOfNearbyWalls) {
   body.walls = {wall};
   const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 3);
   EXPECT_LE(deepest(out), 1e-12);
-  double mass = out.fines.mass;
-  for (const FragmentBody &f : out.fragments) mass += f.mass;
-  for (const FragmentBody &f : out.unsimulated) mass += f.mass;
-  EXPECT_NEAR(mass, body.mass, 1e-12 * body.mass);
+  EXPECT_NEAR(outcome_mass(out), body.mass, 1e-12 * body.mass);
 }
 
 }  // namespace
