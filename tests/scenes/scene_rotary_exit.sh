@@ -20,7 +20,7 @@ run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rpm $rpm -var s
 
 R=$(tester rim_radius) r0=$(tester entry_radius) a=$(tester bore_radius) tip=$(tester anvil_tip_radius)
 root_r=$(tester anvil_root_radius) floor_z=$(tester chamber_floor_z) lid_z=$(tester chamber_lid_z)
-rp=$(awk -F'size ' '/^rotary_impact: particle/ {split($2, w, " "); print w[1] / 2; exit}' "$out/log.liggghts")
+rp=$(awk -F'size ' '/^rotary_impact: particle/ {split($2, w, " "); if (w[2] !~ /^mm/) exit 1; print w[1] / 2000; exit}' "$out/log.liggghts") || fail "no particle size in mm in the log"
 awk -v rpm=$rpm -v mu=$mu -v R="$R" -v r0="$r0" -v a="$a" -v tip="$tip" -v root_r="$root_r" \
     -v zf="$floor_z" -v zl="$lid_z" -v rp="$rp" "$by_name"'
   function abs(x) { return x < 0 ? -x : x }
