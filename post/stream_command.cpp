@@ -70,10 +70,15 @@ std::string product_per_feed_csv(const Product &p, double mass_fed) {
 }
 
 Figure series_figure(const stream::StreamSummary &s, const std::string &run) {
-  std::string data = "# t_mid_ms feed_rate(kg/s) discharge_rate(kg/s) holdup(kg) power(W) broken_fraction steady\n";
-  for (const stream::StreamWindow &w : s.windows)
-    data += format("%.9g %.9g %.9g %.9g %.9g %s %d\n", 500.0 * (w.t0 + w.t1), w.feed_rate, w.discharge_rate, w.holdup,
-                   w.power, w.broken_fraction ? format("%.6g", *w.broken_fraction).c_str() : "NaN", w.steady ? 1 : 0);
+  // One row per window at its start, and the last window's values again at its end (gnuplot's
+  // steps hold each value to the next row).
+  std::string data = "# t0_ms feed_rate(kg/s) discharge_rate(kg/s) holdup(kg) power(W) broken_fraction steady\n";
+  const auto row = [&](double t, const stream::StreamWindow &w) {
+    data += format("%.9g %.9g %.9g %.9g %.9g %s %d\n", 1e3 * t, w.feed_rate, w.discharge_rate, w.holdup, w.power,
+                   w.broken_fraction ? format("%.6g", *w.broken_fraction).c_str() : "NaN", w.steady ? 1 : 0);
+  };
+  for (const stream::StreamWindow &w : s.windows) row(w.t0, w);
+  if (!s.windows.empty()) row(s.windows.back().t1, s.windows.back());
   double steady_end = 0.0;
   for (const stream::StreamWindow &w : s.windows)
     if (w.steady) steady_end = w.t1;
@@ -83,7 +88,7 @@ Figure series_figure(const stream::StreamSummary &s, const std::string &run) {
   const std::string title = "stream: " + std::filesystem::path(run).filename().string() +
                             (s.steady_from ? " (steady state shaded)" : " (no steady state reached)");
   return {"stream_series", data,
-          "set multiplot layout 3,1 title " + gnuplot_string(title) + " noenhanced\nset grid\nset autoscale xfix\n" + steady +
+          "set multiplot layout 3,1 title " + gnuplot_string(title) + " noenhanced\nset grid\nset lmargin 10\nset rmargin 10\nset xrange [0:*]\nset autoscale xfixmax\n" + steady +
               "set ylabel 'kg/s'\nset format x ''\nplot 'stream_series.dat' using 1:2 with steps lw 2 title 'fed', '' using 1:3 with steps lw 2 title 'discharged'\n"
               "set ylabel 'hold-up (kg)'\nset y2label 'power (W)'\nset y2tics\nplot 'stream_series.dat' using 1:4 with steps lw 2 title 'hold-up', '' using 1:5 axes x1y2 with steps lw 2 title 'rotor power'\n"
               "unset y2tics\nunset y2label\nset format x '%g'\nset xlabel 'time (ms)'\nset ylabel 'broken per pass'\nset yrange [0:1]\n"
