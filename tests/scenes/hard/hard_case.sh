@@ -23,7 +23,7 @@
 #   pile            27 weak bodies thrown onto the chamber floor break as they land (in.pile): at
 #                   the end a dense pile of fragments settling (slower than 0.2 m/s), in several
 #                   layers (bodies resting on others, not on the floor)
-#   cross_rank      plate impact on 2 ranks split at x = 0 with the particle at x = 0: fragments are
+#   cross_rank      40 m/s plate impact on 2 ranks split at x = 0, the particle at x = 0: fragments are
 #                   created on their parent's rank with their centre in the other rank's sub-domain
 #                   (the breakage fix says so) and none is lost
 source "$(dirname "$0")/../scene_lib.sh"
@@ -177,7 +177,7 @@ pile)
           exit !(fragments >= 20 && spread <= 0.05 && slow >= 30 && upper >= 5) }' "$out/ledger.csv" || fail "no dense pile of fragments settling"
   ;;
 cross_rank)
-  run_deck "$mpirun_cmd -np 2 $exe" tests/scenes/hard/in.plate_ranks_x "$out" -var offset 0 -var softening 0.1 -var tend 5e-4 -var dump_dt 1
+  run_deck "$mpirun_cmd -np 2 $exe" tests/scenes/hard/in.plate_ranks_x "$out" -var offset 0 -var speed 40 -var softening 0.1 -var tend 5e-4 -var dump_dt 1
   grep -q "2 by 1 by 1 MPI processor grid" "$out/log.liggghts" || fail "not on 2 ranks split along x"
   check_run "$out" "$(fed_mass "$out/log.liggghts" 1)" plate
   grep "fragments created across a rank boundary" "$out/log.liggghts" | head -3
