@@ -66,12 +66,12 @@ crush_bad_deck_table(rotary input/rotary_impact/in.rotary_impact
   "restart_missing|-var restart nowhere.restart|rotary_impact: variable restart: cannot read 'nowhere.restart'")
 
 crush_bad_deck_table(stream input/stream/in.stream
-  "rate|-var rate 0|stream: variable rate: 0 is not allowed. allowed is in (0, 10000? 1/s"
+  "rate|-var rate 0|stream: variable rate: 0 is not allowed. allowed is > 0 kg/s"
   "duration|-var duration -1|stream: variable duration: -1 is not allowed. allowed is > 0 s"
   "rpm|-var rpm -5|stream: variable rpm: -5 is not allowed. allowed is in (0, 5000? rev/min"
   "z0|-var z0 0|stream: variable z0: 0 is not allowed. allowed is 0.075 to 0.3 m"
   "v_rest|-var v_rest -1|stream: variable v_rest: -1 is not allowed. allowed is 0 to 1 m/s"
-  "restart|-var restart out/stream/restart.interrupted|stream: variable restart: 'out/stream/restart.interrupted' is not allowed. allowed are none")
+  "restart|-var restart out/stream/restart.interrupted|stream: variable restart: cannot read 'out/stream/restart.interrupted'. allowed is none or a restart file")
 
 # Deck lines (tests/reliability/in.bad_line completed by LINE; "\n" separates lines): our styles'
 # arguments, contact properties and the start checks of crush/feed.
