@@ -24,7 +24,7 @@ for setting in "$@"; do
     mkdir -p "$dir"
     # shellcheck disable=SC2086
     "$exe" -in "$root/input/impact_plate/in.impact_plate" -var seed "$seed" -var out "$dir" $vars \
-        -log none > "$dir/screen.txt" 2>&1 || { echo "plate_product: $name seed $seed failed (see $dir/screen.txt)"; exit 1; }
+        -var preset full -log none > "$dir/screen.txt" 2>&1 || { echo "plate_product: $name seed $seed failed (see $dir/screen.txt)"; exit 1; }
   done
   wall=$(echo "$(date +%s.%N) - $start" | bc)
   "$post" batch "$out/$name" --sieves $sieves --csv "$out/$name.csv" > /dev/null

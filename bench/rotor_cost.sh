@@ -20,7 +20,7 @@ declare -A per_step loop_s
 for rotor in $rotors; do
   mkdir -p "$out/$rotor"
   (cd "$root" && "$exe" -in input/rotary_impact/in.rotary_impact -var rotor "$rotor" -var tend "$tend" -var seed "$seed" \
-     -var dump_dt 1 -var out "$out/$rotor" "$@" -log "$out/$rotor/log.liggghts" -screen "$out/$rotor/screen.txt")
+     -var dump_dt 1 -var out "$out/$rotor" "$@" -var preset full -log "$out/$rotor/log.liggghts" -screen "$out/$rotor/screen.txt")
   read -r loop steps < <(awk '/^Loop time of/ { t += $4; n += $9 } END { print t, n }' "$out/$rotor/log.liggghts")
   loop_s[$rotor]=$loop
   per_step[$rotor]=$(awk -v t="$loop" -v n="$steps" 'BEGIN { printf "%.3f", 1e6 * t / n }')

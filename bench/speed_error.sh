@@ -35,8 +35,8 @@ while (($#)); do
   esac
 done
 
-# Settings: NAME = deck variables. The reference first; each other changes one thing, the presets
-# several.
+# Settings: NAME = deck variables, on top of -var preset full (the decks' own default is the
+# recommended preset). The reference first; each other changes one thing, the presets several.
 declare -A vars
 names=()
 setting() { names+=("$1"); vars[$1]=$2; }
@@ -100,7 +100,7 @@ run_one() {
   rm -rf "$dir" && mkdir -p "$dir"
   # shellcheck disable=SC2086
   if (cd "$root" && /usr/bin/time -f "%e %U %S" -o "$dir/time.tmp" "$build/liggghts-crush" -in "$deck" \
-        -var seed "$seed" -var out "$dir" $common $settings -log none > "$dir/screen.txt" 2>&1); then
+        -var seed "$seed" -var out "$dir" $common $settings -var preset full -log none > "$dir/screen.txt" 2>&1); then
     read -r wall user system < "$dir/time.tmp"
     echo "$wall" > "$dir/wall.txt"
     awk -v u="$user" -v s="$system" 'BEGIN { print u + s }' > "$dir/cpu.txt"

@@ -186,6 +186,7 @@ RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
                                      "-var", "seed", std::to_string(r.seed), "-var", "out", dir};
     for (const auto &[n, v] : particle_vars_.at(r.experiment)) argv.insert(argv.end(), {"-var", n, v});
     for (const auto &[n, v] : deck_.vars) argv.insert(argv.end(), {"-var", n, v});
+    argv.insert(argv.end(), {"-var", "preset", "full"});  // unless --deck-var preset=... said otherwise
     const int status = run_program(argv, deck_.root);
     if (status != 0 || !fs::exists(dir + "/ledger.csv")) {
       const std::string error = error_line(dir + "/log.liggghts");

@@ -41,7 +41,7 @@ const fs::path &plate_run() {
     fs::remove_all(dir);
     fs::create_directories(dir);
     const std::string command = std::string("cd ") + CRUSH_SOURCE_DIR + " && " + CRUSH_EXE +
-                                " -in input/impact_plate/in.impact_plate -var out " + dir.string() +
+                                " -in input/impact_plate/in.impact_plate -var preset full -var out " + dir.string() +
                                 " -var tend 0.0006 -var dump_dt 5e-5 -var series_dt 1e-5 -log " +
                                 (dir / "log.liggghts").string() + " > " + (dir / "screen.txt").string() + " 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << command;

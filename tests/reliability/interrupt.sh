@@ -18,7 +18,7 @@ set -uo pipefail
 exe=$1 post=$2 case=$3 work=$4 mpirun=${5:-}
 rm -rf "$work" && mkdir -p "$work"
 deck=input/impact_plate/in.impact_plate
-args=(-log none -echo none -var tend 0.004 -var progress_dt 0.0001 -var dump_dt 1)
+args=(-log none -echo none -var preset full -var tend 0.004 -var progress_dt 0.0001 -var dump_dt 1)
 fail() { echo "interrupt.sh: $*"; exit 1; }
 
 launch=("$exe")

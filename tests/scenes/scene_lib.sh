@@ -1,6 +1,7 @@
 # Helpers of the scene tests (sourced). run_deck EXE DECK OUT [-var ...]: runs a deck from the
 # repository root with its output in OUT (log in OUT/log.liggghts, screen in OUT/screen.txt: LIGGGHTS
-# crashes reading a mesh with -screen none); fails with the log's tail.
+# crashes reading a mesh with -screen none); fails with the log's tail. The scene tests check the
+# finest setting: -var preset full unless the arguments name a preset (the first -var wins).
 # tester NAME: a dimension from meshes/tester.in. logged PATTERN FIELD: a number from the log.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -11,7 +12,7 @@ run_deck() {
   local exe=$1 deck=$2 out=$3 cmd; shift 3
   read -ra cmd <<<"$exe"  # EXE may be a command line: "MPIRUN -np 2 EXE"
   rm -rf "$out" && mkdir -p "$out"
-  if ! (cd "$root" && "${cmd[@]}" -in "$deck" -var out "$out" "$@" -log "$out/log.liggghts" -screen "$out/screen.txt"); then
+  if ! (cd "$root" && "${cmd[@]}" -in "$deck" -var out "$out" "$@" -var preset full -log "$out/log.liggghts" -screen "$out/screen.txt"); then
     tail -20 "$out/log.liggghts"; fail "$deck did not run"
   fi
   grep -q "^finish: wrote" "$out/log.liggghts" || { tail -20 "$out/log.liggghts"; fail "$deck did not finish"; }
