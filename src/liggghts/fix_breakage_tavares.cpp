@@ -31,6 +31,7 @@
 
 #include "liggghts/body_builder.h"
 #include "liggghts/fix_crush_contact.h"
+#include "liggghts/restart_record.h"
 #include "model/arguments.h"
 #include "model/overlap.h"
 #include "model/text.h"
@@ -806,23 +807,18 @@ void FixBreakageTavares::write_restart(FILE *fp) {
                                static_cast<double>(max_type_), clock_};
   const std::vector<double> population = population_.serialise();
   state.insert(state.end(), population.begin(), population.end());
-  const double count = static_cast<double>(state.size());
-  const int bytes = static_cast<int>((state.size() + 1) * sizeof(double));
-  fwrite(&bytes, sizeof(int), 1, fp);
-  fwrite(&count, sizeof(double), 1, fp);
-  fwrite(state.data(), sizeof(double), state.size(), fp);
+  crush::glue::write_counted_record(fp, state);
 }
 
 void FixBreakageTavares::restart(char *buf) {
-  const double *data = reinterpret_cast<const double *>(buf);
-  const size_t count = static_cast<size_t>(std::llround(data[0]));
-  if (count < kFixValues || data[1] != kRestartVersion)
+  const auto [s, count] = crush::glue::read_counted_record(buf);
+  if (count < kFixValues || s[0] != kRestartVersion)
     fail("the restart file holds a breakage state of another version; rerun from the start");
-  min_type_ = static_cast<int>(std::llround(data[2]));
-  max_type_ = static_cast<int>(std::llround(data[3]));
-  clock_ = data[4];
+  min_type_ = static_cast<int>(std::llround(s[1]));
+  max_type_ = static_cast<int>(std::llround(s[2]));
+  clock_ = s[3];
   try {
-    population_.restore(std::vector<double>(data + 1 + kFixValues, data + 1 + count));
+    population_.restore(std::vector<double>(s + kFixValues, s + count));
   } catch (const std::exception &e) {
     fail(e.what());
   }

@@ -14,6 +14,7 @@
 
 #include "liggghts/command_crush_feed.h"
 #include "liggghts/fix_breakage_tavares.h"
+#include "liggghts/restart_record.h"
 #include "model/arguments.h"
 #include "model/ledger.h"
 #include "model/overlap.h"
@@ -275,17 +276,11 @@ void FixCrushStream::write_restart(FILE *fp) {
                                static_cast<double>(feeds_.size()), static_cast<double>(rows_.size())};
   for (const FedParticle &f : feeds_) state.insert(state.end(), &f.k, &f.k + kFedValues);
   for (const SeriesRow &r : rows_) state.insert(state.end(), &r.time, &r.time + kRowValues);
-  const double count = static_cast<double>(state.size());
-  const int bytes = static_cast<int>((state.size() + 1) * sizeof(double));
-  fwrite(&bytes, sizeof(int), 1, fp);
-  fwrite(&count, sizeof(double), 1, fp);
-  fwrite(state.data(), sizeof(double), state.size(), fp);
+  crush::glue::write_counted_record(fp, state);
 }
 
 void FixCrushStream::restart(char *buf) {
-  const double *data = reinterpret_cast<const double *>(buf);
-  const size_t count = static_cast<size_t>(std::llround(data[0]));
-  const double *s = data + 1;
+  const auto [s, count] = crush::glue::read_counted_record(buf);
   if (count < 11 || s[0] != kRestartVersion) fail("the restart file holds a stream state of another version; rerun from the start");
   clock_ = s[1], mass_fed_ = s[2], next_try_ = s[3], next_row_ = s[4], largest_lag_ = s[5], energy_fed_ = s[6];
   fed_ = std::llround(s[7]);

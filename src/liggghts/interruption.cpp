@@ -65,7 +65,29 @@ void write_text(int fd, const char *text) {
   (void)ignored;
 }
 
-// Async-signal-safe: flags and write(2) only.
+// The stop signals: their names, and the line the handler prints in one write(2) (so that ranks
+// sharing mpirun's output never interleave within it).
+struct StopSignal {
+  int number;
+  const char *name;
+  const char *stopping;
+};
+constexpr StopSignal kStopSignals[] = {
+    {SIGINT, "SIGINT", "\nliggghts-crush: SIGINT: stopping at the end of this step\n"},
+    {SIGTERM, "SIGTERM", "\nliggghts-crush: SIGTERM: stopping at the end of this step\n"},
+    {SIGUSR2, "SIGUSR2", "\nliggghts-crush: SIGUSR2: stopping at the end of this step\n"},
+};
+const StopSignal *stop_signal(int number) {
+  for (const StopSignal &s : kStopSignals)
+    if (s.number == number) return &s;
+  return nullptr;
+}
+const char *signal_name(int signal) {
+  const StopSignal *s = stop_signal(signal);
+  return s ? s->name : "signal";
+}
+
+// Async-signal-safe: flags and write(2) of string literals only.
 void stop_handler(int signum) {
   if (g_signal != 0) {
     write_text(STDERR_FILENO, "\nliggghts-crush: second signal: quitting now, nothing more written\n");
@@ -73,13 +95,7 @@ void stop_handler(int signum) {
   }
   g_signal = signum;
   if (!g_synchronised) LAMMPS_NS::SignalHandler::request_quit = true;
-  write_text(STDOUT_FILENO, signum == SIGINT    ? "\nliggghts-crush: SIGINT: stopping at the end of this step\n"
-                            : signum == SIGUSR2 ? "\nliggghts-crush: SIGUSR2: stopping at the end of this step\n"
-                                                : "\nliggghts-crush: SIGTERM: stopping at the end of this step\n");
-}
-
-const char *signal_name(int signal) {
-  return signal == SIGINT ? "SIGINT" : signal == SIGTERM ? "SIGTERM" : signal == SIGUSR2 ? "SIGUSR2" : "signal";
+  if (const StopSignal *s = stop_signal(signum)) write_text(STDOUT_FILENO, s->stopping);
 }
 
 void say(LAMMPS_NS::LAMMPS *lmp, const std::string &line) {
@@ -102,12 +118,11 @@ void install_signal_handlers() {
   struct sigaction stop = {}, usr1 = {};
   stop.sa_handler = stop_handler;
   usr1.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
-  sigaction(SIGINT, &stop, nullptr);
-  sigaction(SIGTERM, &stop, nullptr);
-  // mpirun (Open MPI) answers SIGTERM and SIGINT by ending the job itself: it stops forwarding the
-  // ranks' output at once and kills them a second later. It forwards SIGUSR2 to every rank as it
-  // is: under mpirun, SIGUSR2 is the stop request (scripts/mpirun turns SIGTERM and SIGINT into it).
-  sigaction(SIGUSR2, &stop, nullptr);
+  // SIGINT, SIGTERM and SIGUSR2 (kStopSignals). mpirun (Open MPI) answers SIGTERM and SIGINT by
+  // ending the job itself: it stops forwarding the ranks' output at once and kills them a second
+  // later. It forwards SIGUSR2 to every rank as it is: under mpirun, SIGUSR2 is the stop request
+  // (scripts/mpirun turns SIGTERM and SIGINT into it).
+  for (const StopSignal &s : kStopSignals) sigaction(s.number, &stop, nullptr);
   sigaction(SIGUSR1, &usr1, nullptr);
   // A screen that went away must not kill the run before it wrote its files: under mpirun, SIGTERM
   // ends the forwarding of the ranks' output, and the next line a rank prints would raise SIGPIPE.
