@@ -25,7 +25,7 @@ namespace LAMMPS_NS {
 
 namespace {
 
-constexpr double kNominalSizeMm = 20.0;   // the shape files are at the SPEC §4 masses, nominal 20 mm
+constexpr double kNominalSizeMm = 20.0;   // the shape files are at the docs/model.md §4 masses, nominal 20 mm
 constexpr double kClearance = 5e-4;       // m between the drawn particle's reach and the tube
 constexpr int kAttemptsPerStep = 8;
 constexpr double kRestartVersion = 1.0;

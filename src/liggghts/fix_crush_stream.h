@@ -4,7 +4,7 @@
 //
 //   fix ID group crush/stream BREAKAGE_ID rate R rate_unit kg/s|t/h mix SHAPES sizes SIZES
 //       shapes PATTERN density RHO zone X Y Z RADIUS HEIGHT velocity V0 keyword value ...
-//     mix      "5:0.5,7:0.5": SPEC §4 shapes 1..7 with their mass fractions
+//     mix      "5:0.5,7:0.5": docs/model.md §4 shapes 1..7 with their mass fractions
 //     sizes    "20:0.7,25:0.3": nominal sizes (mm; 20 = the shape files' §4 masses), mass fractions
 //     shapes   the shape files, % standing for the shape number (input/shapes/particle%.stl)
 //     zone     the feed tube: axis at (X, Y), insertion between Z and Z+HEIGHT, inner radius RADIUS;

@@ -31,7 +31,7 @@ std::vector<MixEntry> parse_mix(const std::string &keyword, const std::string &t
 
 // A particle class of the feed: one shape at one size.
 struct FeedClass {
-  int shape = 0;            // SPEC §4 shape number
+  int shape = 0;            // docs/model.md §4 shape number
   double size_mm = 0.0;     // nominal size; the shape's file is at the nominal 20 mm
   double mass = 0.0;        // kg of one particle
   double mass_fraction = 0.0;

@@ -1,4 +1,4 @@
-# Bad input across decks, styles and tools (issue 19): each row is refused with the expected exit
+# Bad input across decks, styles and tools: each row is refused with the expected exit
 # status, a message naming the variable/keyword/file, the value and what is allowed, no crash, no
 # garbage bytes, no hang (TIMEOUT). Rows are "NAME|ARGUMENT|PATTERN" (crush_bad_input_entry); in a
 # PATTERN ". " stands for the "; " of the message and "?" for a square bracket (expect_refusal.sh).

@@ -1,5 +1,5 @@
 #!/bin/bash
-# Interrupted runs (issue 19), on the plate deck (particle 5 at 25.2 m/s, breakage, to 4 ms):
+# Interrupted runs, on the plate deck (particle 5 at 25.2 m/s, breakage, to 4 ms):
 #   resume   SIGTERM after 8 progress chunks: exit 143, the ledger marked interrupted=SIGTERM with
 #            tend, restart.interrupted under out; crush-post refuses the ledger (exit 1) and reads it
 #            with --allow-incomplete; -var restart resumes it to the same ledger and event log as an
