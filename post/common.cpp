@@ -78,7 +78,7 @@ std::optional<std::string> incomplete_reason(const std::string &path, const Ledg
   if (const auto signal = header.find("interrupted")) {
     std::string reason = "the run was interrupted by " + *signal + " at time " + format("%.6g", header.time) + " s";
     if (const auto tend = header.number("tend")) reason += format(" of tend %.6g s", *tend);
-    return reason + " (resume it from its restart.interrupted, README: interrupted runs)";
+    return reason + " (resume it from its restart.interrupted, docs/running.md: interrupted runs)";
   }
   if (const auto failed = header.find("failed"))
     return "the run failed (failed=" + *failed + " in its header: it ended with an error at time " +

@@ -6,9 +6,9 @@
 # run folder and click the macro. From a shell (also off-screen, for a picture of the last dump):
 #   pvpython post/paraview/crush_view.py RUN_FOLDER [--screenshot FILE.png] [--interact]
 #       [--color body_id|generation|body_size|normal_force]
-#   (Debian: python3 with PYTHONPATH at an unpacked python3-paraview, README "Viewing a run in ParaView")
+#   (Debian: python3 with PYTHONPATH at an unpacked python3-paraview, docs/paraview.md)
 #   paraview --script=post/paraview/crush_view.py        (uses $CRUSH_RUN or the current folder)
-# README ("Viewing a run in ParaView") says how to install ParaView beside this project's packages.
+# docs/paraview.md says how to install ParaView beside this project's packages.
 import os
 import sys
 
