@@ -26,6 +26,7 @@ add_library(crush_warnings INTERFACE)
 target_compile_options(crush_warnings INTERFACE -Wall -Wextra)
 
 add_subdirectory(src/model)
+add_subdirectory(src/calibration)
 add_subdirectory(src/liggghts)
 add_subdirectory(src/tools)
 add_subdirectory(post)

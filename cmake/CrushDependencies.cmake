@@ -22,7 +22,7 @@ crush_require(BOOST_MATH_INCLUDE_DIR "Boost.Math" libboost-math-dev)
 add_library(boost::math INTERFACE IMPORTED)
 set_target_properties(boost::math PROPERTIES INTERFACE_INCLUDE_DIRECTORIES ${BOOST_MATH_INCLUDE_DIR})
 
-# NLopt (C++ API nlopt.hpp): derivative-free optimisers of the calibration (src/model/calibration).
+# NLopt (C++ API nlopt.hpp): derivative-free optimisers of the calibration (src/calibration/calibration).
 find_path(NLOPT_INCLUDE_DIR nlopt.hpp)
 find_library(NLOPT_CXX_LIBRARY nlopt_cxx)
 crush_require(NLOPT_INCLUDE_DIR "NLopt C++ headers (nlopt.hpp)" libnlopt-cxx-dev)

@@ -5,7 +5,7 @@ find_package(VTK 9 REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore Fi
 file(GLOB CRUSH_POST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(crush-post ${CRUSH_POST_SOURCES})
 target_include_directories(crush-post PRIVATE ${CMAKE_SOURCE_DIR})
-target_link_libraries(crush-post PRIVATE crush_model CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(crush-post PRIVATE crush_model crush_calibration CLI11::CLI11 nlohmann_json::nlohmann_json
                       VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeometry VTK::FiltersSources
                       VTK::IOXML VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2
                       VTK::RenderingAnnotation VTK::RenderingFreeType VTK::InteractionStyle

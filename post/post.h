@@ -3,7 +3,7 @@
 #define CRUSH_POST_POST_H
 
 #include "model/product.h"
-#include "model/process.h"
+#include "calibration/process.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>

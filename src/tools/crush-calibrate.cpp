@@ -8,11 +8,11 @@
 //          model choice given; writes the best fit, residuals per sieve, measured-vs-simulated
 //          curves and breakage.in files.
 //   synth  writes synthetic laboratory data drawn from given parameters (examples, tests).
-#include "model/calibration.h"
-#include "model/calibration_dem.h"
-#include "model/plate_run.h"
+#include "calibration/calibration.h"
+#include "calibration/calibration_dem.h"
+#include "calibration/plate_run.h"
 #include "model/ledger.h"
-#include "model/process.h"
+#include "calibration/process.h"
 #include "model/version.h"
 
 #include <CLI/CLI.hpp>

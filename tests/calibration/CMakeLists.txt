@@ -1,5 +1,15 @@
+# Unit tests of crush_calibration (GoogleTest, one executable per test_*.cpp here): the fits on
+# synthetic data and the DEM fit with a stand-in runner.
+file(GLOB CRUSH_CALIBRATION_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src ${CRUSH_CALIBRATION_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE crush_calibration GTest::gtest_main crush_warnings)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endforeach()
+
 # crush-calibrate (docs/calibration.md): the example run, and bad input named by file, line and
-# field with exit status 1. The fits themselves are tested in tests/model/test_calibration.cpp.
+# field with exit status 1. The fits themselves are tested in test_calibration.cpp here.
 # In the patterns ". " stands for the message's "; " (a semicolon would split the CMake list);
 # expect_error.sh puts it back. Square brackets would group list items, so none are used.
 set(CALIBRATE $<TARGET_FILE:crush-calibrate>)

@@ -1,4 +1,4 @@
-#include "model/process.h"
+#include "calibration/process.h"
 
 #include <spawn.h>
 #include <stdexcept>

@@ -13,10 +13,10 @@
 //   done          written after the deck ended with status 0: a finished run, read again instead
 //                 of being run again (so an interrupted calibration resumes)
 // The product is read with the ledger reader of src/model (read_ledger, run_result).
-#ifndef CRUSH_MODEL_PLATE_RUN_H
-#define CRUSH_MODEL_PLATE_RUN_H
+#ifndef CRUSH_CALIBRATION_PLATE_RUN_H
+#define CRUSH_CALIBRATION_PLATE_RUN_H
 
-#include "model/calibration_dem.h"
+#include "calibration/calibration_dem.h"
 
 #include <string>
 #include <utility>

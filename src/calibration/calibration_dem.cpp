@@ -1,4 +1,4 @@
-#include "model/calibration_dem.h"
+#include "calibration/calibration_dem.h"
 
 #include "model/text.h"
 

@@ -9,9 +9,9 @@
 //  - the fit: a space-filling design of candidates evaluated side by side, then an NLopt local
 //    derivative-free minimisation from the best of them, in unit coordinates; a caller-given batch
 //    runner simulates the runs of the candidates (in parallel, cached), or a stand-in in tests.
-// No LIGGGHTS and no processes here: src/model/plate_run.h runs the deck.
-#ifndef CRUSH_MODEL_CALIBRATION_DEM_H
-#define CRUSH_MODEL_CALIBRATION_DEM_H
+// No LIGGGHTS and no processes here: src/calibration/plate_run.h runs the deck.
+#ifndef CRUSH_CALIBRATION_CALIBRATION_DEM_H
+#define CRUSH_CALIBRATION_CALIBRATION_DEM_H
 
 #include "model/ledger.h"
 #include "model/product.h"

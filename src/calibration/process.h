@@ -1,6 +1,6 @@
 // Running another program (gnuplot, xvfb-run) from our tools.
-#ifndef CRUSH_MODEL_PROCESS_H
-#define CRUSH_MODEL_PROCESS_H
+#ifndef CRUSH_CALIBRATION_PROCESS_H
+#define CRUSH_CALIBRATION_PROCESS_H
 
 #include <string>
 #include <vector>

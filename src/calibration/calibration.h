@@ -7,8 +7,8 @@
 //    (docs/model.md §3.3).
 // Optimisation by NLopt (derivative-free, bounded); confidence intervals from the observed
 // information (strength), s²(JᵀJ)⁻¹ (t10) and the profile likelihood (γ).
-#ifndef CRUSH_MODEL_CALIBRATION_H
-#define CRUSH_MODEL_CALIBRATION_H
+#ifndef CRUSH_CALIBRATION_CALIBRATION_H
+#define CRUSH_CALIBRATION_CALIBRATION_H
 
 #include "model/strength.h"
 #include "model/tavares_parameters.h"

@@ -1,6 +1,6 @@
-#include "model/plate_run.h"
+#include "calibration/plate_run.h"
 
-#include "model/process.h"
+#include "calibration/process.h"
 #include "model/stl.h"
 #include "model/text.h"
 

@@ -1,8 +1,8 @@
-// DEM calibration without the DEM (src/model/calibration_dem.h, plate_run.h): the experiments file
+// DEM calibration without the DEM (src/calibration/calibration_dem.h, plate_run.h): the experiments file
 // reader and its errors, free parameters, the breakage include, the deck edits, the objective,
 // and the fit driven by a stand-in simulator whose truth is known.
-#include "model/calibration_dem.h"
-#include "model/plate_run.h"
+#include "calibration/calibration_dem.h"
+#include "calibration/plate_run.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
-// Laboratory calibration (src/model/calibration.h): the fits recover the parameters of synthetic
+// Laboratory calibration (src/calibration/calibration.h): the fits recover the parameters of synthetic
 // data drawn from the model with fixed seeds, within their 95 % intervals; the goodness of fit
 // rejects data from another model; the damage thresholds agree with the damage law impact by
 // impact.
-#include "model/calibration.h"
+#include "calibration/calibration.h"
 
 #include "model/damage.h"
 

@@ -1,4 +1,4 @@
-#include "model/calibration.h"
+#include "calibration/calibration.h"
 
 #include "model/body_random.h"
 #include "model/damage.h"
