@@ -116,6 +116,18 @@ std::string readable(const stream::StreamSummary &s, const Product &p) {
   return t;
 }
 
+// A run of another deck (its ledger has no rate_kg_s key, which the stream deck writes): say so,
+// rather than that stream.csv is missing.
+void require_stream_run(const std::string &run, const Ledger &ledger) {
+  if (ledger.header.find("rate_kg_s")) return;
+  std::string scene = ledger.header.find("deck").value_or(ledger.header.find("rpm") ? "rotary_impact" : "");
+  scene = scene.empty() ? "a single-particle deck" : "deck " + scene;
+  throw std::runtime_error("stream: " + run + " is not a stream run: its ledger.csv is of " + scene +
+                           " (no rate_kg_s key). crush-post stream reads what the stream deck "
+                           "input/stream/in.stream writes (stream.csv, feed.csv); for this run use crush-post "
+                           "product, plot or series");
+}
+
 }  // namespace
 
 void setup_stream(CLI::App &app) {
@@ -140,6 +152,7 @@ void setup_stream(CLI::App &app) {
   add_measure_options(*cmd, o->measures);
   cmd->callback([o] {
     const Ledger ledger = read_run_ledger(o->run + "/ledger.csv");
+    require_stream_run(o->run, ledger);
     const stream::StreamSeries series = stream::read_stream_series(o->run + "/stream.csv");
     const std::vector<stream::FedRecord> feeds = stream::read_feed(o->run + "/feed.csv");
     const std::vector<BreakageEvent> events = read_events(o->run + "/events.csv");

@@ -215,6 +215,17 @@ add_test(NAME scene.impact_plate.sphere
                  -var particle sphere)
 # Messages: timesteps in 4 significant digits, LIGGGHTS's repeated multisphere warning once.
 add_test(NAME scene.messages COMMAND ${SCENES}/scene_messages.sh ${CRUSH_EXE} ${SCENE_OUT}/messages)
+# Each deck header's "NAME [DEFAULT]" is the value the deck runs with (a short run of each deck).
+foreach(entry "impact_plate|input/impact_plate/in.impact_plate|0.0003"
+              "rotary_impact|input/rotary_impact/in.rotary_impact|0.099"
+              "stream|input/stream/in.stream|0.001")
+  string(REPLACE "|" ";" fields "${entry}")
+  list(GET fields 0 name)
+  list(GET fields 1 deck)
+  list(GET fields 2 tend)
+  add_test(NAME scene.deck_defaults.${name}
+           COMMAND ${SCENES}/deck_defaults.sh ${CRUSH_EXE} ${SCENE_OUT}/deck_defaults.${name} ${deck} ${tend})
+endforeach()
 # The stream of breakable polyhedra (input/stream, quick settings) with breakage on 2 ranks, and a
 # restart written on 1 rank read on 2: mass balance exact, no body lost, bodies broken on both sides
 # of the rank boundary, the feed at the rate asked and going on after the restart.

@@ -102,6 +102,7 @@ foreach(entry ${CRUSH_BAD_LINES})
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/lines/in.${name} "${deck}")
   add_test(NAME reliability.line.${name}
            COMMAND ${REFUSE} 1 "${pattern}" ${CRUSH_EXE} -in ${CMAKE_CURRENT_BINARY_DIR}/lines/in.${name} -log none -echo none
+                   -var out ${BAD_OUT}/line.${name}  # the breakage fix writes its files there, not in the source tree
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(reliability.line.${name} PROPERTIES TIMEOUT 120 LABELS bad_input)
 endforeach()
@@ -150,7 +151,8 @@ crush_bad_post_table(1
   "version|product version/ledger.csv|version/ledger.csv:1: unknown ledger format version 'v9'"
   "mass_balance|product mass/ledger.csv|mass/ledger.csv:1: feed_mass = 0.01 kg but the rows' masses add up to 0.009 kg (relative difference 0.1, allowed 1e-9)"
   "number|product number/ledger.csv|number/ledger.csv:3: mass = 'heavy' is not a finite number"
-  "events_columns|events events.csv|events.csv:2: column row must be")
+  "events_columns|events events.csv|events.csv:2: column row must be"
+  "stream_not_stream|stream good --out stream|stream: good is not a stream run: its ledger.csv is of a single-particle deck (no rate_kg_s key)")
 # --allow-incomplete reads them (with a warning), before or after the command's options.
 add_test(NAME reliability.post.allow_incomplete
          COMMAND ${REFUSE} 0 "warning: interrupted/ledger.csv: the run was interrupted by SIGTERM"
