@@ -39,15 +39,20 @@ target_link_libraries(liggghts-crush PRIVATE crush_liggghts crush_warnings)
 set_target_properties(liggghts-crush PROPERTIES ENABLE_EXPORTS ON)
 
 # cmake --install BUILD [--prefix DIR]: the executables in bin/, the decks (input/: includes and
-# shapes), the tester meshes and the ParaView macro in share/liggghts-crush/, where liggghts-crush
-# finds them from any working directory (${crush_root}, src/liggghts/deck_root.h).
+# shapes), the tester meshes, the examples and the ParaView macro and state in share/liggghts-crush/,
+# where liggghts-crush and crush-calibrate find them from any working directory (${crush_root},
+# src/model/deck_root.h). The documentation goes to share/doc/liggghts-crush/ as the source tree
+# lays it out (README.md, docs/, post/README.md, bench/results/), so that its links hold there too.
+set(CRUSH_DOCDIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/liggghts-crush)
 install(TARGETS liggghts-crush crush-post crush-mesh crush-shape crush-calibrate
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY input meshes DESTINATION ${CMAKE_INSTALL_DATADIR}/liggghts-crush
+install(DIRECTORY input meshes examples DESTINATION ${CMAKE_INSTALL_DATADIR}/liggghts-crush
         USE_SOURCE_PERMISSIONS PATTERN "*.tmp" EXCLUDE)
-install(FILES post/paraview/crush_view.py DESTINATION ${CMAKE_INSTALL_DATADIR}/liggghts-crush/paraview)
-install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
-install(FILES README.md post/README.md LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(DIRECTORY post/paraview/ DESTINATION ${CMAKE_INSTALL_DATADIR}/liggghts-crush/paraview)
+install(DIRECTORY docs DESTINATION ${CRUSH_DOCDIR})
+install(DIRECTORY bench/results DESTINATION ${CRUSH_DOCDIR}/bench)
+install(FILES README.md LICENSE DESTINATION ${CRUSH_DOCDIR})
+install(FILES post/README.md DESTINATION ${CRUSH_DOCDIR}/post)
 
 include(CTest)
 if(BUILD_TESTING)

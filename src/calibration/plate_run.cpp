@@ -130,7 +130,7 @@ PlateRunner::PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, st
   const std::string deck_path = fs::path(deck_.deck).is_absolute() ? deck_.deck : deck_.root + "/" + deck_.deck;
   if (!fs::exists(deck_path))
     throw std::invalid_argument("--deck " + deck_.deck + ": not found under --root " + deck_.root +
-                                " (run from the repository root or give --root)");
+                                " (give --root: the folder that holds input/)");
   deck_text_ = read_text(deck_path);
   deck_with_include(deck_text_, deck_.deck, "check");  // refuses a deck without the include line
   feed_text_ = read_text(deck_.root + "/input/common/feed.in");

@@ -4,7 +4,3 @@ add_library(crush_liggghts STATIC ${CRUSH_GLUE_SOURCES})
 target_include_directories(crush_liggghts PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(crush_liggghts PUBLIC liggghts::liggghts crush_model ${CMAKE_DL_LIBS}
                       PRIVATE crush_warnings VTK::ParallelMPI)
-# Where the decks are (src/liggghts/deck_root.cpp): the installed share folder relative to the
-# executable's prefix, else this source tree.
-target_compile_definitions(crush_liggghts PRIVATE CRUSH_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-                           CRUSH_INSTALL_DATADIR="${CMAKE_INSTALL_DATADIR}/liggghts-crush")

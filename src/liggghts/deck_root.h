@@ -12,11 +12,8 @@ class LAMMPS;
 
 namespace crush::glue {
 
-// The first of: $CRUSH_ROOT; <folder of the executable>/../share/liggghts-crush (an installed tree);
-// the source tree this executable was built from. Each candidate must hold input/common/output.in.
-std::string deck_root();
-
-// Defines `variable crush_root index <deck_root()>` unless the command line gave crush_root.
+// Defines `variable crush_root index <crush::deck_root()>` (src/model/deck_root.h) unless the
+// command line gave crush_root.
 void define_deck_root(LAMMPS_NS::LAMMPS *lmp);
 
 }  // namespace crush::glue

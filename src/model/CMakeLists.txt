@@ -7,3 +7,7 @@ target_include_directories(crush_model PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_link_libraries(crush_model PUBLIC Eigen3::Eigen voro::voro boost::math PRIVATE crush_warnings
                       VTK::CommonCore VTK::CommonDataModel VTK::IOGeometry)  # VTK: reading STL files (stl.cpp)
 target_compile_definitions(crush_model PRIVATE CRUSH_VERSION="${PROJECT_VERSION}")
+# Where the decks are (deck_root.cpp): the installed share folder relative to the executable's
+# prefix, else this source tree.
+set_source_files_properties(deck_root.cpp PROPERTIES COMPILE_DEFINITIONS
+                            "CRUSH_SOURCE_DIR=\"${CMAKE_SOURCE_DIR}\";CRUSH_INSTALL_DATADIR=\"${CMAKE_INSTALL_DATADIR}/liggghts-crush\"")

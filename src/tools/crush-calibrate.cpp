@@ -11,6 +11,7 @@
 #include "calibration/calibration.h"
 #include "calibration/calibration_dem.h"
 #include "calibration/plate_run.h"
+#include "model/deck_root.h"
 #include "model/ledger.h"
 #include "calibration/process.h"
 #include "model/version.h"
@@ -609,7 +610,7 @@ struct DemOptions {
   std::vector<std::string> t10_norms = {"e50b"}, progenies = {"linear"}, inherited = {"discount"};
   int seeds = 3, budget = 30, jobs = 0, design = -1;
   double xtol = 0.01, weight_largest = 0.1, weight_broken = 1.0;
-  std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts, deck = "input/impact_plate/in.impact_plate", root = ".";
+  std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts, deck = "input/impact_plate/in.impact_plate", root;
   std::vector<std::string> formats = {"png", "svg"};
   bool no_plots = false;
 };
@@ -711,7 +712,7 @@ void run_dem(const DemOptions &o) {
                        "gaudin-schumann");
   deck.liggghts = o.liggghts.empty() ? default_liggghts() : o.liggghts;
   deck.deck = o.deck;
-  deck.root = o.root;
+  deck.root = o.root.empty() ? crush::deck_root() : o.root;
   std::filesystem::create_directories(o.out);
   std::unique_ptr<dem::PlateRunner> plate;
   try {
@@ -1047,7 +1048,9 @@ int main(int argc, char **argv) {
   dc->add_option("--deck-var", demo->deck_vars, "NAME=VALUE: a further -var of the plate deck (e.g. min_size=3e-3); repeatable");
   dc->add_option("--liggghts", demo->liggghts, "the liggghts-crush executable (default: beside crush-calibrate)");
   dc->add_option("--deck", demo->deck, "the deck, relative to --root")->capture_default_str();
-  dc->add_option("--root", demo->root, "folder the deck runs in (the repository root)")->capture_default_str();
+  dc->add_option("--root", demo->root,
+                 "folder the deck runs in, with input/ (default: $CRUSH_ROOT, else the installed share/liggghts-crush, "
+                 "else the source tree)");
   dc->add_option("--format", demo->formats, "png, svg or both (comma-separated)")
       ->delimiter(',')
       ->check(CLI::IsMember({"png", "svg"}))

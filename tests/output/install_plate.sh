@@ -4,6 +4,11 @@
 # includes there by itself (${crush_root}); short settings (0.3 ms). Then the same installed deck
 # with your own particle as a binary STL file (particle 5 scaled by 1.1, written here): the ledger's
 # feed mass must be the one the file implies, 1.1^3 of the shape's 0.0090 kg (float precision).
+# The documentation is installed where the README says (share/doc/liggghts-crush: every README,
+# docs/, with every relative link of the installed README and docs pages leading to an installed
+# file), and the examples beside the decks. Last, the installed crush-calibrate runs a one-candidate
+# DEM calibration on the installed example experiments from that other folder, without --root: it
+# must find the installed plate deck by itself.
 #   install_plate.sh BUILD_DIR WORK_DIR
 set -euo pipefail
 build=$1 work=$2
@@ -16,6 +21,25 @@ for f in bin/liggghts-crush bin/crush-post share/liggghts-crush/input/impact_pla
          share/liggghts-crush/input/shapes/particle5.stl share/liggghts-crush/paraview/crush_view.py; do
   [[ -e $work/prefix/$f ]] || { echo "FAIL: not installed: $f"; exit 1; }
 done
+doc=$work/prefix/share/doc/liggghts-crush
+for f in README.md LICENSE post/README.md docs/model.md docs/outputs.md docs/styles/crush_stl.md \
+         bench/results/speed_error/README.md; do
+  [[ -s $doc/$f ]] || { echo "FAIL: not installed: share/doc/liggghts-crush/$f"; exit 1; }
+done
+[[ -s $share/examples/calibration/dem_experiments.csv && -s $share/examples/calibration/README.md ]] ||
+  { echo "FAIL: examples/ not installed under share/liggghts-crush"; exit 1; }
+# every relative link [text](target) of the installed README and docs pages names an installed file
+links=0
+while IFS= read -r page; do
+  while IFS= read -r target; do
+    target=${target%%#*}
+    [[ -z $target || $target == http* ]] && continue
+    links=$((links + 1))
+    [[ -e $(dirname "$page")/$target ]] || { echo "FAIL: ${page#"$doc"/} links $target, which is not installed"; exit 1; }
+  done < <(grep -o '\]([^)[:space:]]*)' "$page" | sed 's/^](//; s/)$//')
+done < <(find "$doc" -name '*.md')
+((links > 50)) || { echo "FAIL: only $links links checked in the installed documentation"; exit 1; }
+echo "installed documentation: $links relative links, every one to an installed file"
 cd "$work/elsewhere"
 run() {  # run NAME [-var ...]
   local name=$1; shift
@@ -43,4 +67,17 @@ awk 'NR == 1 { for (i = 1; i <= NF; i++) if ($i ~ /^feed_mass=/) { split($i, kv,
      END { want = 0.0090 * 1.1 ^ 3
            printf "own binary STL particle: feed mass %.8g kg, expected %.8g kg\n", m, want
            if (!(m > 0) || (m - want) / want > 1e-5 || (want - m) / want > 1e-5) { print "FAIL: feed mass"; exit 1 } }' own/ledger.csv
+# A one-candidate DEM calibration with the installed tool, the installed experiments and (found by
+# itself) the installed plate deck; a coarse deck, one seed.
+env -u CRUSH_ROOT "$work/prefix/bin/crush-calibrate" dem --experiments "$share/examples/calibration/dem_experiments.csv" \
+  --out calibration --fit A=12:95:30 --set b_prime=0.5 --seeds 1 --budget 1 --design 0 --no-plots \
+  --deck-var dump_dt=1 --deck-var series_dt=1e-3 --deck-var settle=1e-4 --deck-var min_size=3e-3 --deck-var spheres=4 \
+  --deck-var feed_spheres=10 --deck-var single_sphere_size=6e-3 > calibration.txt 2>&1 ||
+  { tail -20 calibration.txt; echo "FAIL: the installed crush-calibrate dem did not run"; exit 1; }
+[[ -s calibration/fit.json && -s calibration/breakage.in ]] || { echo "FAIL: calibration: no fit.json or breakage.in"; exit 1; }
+grep -q "tav_A" calibration/breakage.in || { echo "FAIL: calibration: breakage.in sets no tav_A"; exit 1; }
+run_log=$(find calibration -name log.liggghts | head -1)
+[[ -n $run_log ]] && grep -q "$work/prefix/share/liggghts-crush/input/common" "$run_log" ||
+  { echo "FAIL: calibration: the plate runs did not use the installed deck's includes"; exit 1; }
+echo "installed crush-calibrate dem: one candidate, $(find calibration -name ledger.csv | wc -l) plate runs"
 echo "install_plate: pass"
