@@ -1,5 +1,7 @@
 #include "calibration/calibration_dem.h"
 
+#include "model/arguments.h"
+#include "model/csv.h"
 #include "model/text.h"
 
 #include <Eigen/Dense>
@@ -10,6 +12,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -21,21 +24,6 @@ using tavares::Parameters;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string number(double value) { return number_text(value, 6); }
-
-std::string trim(const std::string &s) {
-  const auto a = s.find_first_not_of(" \t\r");
-  if (a == std::string::npos) return "";
-  return s.substr(a, s.find_last_not_of(" \t\r") - a + 1);
-}
-
-std::vector<std::string> split_csv(const std::string &line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  std::string field;
-  while (std::getline(in, field, ',')) fields.push_back(trim(field));
-  if (!line.empty() && line.back() == ',') fields.push_back("");
-  return fields;
-}
 
 // A numeric column: how its values are checked and described.
 struct NumberColumn {
@@ -67,23 +55,12 @@ const std::vector<std::string> &required_columns() {
 struct RowReader {
   const std::string &path;
   int line;
-  std::string where() const { return path + ":" + std::to_string(line) + ": "; }
+  std::string where() const { return csv::where(path, line); }
   [[noreturn]] void fail(const std::string &field, const std::string &message) const {
     throw std::invalid_argument(where() + "field " + field + ": " + message);
   }
   double number(const NumberColumn &c, const std::string &text) const {
-    double value = 0.0;
-    std::size_t used = 0;
-    bool ok = !text.empty();
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception &) {
-      ok = false;
-    }
-    if (!ok || used != text.size() || !std::isfinite(value))
-      fail(c.name, "'" + text + "' is not a number; allowed is " + c.allowed);
-    if (!c.accepts(value)) fail(c.name, text + " is not allowed; allowed is " + c.allowed);
-    return value;
+    return csv::number_field(where(), c.name, text, c.allowed, c.accepts);
   }
 };
 
@@ -116,112 +93,144 @@ const std::string &experiment_columns() {
   return text;
 }
 
-std::vector<Experiment> read_experiments(const std::string &path) {
-  std::ifstream in(path);
-  if (!in) throw std::invalid_argument(path + ": cannot read the experiments file");
-  std::vector<std::string> header;
-  std::vector<Experiment> experiments;
-  std::map<std::string, std::size_t> index;
-  // Per experiment and per-experiment field: the text first given, and its line.
-  std::map<std::pair<std::size_t, std::string>, std::pair<std::string, int>> first;
-  std::string line;
-  int number_of_line = 0;
-  while (std::getline(in, line)) {
-    ++number_of_line;
-    const std::string t = trim(line);
-    if (t.empty() || t[0] == '#') continue;
-    const std::vector<std::string> fields = split_csv(t);
-    const RowReader r{path, number_of_line};
-    if (header.empty()) {
-      for (const std::string &f : fields) {
-        const bool known = std::find(required_columns().begin(), required_columns().end(), f) != required_columns().end() ||
-                           std::any_of(number_columns().begin(), number_columns().end(),
-                                       [&](const NumberColumn &c) { return c.name == f; });
-        if (!known)
-          throw std::invalid_argument(r.where() + "unknown column '" + f + "' in the header; experiments files have the columns " +
-                                      experiment_columns());
-        if (std::find(header.begin(), header.end(), f) != header.end())
-          throw std::invalid_argument(r.where() + "column '" + f + "' is given twice");
-        header.push_back(f);
-      }
-      for (const std::string &c : required_columns())
-        if (std::find(header.begin(), header.end(), c) == header.end())
-          throw std::invalid_argument(r.where() + "the header lacks the column " + c + "; experiments files have the columns " +
-                                      experiment_columns());
-      if (std::find(header.begin(), header.end(), "mass_kg") != header.end() &&
-          std::find(header.begin(), header.end(), "size_m") != header.end())
-        throw std::invalid_argument(r.where() + "give mass_kg or size_m, not both");
-      continue;
+namespace {
+
+// The known columns of an experiments file: the required ones, then the further number columns.
+const csv::Columns &experiment_file_columns() {
+  static const csv::Columns columns = [] {
+    csv::Columns c{"experiments", experiment_columns(), {}, {}};
+    for (const std::string &name : required_columns()) {
+      c.names.push_back({name});
+      c.required.push_back(true);
     }
-    if (fields.size() != header.size())
-      throw std::invalid_argument(r.where() + std::to_string(fields.size()) + " fields, the header has " +
-                                  std::to_string(header.size()));
+    for (const NumberColumn &n : number_columns())
+      if (std::find(required_columns().begin(), required_columns().end(), n.name) == required_columns().end()) {
+        c.names.push_back({n.name});
+        c.required.push_back(false);
+      }
+    return c;
+  }();
+  return columns;
+}
+
+const NumberColumn &number_column(const std::string &name) {
+  return *std::find_if(number_columns().begin(), number_columns().end(), [&](const NumberColumn &c) { return c.name == name; });
+}
+
+// Reads an experiments file row by row into experiments grouped by name.
+class ExperimentsReader {
+ public:
+  explicit ExperimentsReader(const std::string &path) : path_(path) {}
+
+  void header(const csv::Record &record) {
+    const std::vector<int> index = csv::header_index(experiment_file_columns(), record, path_);
+    for (const int c : index) header_.push_back(experiment_file_columns().names[c][0]);
+    if (std::find(header_.begin(), header_.end(), "mass_kg") != header_.end() &&
+        std::find(header_.begin(), header_.end(), "size_m") != header_.end())
+      throw std::invalid_argument(csv::where(path_, record.line) + "give mass_kg or size_m, not both");
+  }
+
+  void row(const csv::Record &record) {
+    const RowReader r{path_, record.line};
+    if (record.fields.size() != header_.size())
+      throw std::invalid_argument(r.where() + std::to_string(record.fields.size()) + " fields, the header has " +
+                                  std::to_string(header_.size()));
     std::map<std::string, std::string> row;
-    for (std::size_t i = 0; i < fields.size(); ++i) row[header[i]] = fields[i];
+    for (std::size_t i = 0; i < record.fields.size(); ++i) row[header_[i]] = record.fields[i];
     const std::string &name = row["experiment"];
     if (name.empty()) r.fail("experiment", "empty; allowed is a name for the experiment (its rows share it)");
-    auto [it, added] = index.try_emplace(name, experiments.size());
+    auto [it, added] = index_.try_emplace(name, experiments_.size());
     if (added) {
       Experiment e;
       e.name = name;
-      e.line = number_of_line;
-      experiments.push_back(e);
+      e.line = record.line;
+      experiments_.push_back(e);
     }
-    Experiment &e = experiments[it->second];
-    // Fields of the experiment: the same text on every row of it (optional numbers may be left
-    // empty on all but one row).
+    check_same_per_experiment(r, it->second, row);
+    Experiment &e = experiments_[it->second];
+    if (added) read_shape(r, row["shape"], e);
+    read_numbers(r, added, row, e);
+  }
+
+  std::vector<Experiment> finish() {
+    if (experiments_.empty()) throw std::invalid_argument(path_ + ": no data rows after the header");
+    for (Experiment &e : experiments_) check_experiment(e);
+    return std::move(experiments_);
+  }
+
+ private:
+  // Fields of the experiment: the same text on every row of it (optional numbers may be left
+  // empty on all but one row).
+  void check_same_per_experiment(const RowReader &r, std::size_t experiment, const std::map<std::string, std::string> &row) {
     for (const std::string key : {"shape", "speed_m_per_s", "mass_kg", "size_m", "largest_mm", "fraction_broken"}) {
       if (!row.count(key)) continue;
-      const std::string &text = row[key];
-      const auto seen = first.find({it->second, key});
-      if (seen == first.end()) {
-        if (!text.empty() || key == "shape" || key == "speed_m_per_s")
-          first[{it->second, key}] = {text, number_of_line};
+      const std::string &text = row.at(key);
+      const auto seen = first_.find({experiment, key});
+      if (seen == first_.end()) {
+        if (!text.empty() || key == "shape" || key == "speed_m_per_s") first_[{experiment, key}] = {text, r.line};
       } else if (!text.empty() && text != seen->second.first) {
         r.fail(key, "'" + text + "' differs from '" + seen->second.first + "' on line " + std::to_string(seen->second.second) +
-                        " of experiment " + name + "; allowed is one value per experiment");
+                        " of experiment " + row.at("experiment") + "; allowed is one value per experiment");
       }
     }
-    if (added) read_shape(r, row["shape"], e);
-    const auto column = [](const std::string &n) {
-      return *std::find_if(number_columns().begin(), number_columns().end(), [&](const NumberColumn &c) { return c.name == n; });
-    };
-    if (added) e.speed = r.number(column("speed_m_per_s"), row["speed_m_per_s"]);
-    if (row.count("mass_kg") && !row["mass_kg"].empty()) e.mass_kg = r.number(column("mass_kg"), row["mass_kg"]);
-    if (row.count("size_m") && !row["size_m"].empty()) {
-      const double d = r.number(column("size_m"), row["size_m"]);
+  }
+
+  void read_numbers(const RowReader &r, bool first_row, std::map<std::string, std::string> &row, Experiment &e) const {
+    const auto given = [&](const std::string &key) { return row.count(key) && !row[key].empty(); };
+    const auto number = [&](const std::string &key) { return r.number(number_column(key), row[key]); };
+    if (first_row) e.speed = number("speed_m_per_s");
+    if (given("mass_kg")) e.mass_kg = number("mass_kg");
+    if (given("size_m")) {
+      const double d = number("size_m");
       e.mass_kg = kLimestoneDensity * M_PI * d * d * d / 6.0;
     }
-    if (row.count("largest_mm") && !row["largest_mm"].empty()) e.largest_mm = r.number(column("largest_mm"), row["largest_mm"]);
-    if (row.count("fraction_broken") && !row["fraction_broken"].empty())
-      e.fraction_broken = r.number(column("fraction_broken"), row["fraction_broken"]);
+    if (given("largest_mm")) e.largest_mm = number("largest_mm");
+    if (given("fraction_broken")) e.fraction_broken = number("fraction_broken");
     Sieve s;
-    s.size_mm = r.number(column("sieve_mm"), row["sieve_mm"]);
-    s.passing = r.number(column("passing_percent"), row["passing_percent"]);
-    if (row.count("weight") && !row["weight"].empty()) s.weight = r.number(column("weight"), row["weight"]);
-    s.line = number_of_line;
+    s.size_mm = number("sieve_mm");
+    s.passing = number("passing_percent");
+    if (given("weight")) s.weight = number("weight");
+    s.line = r.line;
     for (const Sieve &other : e.sieves)
       if (other.size_mm == s.size_mm)
-        r.fail("sieve_mm", row["sieve_mm"] + " mm is given twice for experiment " + name + " (also line " +
+        r.fail("sieve_mm", row["sieve_mm"] + " mm is given twice for experiment " + e.name + " (also line " +
                                std::to_string(other.line) + "); allowed is one row per sieve");
     e.sieves.push_back(s);
   }
-  if (header.empty()) throw std::invalid_argument(path + ": no header line; experiments files have the columns " + experiment_columns());
-  if (experiments.empty()) throw std::invalid_argument(path + ": no data rows after the header");
-  for (Experiment &e : experiments) {
+
+  void check_experiment(Experiment &e) const {
     std::sort(e.sieves.begin(), e.sieves.end(), [](const Sieve &a, const Sieve &b) { return a.size_mm < b.size_mm; });
     for (std::size_t i = 1; i < e.sieves.size(); ++i)
       if (e.sieves[i].passing < e.sieves[i - 1].passing)
-        throw std::invalid_argument(path + ":" + std::to_string(e.sieves[i].line) + ": field passing_percent: " +
-                                    number(e.sieves[i].passing) + " at sieve " + number(e.sieves[i].size_mm) + " mm is below " +
-                                    number(e.sieves[i - 1].passing) + " at sieve " + number(e.sieves[i - 1].size_mm) +
-                                    " mm (line " + std::to_string(e.sieves[i - 1].line) +
+        throw std::invalid_argument(csv::where(path_, e.sieves[i].line) + "field passing_percent: " + number(e.sieves[i].passing) +
+                                    " at sieve " + number(e.sieves[i].size_mm) + " mm is below " + number(e.sieves[i - 1].passing) +
+                                    " at sieve " + number(e.sieves[i - 1].size_mm) + " mm (line " +
+                                    std::to_string(e.sieves[i - 1].line) +
                                     "); allowed is a cumulative % passing that does not fall as the sieve grows");
     if (e.shape == 0 && e.mass_kg == 0.0)
-      throw std::invalid_argument(path + ":" + std::to_string(e.line) + ": field mass_kg: missing for the STL particle of experiment " +
-                                  e.name + "; allowed is a mass_kg or size_m column with a value on one of its rows");
+      throw std::invalid_argument(csv::where(path_, e.line) + "field mass_kg: missing for the STL particle of experiment " + e.name +
+                                  "; allowed is a mass_kg or size_m column with a value on one of its rows");
   }
-  return experiments;
+
+  const std::string &path_;
+  std::vector<std::string> header_;
+  std::vector<Experiment> experiments_;
+  std::map<std::string, std::size_t> index_;
+  // Per experiment and per-experiment field: the text first given, and its line.
+  std::map<std::pair<std::size_t, std::string>, std::pair<std::string, int>> first_;
+};
+
+}  // namespace
+
+std::vector<Experiment> read_experiments(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw std::invalid_argument(path + ": cannot read the experiments file");
+  const std::vector<csv::Record> records = csv::read_records(in);
+  if (records.empty()) throw std::invalid_argument(path + ": no header line; experiments files have the columns " + experiment_columns());
+  ExperimentsReader reader(path);
+  reader.header(records.front());
+  for (std::size_t i = 1; i < records.size(); ++i) reader.row(records[i]);
+  return reader.finish();
 }
 
 // ---- parameters ------------------------------------------------------------------------------------
@@ -280,16 +289,9 @@ FreeParameter parse_free_parameter(const std::string &text) {
   std::stringstream in(text.substr(eq + 1));
   std::string part;
   while (std::getline(in, part, ':')) {
-    std::size_t used = 0;
-    double v = kNaN;
-    try {
-      v = std::stod(part, &used);
-    } catch (const std::exception &) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(v))
-      throw std::invalid_argument("--fit " + text + ": '" + part + "' is not a number; " + allowed);
-    values.push_back(v);
+    const std::optional<double> v = args::parse_real(part);
+    if (!v) throw std::invalid_argument("--fit " + text + ": '" + part + "' is not a number; " + allowed);
+    values.push_back(*v);
   }
   if (values.size() < 2 || values.size() > 3 || !(values[0] < values[1])) throw std::invalid_argument("--fit " + text + ": " + allowed);
   f.low = values[0];
@@ -560,7 +562,7 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
   // proposes points 1e-12 apart).
   const auto key_of = [&](const std::vector<double> &u) {
     std::vector<double> key;
-    for (std::size_t i = 0; i < free.size(); ++i) key.push_back(std::stod(number_text(free[i].to_value(u[i]), 10)));
+    for (std::size_t i = 0; i < free.size(); ++i) key.push_back(*args::parse_real(number_text(free[i].to_value(u[i]), 10)));
     return key;
   };
   // All runs of a batch of candidates go to the runner at once (so it can run them side by side).

@@ -70,29 +70,37 @@ std::string Range::text(const std::string &unit) const {
                    unit);
 }
 
-double real(const std::string &keyword, const std::string &text, const Range &allowed, const std::string &unit) {
+std::optional<double> parse_real(const std::string &text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return std::nullopt;
   const char *begin = text.c_str();
   char *end = nullptr;
-  errno = 0;
-  const double value = text.empty() || std::isspace(static_cast<unsigned char>(text[0]))
-                           ? std::nan("")
-                           : std::strtod(begin, &end);
-  if (end != begin + text.size() || !std::isfinite(value))
-    refuse(keyword, "'" + text + "' is not a number", number_allowed(allowed, unit));
-  if (!allowed.contains(value)) refuse(keyword, text + " is not allowed", "is " + allowed.text(unit));
+  const double value = std::strtod(begin, &end);
+  if (end != begin + text.size() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
 
-long long integer(const std::string &keyword, const std::string &text, long long lo, long long hi) {
+std::optional<long long> parse_integer(const std::string &text) {
+  if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return std::nullopt;
   const char *begin = text.c_str();
   char *end = nullptr;
   errno = 0;
-  const bool starts_well = !text.empty() && !std::isspace(static_cast<unsigned char>(text[0]));
-  const long long value = starts_well ? std::strtoll(begin, &end, 10) : 0;
-  if (!starts_well || end != begin + text.size() || errno == ERANGE)
-    refuse(keyword, "'" + text + "' is not an integer", integer_allowed(lo, hi));
-  if (value < lo || value > hi) refuse(keyword, text + " is not allowed", integer_allowed(lo, hi));
+  const long long value = std::strtoll(begin, &end, 10);
+  if (end != begin + text.size() || errno == ERANGE) return std::nullopt;
   return value;
+}
+
+double real(const std::string &keyword, const std::string &text, const Range &allowed, const std::string &unit) {
+  const std::optional<double> value = parse_real(text);
+  if (!value) refuse(keyword, "'" + text + "' is not a number", number_allowed(allowed, unit));
+  if (!allowed.contains(*value)) refuse(keyword, text + " is not allowed", "is " + allowed.text(unit));
+  return *value;
+}
+
+long long integer(const std::string &keyword, const std::string &text, long long lo, long long hi) {
+  const std::optional<long long> value = parse_integer(text);
+  if (!value) refuse(keyword, "'" + text + "' is not an integer", integer_allowed(lo, hi));
+  if (*value < lo || *value > hi) refuse(keyword, text + " is not allowed", integer_allowed(lo, hi));
+  return *value;
 }
 
 bool yes_no(const std::string &keyword, const std::string &text) {

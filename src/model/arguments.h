@@ -1,5 +1,7 @@
-// Arguments of our LIGGGHTS styles: strict conversion of one keyword's value text to a typed value
-// with its allowed range, and a walker over `keyword value...` lists. Every refusal throws
+// Arguments of our LIGGGHTS styles and tools: strict conversion of one keyword's value text to a
+// typed value with its allowed range, and a walker over `keyword value...` lists. parse_real and
+// parse_integer are the one strict number check of the project: the decks' keywords, the tools'
+// options and every table reader (src/model/csv.h) use them. Every refusal throws
 // std::invalid_argument with a message naming the keyword, the value as given and what is allowed,
 // e.g. "keyword min_size: 0 is not allowed; allowed is > 0 m"; the style prefixes its own name.
 #ifndef CRUSH_MODEL_ARGUMENTS_H
@@ -7,6 +9,7 @@
 
 #include <climits>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +31,13 @@ struct Range {
   // What is allowed, in words: "> 0 m", ">= 1", "0 to 1", "in (0, 1]", "any number".
   std::string text(const std::string &unit = "") const;
 };
+
+// The whole text as a finite number (strtod's forms), or nothing: "", " 1" (leading space),
+// "0.5abc", "nan", "inf" and overflowing values are refused.
+std::optional<double> parse_real(const std::string &text);
+
+// The whole text as a decimal integer, or nothing ("", " 1", "2.5", out of range refused).
+std::optional<long long> parse_integer(const std::string &text);
 
 // The whole text is a finite number inside `allowed` ("0.5abc", "", "nan", "inf" are refused).
 double real(const std::string &keyword, const std::string &text, const Range &allowed,
