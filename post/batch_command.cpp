@@ -3,6 +3,8 @@
 #include "post/post.h"
 #include "post/run_ledger.h"
 
+#include "model/arguments.h"
+
 #include <boost/math/distributions/students_t.hpp>
 
 #include <algorithm>
@@ -35,16 +37,6 @@ std::vector<std::string> find_ledgers(const std::vector<std::string> &dirs) {
     ledgers.insert(ledgers.end(), found.begin(), found.end());
   }
   return ledgers;
-}
-
-std::optional<double> as_number(const std::string &text) {
-  try {
-    size_t used = 0;
-    const double v = std::stod(text, &used);
-    if (used == text.size()) return v;
-  } catch (const std::exception &) {
-  }
-  return std::nullopt;
 }
 
 std::string passing_name(double sieve_mm) { return format("passing_%g", sieve_mm); }
@@ -193,7 +185,7 @@ std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups,
     if (g.parameter(key)) out.push_back(&g);
   std::stable_sort(out.begin(), out.end(), [&](const BatchGroup *a, const BatchGroup *b) {
     const std::string va = *a->parameter(key), vb = *b->parameter(key);
-    const auto na = as_number(va), nb = as_number(vb);
+    const auto na = args::parse_real(va), nb = args::parse_real(vb);
     if (na && nb && *na != *nb) return *na < *nb;
     if (!(na && nb) && va != vb) return va < vb;
     return parameters_text(*a, key) < parameters_text(*b, key);

@@ -6,6 +6,7 @@
 #include "post/post.h"
 #include "post/run_ledger.h"
 
+#include "model/arguments.h"
 #include "model/stream_measures.h"
 
 #include <cmath>
@@ -157,8 +158,11 @@ void setup_stream(CLI::App &app) {
     const std::vector<stream::FedRecord> feeds = stream::read_feed(o->run + "/feed.csv");
     const std::vector<BreakageEvent> events = read_events(o->run + "/events.csv");
     if (const auto rpm = ledger.header.number("rpm")) o->stream.omega = *rpm * 2.0 * M_PI / 60.0;
-    if (const auto it = series.header.find("duration"); it != series.header.end() && std::stod(it->second) > 0.0)
-      o->stream.feed_end = std::stod(it->second);
+    if (const auto it = series.header.find("duration"); it != series.header.end()) {
+      const std::optional<double> duration = args::parse_real(it->second);
+      if (!duration) throw std::runtime_error(o->run + "/stream.csv: header key duration = '" + it->second + "' is not a number");
+      if (*duration > 0.0) o->stream.feed_end = *duration;
+    }
     const stream::StreamSummary summary = stream::analyse_stream(series, feeds, events, ledger, o->stream);
     const Ledger discharge = stream::discharged_ledger(ledger);
     if (discharge.rows.empty())

@@ -1,4 +1,6 @@
 #include "model/ledger.h"
+#include "model/arguments.h"
+#include "model/csv.h"
 #include "model/text.h"
 
 #include <charconv>
@@ -24,44 +26,21 @@ struct Place {
   throw std::runtime_error(at.str() + ": " + what);
 }
 
-std::vector<std::string> split_csv(const std::string &line) {
-  std::vector<std::string> fields;
-  std::string::size_type start = 0;
-  while (true) {
-    const auto comma = line.find(',', start);
-    fields.push_back(line.substr(start, comma - start));
-    if (comma == std::string::npos) break;
-    start = comma + 1;
-  }
-  for (std::string &f : fields) {
-    const auto first = f.find_first_not_of(" \t\r");
-    const auto last = f.find_last_not_of(" \t\r");
-    f = first == std::string::npos ? std::string() : f.substr(first, last - first + 1);
-  }
-  return fields;
-}
-
 std::string strip_cr(std::string line) {
   if (!line.empty() && line.back() == '\r') line.pop_back();
   return line;
 }
 
 double parse_double(const std::string &text, const Place &at, const std::string &name) {
-  double value = 0.0;
-  const char *end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end || !std::isfinite(value))
-    fail(at, name + " = '" + text + "' is not a finite number");
-  return value;
+  const std::optional<double> value = args::parse_real(text);
+  if (!value) fail(at, name + " = '" + text + "' is not a finite number");
+  return *value;
 }
 
 long long parse_integer(const std::string &text, const Place &at, const std::string &name) {
-  long long value = 0;
-  const char *end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc() || ptr != end)
-    fail(at, name + " = '" + text + "' is not an integer");
-  return value;
+  const std::optional<long long> value = args::parse_integer(text);
+  if (!value) fail(at, name + " = '" + text + "' is not an integer");
+  return *value;
 }
 
 std::string format_double(double value) {
@@ -104,7 +83,7 @@ std::vector<std::string> read_version_line(std::istream &in, const std::string &
 void expect_columns(std::istream &in, const Place &at, const std::vector<std::string> &columns) {
   std::string line;
   if (!std::getline(in, line)) fail(at, "missing the column row '" + join(columns) + "'");
-  if (split_csv(strip_cr(line)) != columns)
+  if (csv::split(strip_cr(line)) != columns)
     fail(at, "column row must be '" + join(columns) + "', found '" + strip_cr(line) + "'");
 }
 
@@ -132,7 +111,7 @@ void for_each_row(std::ifstream &in, const std::string &path,
     line = strip_cr(line);
     if (line.empty()) continue;
     const Place at{path, line_number};
-    const std::vector<std::string> f = split_csv(line);
+    const std::vector<std::string> f = csv::split(line);
     if (f.size() != columns.size())
       fail(at, "row has " + std::to_string(f.size()) + " fields, expected " +
                    std::to_string(columns.size()) + " (" + join(columns) + ")");
@@ -151,11 +130,8 @@ std::optional<std::string> LedgerHeader::find(const std::string &key) const {
 std::optional<double> LedgerHeader::number(const std::string &key) const {
   const auto text = find(key);
   if (!text) return std::nullopt;
-  double value = 0.0;
-  const char *end = text->data() + text->size();
-  const auto [ptr, ec] = std::from_chars(text->data(), end, value);
-  if (ec != std::errc() || ptr != end || !std::isfinite(value))
-    throw std::runtime_error("ledger header key " + key + " = '" + *text + "' is not a number");
+  const std::optional<double> value = args::parse_real(*text);
+  if (!value) throw std::runtime_error("ledger header key " + key + " = '" + *text + "' is not a number");
   return value;
 }
 

@@ -1,5 +1,8 @@
 #include "model/stream_measures.h"
 
+#include "model/arguments.h"
+#include "model/csv.h"
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -15,24 +18,10 @@ namespace {
   throw std::runtime_error(path + ":" + std::to_string(line) + ": " + what);
 }
 
-std::vector<std::string> split(const std::string &line, char by) {
-  std::vector<std::string> out;
-  std::stringstream in(line);
-  for (std::string item; std::getline(in, item, by);) out.push_back(item);
-  if (!line.empty() && line.back() == by) out.emplace_back();
-  return out;
-}
-
 double number(const std::string &text, const std::string &path, int line, const std::string &column) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception &) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v)) fail(path, line, "column " + column + ": '" + text + "' is not a number");
-  return v;
+  const std::optional<double> v = args::parse_real(text);
+  if (!v) fail(path, line, "column " + column + ": '" + text + "' is not a number");
+  return *v;
 }
 
 // The header "# crush-<format> v<N> key=value ..." and the rows of a CSV with these columns.
@@ -56,7 +45,7 @@ std::vector<std::vector<double>> read_table(const std::string &path, const std::
   std::vector<std::vector<double>> rows;
   for (int n = 3; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    const std::vector<std::string> fields = split(line, ',');
+    const std::vector<std::string> fields = csv::split(line);
     if (fields.size() != columns.size()) fail(path, n, std::to_string(fields.size()) + " fields, expected " + std::to_string(columns.size()));
     std::vector<double> row;
     for (std::size_t c = 0; c < columns.size(); ++c) row.push_back(number(fields[c], path, n, columns[c]));
