@@ -323,13 +323,15 @@ set(CRUSH_BAD_BREAKAGE
     "not_a_number|fix b all breakage/tavares e_inf abc|is not a number"
     "inherited|fix b all breakage/tavares inherited all|inherited = 'all' is not allowed. inherited must be discount or count"
     "fragment_fill|fix b all breakage/tavares fragment_fill sphere|keyword fragment_fill: 'sphere' is not allowed. allowed are cell, clump"
+    "fragment_clump|fix b all breakage/tavares fragment_clump medial|keyword fragment_clump: 'medial' is not allowed. allowed are cover, surface"
     "t10_norm|fix b all breakage/tavares t10_norm impact|t10_norm must be e50b, fracture or dimensional"
     "single_sphere_size|fix b all breakage/tavares single_sphere_size -1|keyword single_sphere_size"
     "feed_no_density|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl position 0 0 0|keyword density"
     "feed_no_fix|crush/feed nofix shape input/shapes/particle7.stl density 2700 position 0 0 0|no fix breakage/tavares with ID nofix"
     "feed_bad_number|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl density 2700 position 0 0 0.0z|keyword position: '0.0z' is not a number. allowed is any number (m)"
     "feed_spheres_fraction|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl density 2700 position 0 0 0 spheres 2.5|keyword spheres: '2.5' is not an integer. allowed is an integer from 1 to"
-    "feed_bad_file|fix b all breakage/tavares\ncrush/feed b shape nowhere.stl density 2700 position 0 0 0|cannot read STL file nowhere.stl")
+    "feed_bad_file|fix b all breakage/tavares\ncrush/feed b shape nowhere.stl density 2700 position 0 0 0|cannot read STL file nowhere.stl"
+    "feed_clump|fix b all breakage/tavares\ncrush/feed b shape input/shapes/particle7.stl density 2700 position 0 0 0 clump medial|crush/feed: keyword clump: 'medial' is not allowed. allowed are cover, surface")
 foreach(entry ${CRUSH_BAD_BREAKAGE})
   crush_bad_input_entry("${entry}" name line pattern)
   set(deck ${CMAKE_CURRENT_BINARY_DIR}/breakage_bad/in.${name})

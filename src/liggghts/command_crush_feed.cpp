@@ -2,7 +2,8 @@
 // body (its own clump of the particle's polyhedron) at the next exchange (the next run's setup).
 //
 //   crush/feed FIXID shape FILE.stl density RHO position X Y Z [velocity VX VY VZ]
-//              [omega WX WY WZ] [orientation QW QX QY QZ] [scale S] [mass M] [spheres N] [type T]
+//              [omega WX WY WZ] [orientation QW QX QY QZ] [scale S] [mass M] [spheres N]
+//              [clump cover|surface] [type T]
 //
 // The shape is the convex hull of the STL's vertices (metres, after scale), its orientation the
 // rotation of the STL frame into space; mass M rescales the shape to that mass at density RHO.
@@ -10,13 +11,15 @@
 // Start checks: the placed polyhedron must lie inside the simulation box (non-periodic directions)
 // and must not overlap a mesh wall (fix mesh/surface), a primitive plane wall (fix wall/gran ...
 // primitive xplane|yplane|zplane), an atom, or a particle fed before and not yet created; the error
-// names the particle (feed N of the fix, its position) and the partner.
+// names the particle (feed N of the fix, its position) and the partner. The log says how far the
+// particle's clump is from its polyhedron (crush::clump_fidelity).
 #include "liggghts/command_crush_feed.h"
 
 #include <mpi.h>
 
 #include <Eigen/Geometry>
 #include <climits>
+#include <cstdio>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -38,6 +41,7 @@
 
 #include "liggghts/fix_breakage_tavares.h"
 #include "model/arguments.h"
+#include "model/clump_fidelity.h"
 #include "model/overlap.h"
 #include "model/stl.h"
 #include "model/text.h"
@@ -132,6 +136,26 @@ std::string first_overlap(LAMMPS_NS::LAMMPS *lmp, const ConvexPolyhedron &placed
 
 namespace {
 
+// The log line of a fed particle: its clump and how far that is from its polyhedron.
+void report_fidelity(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const tavares::Population &population,
+                     long long id, ClumpMethod method) {
+  const std::vector<Sphere> &clump = population.bodies().at(id).clump;
+  const ClumpFidelity f = clump_fidelity(population.bodies().at(id).shape, clump);
+  char line[600];
+  std::snprintf(line, sizeof line,
+                "crush/feed: %s: clump of %zu spheres (%s): volume covered %.3f, largest surface distance "
+                "%.3g mm (%.1f %% of its size %.3g mm; polyhedron to clump %.3g, clump to polyhedron %.3g), "
+                "mean %.3g mm; a flat wall over %d directions: the distance where contact begins is off by %.3g mm "
+                "on average (at most %.3g), the first-contact point by %.3g mm (at most %.3g)\n",
+                name.c_str(), clump.size(), method == ClumpMethod::surface ? "surface" : "cover", f.volume_covered,
+                1e3 * f.hausdorff, 100.0 * f.hausdorff / f.size, 1e3 * f.size, 1e3 * f.polyhedron_to_clump,
+                1e3 * f.clump_to_polyhedron, 1e3 * f.mean_distance, f.orientations,
+                1e3 * f.contact_distance_error_mean, 1e3 * f.contact_distance_error_max,
+                1e3 * f.contact_point_error_mean, 1e3 * f.contact_point_error_max);
+  if (lmp->screen) std::fputs(line, lmp->screen);
+  if (lmp->logfile) std::fputs(line, lmp->logfile);
+}
+
 void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   if (narg < 1) throw std::invalid_argument("needs the ID of a fix breakage/tavares");
   const int ifix = lmp->modify->find_fix(arg[0]);
@@ -174,12 +198,14 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
       mass = args::real(key, a.value(), Range::above(0.0), "kg");
     } else if (key == "spheres") {
       particle.spheres = static_cast<int>(args::integer(key, a.value(), 1, INT_MAX));
+    } else if (key == "clump") {
+      particle.clump = parse_clump_method(key, a.value());
     } else if (key == "type") {
       particle.atom_type = static_cast<int>(args::integer(key, a.value(), 1, INT_MAX));
     } else {
       throw std::invalid_argument(args::unknown_keyword(
           key, {"shape", "density", "position", "velocity", "omega", "orientation", "scale", "mass", "spheres",
-                "type"}));
+                "clump", "type"}));
     }
     a.next(nvalues);
   }
@@ -207,7 +233,8 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
       partner = "overlaps particle " + std::to_string(q.number) + " fed to fix " + arg[0] + " before it";
   if (!partner.empty()) throw std::invalid_argument(name + " " + partner + "; allowed is a start clear of walls, meshes, other bodies and inside the box");
   record.queued.push_back({placed, number});
-  fix->add_feed(particle);
+  const long long id = fix->add_feed(particle);
+  if (lmp->comm->me == 0) report_fidelity(lmp, name, fix->population(), id, particle.clump);
 }
 
 }  // namespace

@@ -184,7 +184,7 @@ void FixBreakageTavares::parse(int narg, char **arg) {
   const std::vector<std::string> keywords = {
       "e_inf", "d0", "phi", "sigma2", "emax_ratio", "gamma", "A", "b_prime", "e_min", "t10_norm",
       "progeny", "beta_table", "min_size", "spheres", "single_sphere_size",
-      "impact_concentration", "min_sphere_ratio", "fines_cells", "fragment_fill", "inherited", "seed", "out",
+      "impact_concentration", "min_sphere_ratio", "fines_cells", "fragment_fill", "fragment_clump", "inherited", "seed", "out",
       "ledger_every", "breakage", "label", "retire_below", "retire_rest", "retire_every",
       "clock_offset"};
   args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg));
@@ -202,6 +202,8 @@ void FixBreakageTavares::parse(int narg, char **arg) {
       p.inherited = crush::tavares::parse_inherited_energy(list.value());
     } else if (key == "fragment_fill") {
       fragments.fill = crush::tavares::parse_fragment_fill(list.value());
+    } else if (key == "fragment_clump") {
+      fragments.clump = crush::parse_clump_method(key, list.value());
     } else if (key == "progeny") {
       p.progeny = crush::tavares::parse_progeny_family(list.value());
     } else if (key == "beta_table") {
@@ -259,7 +261,8 @@ void FixBreakageTavares::init() {
 }
 
 long long FixBreakageTavares::add_feed(const Feed &feed) {
-  const long long id = population_.feed(feed.shape, feed.density, feed.spheres, feed.atom_type, feed.pose);
+  const long long id =
+      population_.feed(feed.shape, feed.density, feed.spheres, feed.atom_type, feed.pose, feed.clump);
   min_type_ = min_type_ ? std::min(min_type_, feed.atom_type) : feed.atom_type;
   max_type_ = std::max(max_type_, feed.atom_type);
   next_reneighbor = update->ntimestep + 1;

@@ -10,7 +10,7 @@
 //     product:   t10_norm e50b|fracture, progeny linear|gaudin-schumann|beta, beta_table FILE,
 //                min_size (fines below, m)
 //     fragments: spheres N (per clump), single_sphere_size S (m), impact_concentration C,
-//                fines_cells N
+//                fines_cells N, fragment_clump cover|surface
 //     retirement (docs/model.md §3.9): retire_below Z (m: bodies whose centre is below z = Z and
 //                moving down), retire_rest V (m/s: bodies slower than V at two checks in a row;
 //                speed of the centre plus |ω|·reach), retire_every T (s between checks, default
@@ -89,6 +89,7 @@ class FixBreakageTavares : public Fix {
     crush::ConvexPolyhedron shape;
     double density = 0.0;
     int spheres = 8;
+    crush::ClumpMethod clump = crush::ClumpMethod::cover;
     int atom_type = 1;
     crush::Pose pose;
   };

@@ -19,6 +19,12 @@ FragmentOptions::Fill parse_fragment_fill(const std::string &text) {
   throw std::invalid_argument("keyword fragment_fill: '" + text + "' is not allowed; allowed are cell, clump");
 }
 
+int fragment_sphere_count(const FragmentOptions &options, double d, double parent_size, int parent_spheres) {
+  if (options.clump == ClumpMethod::cover || !(parent_size > 0.0) || parent_spheres < 1) return options.spheres;
+  const double by_area = std::ceil(parent_spheres * (d / parent_size) * (d / parent_size) - 1e-9);
+  return static_cast<int>(std::clamp(by_area, std::min(4.0, double(options.spheres)), double(options.spheres)));
+}
+
 double volume_equivalent_size(double volume) { return std::cbrt(6.0 * volume / M_PI); }
 
 ConvexPolyhedron inscribed_polyhedron(double radius, int n) {
@@ -68,20 +74,23 @@ FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
   f.density = density;
   f.moments = mp.principal_moments;
   f.size = volume_equivalent_size(mp.volume);
-  const int n = f.size < options.single_sphere_size ? 1 : options.spheres;
+  const double parent_size = parent.size > 0.0 ? parent.size : volume_equivalent_size(parent.shape.volume());
+  const int n = f.size < options.single_sphere_size
+                    ? 1
+                    : fragment_sphere_count(options, f.size, parent_size, static_cast<int>(parent.clump.size()));
   const auto in_parent = [&](const Eigen::Vector3d &x) -> Eigen::Vector3d {
     return mp.centroid + axes * x;
   };
   if (options.fill == FragmentOptions::Fill::clump && !parent.clump.empty()) {
-    f.spheres = fill_within(f.shape, n, [&](const Eigen::Vector3d &x) {
+    f.spheres = fill_by(options.clump, f.shape, n, [&](const Eigen::Vector3d &x) {
       return std::min(room_in_clump(parent.clump, in_parent(x)), room_before_partners(parent, in_parent(x)));
     });
   } else if (!parent.contacts.empty() || !parent.walls.empty()) {
-    f.spheres = fill_within(f.shape, n, [&](const Eigen::Vector3d &x) {
+    f.spheres = fill_by(options.clump, f.shape, n, [&](const Eigen::Vector3d &x) {
       return room_before_partners(parent, in_parent(x));
     });
   } else {
-    f.spheres = fill(f.shape, n);
+    f.spheres = options.clump == ClumpMethod::surface ? fill_surface(f.shape, n) : fill(f.shape, n);
   }
   return f;
 }

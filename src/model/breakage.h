@@ -27,6 +27,10 @@ struct FragmentOptions {
   // own clump as well (cells without room there become unresolved pieces).
   enum class Fill { cell, clump };
   Fill fill = Fill::cell;
+  // How the clump is built (fragment_clump). With `surface` a fragment of size d gets
+  // clamp(⌈N·(d/L)²⌉, 4, spheres) spheres, N the parent's clump count and L its size
+  // (fragment_sphere_count): the same largest surface distance as the parent's (docs/model.md §3.6).
+  ClumpMethod clump = ClumpMethod::cover;
   // A fragment is simulated only if its largest sphere has a radius of at least this fraction of
   // its size; smaller ones are unresolved pieces. An impact at speed v overlaps a body of size L
   // by about v·√(ρπ/(6·S·E))·L (limestone: 0.05 L at 52 m/s with softening S = 0.1, at 166 m/s
@@ -38,6 +42,10 @@ struct FragmentOptions {
 
 // "cell" or "clump"; throws std::invalid_argument naming the keyword otherwise.
 FragmentOptions::Fill parse_fragment_fill(const std::string &text);
+
+// Spheres of a fragment's clump of size d, broken from a parent of size parent_size whose clump
+// has parent_spheres spheres (see FragmentOptions::clump).
+int fragment_sphere_count(const FragmentOptions &options, double d, double parent_size, int parent_spheres);
 
 // A contact the breaking body holds: where the sphere that carries it reaches deepest into the
 // partner (a wall or another body), in the body frame.

@@ -3,6 +3,9 @@
 #include <functional>
 
 #include <algorithm>
+#include <map>
+#include <queue>
+#include <utility>
 #include <array>
 #include <bitset>
 #include <cmath>
@@ -46,6 +49,35 @@ Eigen::Vector3d point_in_tetrahedron(const Eigen::Vector3d &a, const Eigen::Vect
     s = 1.0 - t - old_u;
   }
   return a + s * (b - a) + t * (c - a) + u * (d - a);
+}
+
+// The fan triangles of every face (its first vertex with each pair of the following ones) and the
+// running sum of a weight over them, to pick one in proportion to its weight.
+struct FaceFan {
+  std::vector<std::array<Eigen::Vector3d, 3>> triangles;
+  std::vector<double> cumulative;
+  // The triangle whose share of the total holds the fraction u.
+  size_t pick(double u) const {
+    const auto at = std::upper_bound(cumulative.begin(), cumulative.end(), u * cumulative.back());
+    return std::min<size_t>(static_cast<size_t>(at - cumulative.begin()), triangles.size() - 1);
+  }
+};
+
+template <class Weight>
+FaceFan face_fan(const ConvexPolyhedron &cell, const Weight &weight) {
+  FaceFan fan;
+  double total = 0.0;
+  for (const Face &f : cell.faces()) {
+    const Eigen::Vector3d &a = cell.vertices()[static_cast<size_t>(f.vertices[0])];
+    for (size_t i = 1; i + 1 < f.vertices.size(); ++i) {
+      const Eigen::Vector3d &b = cell.vertices()[static_cast<size_t>(f.vertices[i])];
+      const Eigen::Vector3d &c = cell.vertices()[static_cast<size_t>(f.vertices[i + 1])];
+      total += weight(a, b, c);
+      fan.triangles.push_back({a, b, c});
+      fan.cumulative.push_back(total);
+    }
+  }
+  return fan;
 }
 
 // Moves x onto the medial axis of the cell in two steps of steepest ascent of the inscribed
@@ -92,33 +124,45 @@ Eigen::Vector3d towards_medial_axis(const ConvexPolyhedron &cell, Eigen::Vector3
 }  // namespace
 
 std::vector<Eigen::Vector3d> sample_points(const ConvexPolyhedron &cell, int count) {
-  struct Tet {
-    Eigen::Vector3d b, c, d;
-  };
   const Eigen::Vector3d &g = cell.centroid();
-  std::vector<Tet> tets;
-  std::vector<double> cumulative;
-  double total = 0.0;
-  for (const Face &f : cell.faces()) {
-    const Eigen::Vector3d &b = cell.vertices()[f.vertices[0]];
-    for (size_t i = 1; i + 1 < f.vertices.size(); ++i) {
-      const Eigen::Vector3d &c = cell.vertices()[f.vertices[i]];
-      const Eigen::Vector3d &d = cell.vertices()[f.vertices[i + 1]];
-      total += std::abs((b - g).dot((c - g).cross(d - g)));
-      tets.push_back({b, c, d});
-      cumulative.push_back(total);
-    }
-  }
+  const FaceFan fan = face_fan(cell, [&g](const Eigen::Vector3d &b, const Eigen::Vector3d &c, const Eigen::Vector3d &d) {
+    return std::abs((b - g).dot((c - g).cross(d - g)));
+  });
   std::vector<Eigen::Vector3d> points;
-  if (tets.empty()) return points;
+  if (fan.triangles.empty()) return points;
   points.reserve(static_cast<size_t>(std::max(count, 0)));
   for (int i = 0; i < count; ++i) {
     const std::array<double, 4> u = low_discrepancy(i);
-    const size_t k = std::min<size_t>(
-        static_cast<size_t>(std::upper_bound(cumulative.begin(), cumulative.end(), u[3] * total) -
-                            cumulative.begin()),
-        tets.size() - 1);
-    points.push_back(point_in_tetrahedron(g, tets[k].b, tets[k].c, tets[k].d, u[0], u[1], u[2]));
+    const std::array<Eigen::Vector3d, 3> &t = fan.triangles[fan.pick(u[3])];
+    points.push_back(point_in_tetrahedron(g, t[0], t[1], t[2], u[0], u[1], u[2]));
+  }
+  return points;
+}
+
+std::vector<Eigen::Vector3d> fibonacci_directions(int n) {
+  std::vector<Eigen::Vector3d> u;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < n; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / n;
+    const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+    u.emplace_back(r * std::cos(golden * i), r * std::sin(golden * i), z);
+  }
+  return u;
+}
+
+std::vector<Eigen::Vector3d> surface_sample_points(const ConvexPolyhedron &cell, int count) {
+  const FaceFan fan = face_fan(cell, [](const Eigen::Vector3d &a, const Eigen::Vector3d &b, const Eigen::Vector3d &c) {
+    return (b - a).cross(c - a).norm();
+  });
+  std::vector<Eigen::Vector3d> points;
+  if (fan.triangles.empty()) return points;
+  points.reserve(static_cast<size_t>(std::max(count, 0)));
+  for (int i = 0; i < count; ++i) {
+    const std::array<double, 4> u = low_discrepancy(i);
+    const std::array<Eigen::Vector3d, 3> &t = fan.triangles[fan.pick(u[2])];
+    double a = u[0], b = u[1];
+    if (a + b > 1.0) a = 1.0 - a, b = 1.0 - b;  // fold the unit square onto the triangle
+    points.push_back(t[0] + a * (t[1] - t[0]) + b * (t[2] - t[0]));
   }
   return points;
 }
@@ -198,6 +242,175 @@ std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
     spheres.push_back({best->centre, best->radius});
   }
   return spheres;
+}
+
+std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
+                                 const std::function<double(const Eigen::Vector3d &)> &room) {
+  if (n_spheres < 1)
+    throw std::runtime_error("fill_surface: n_spheres is " + std::to_string(n_spheres) +
+                             "; a clump needs at least 1 sphere");
+  const double size = cell.equivalent_diameter();
+  const double margin = 1e-9 * std::cbrt(std::abs(cell.volume()));
+  const auto radius_at = [&](const Eigen::Vector3d &x) {
+    return (room ? std::min(cell.inscribed_radius(x), room(x)) : cell.inscribed_radius(x)) - margin;
+  };
+  std::vector<Sphere> spheres = fill_within(cell, std::max(1, n_spheres / 8), room);
+  if (spheres.empty()) return spheres;
+  const int budget = n_spheres - static_cast<int>(spheres.size());
+  if (budget == 0) return spheres;
+
+  // Targets: vertices, edge points and face points, each with the direction into the cell.
+  struct Target {
+    Eigen::Vector3d x, inward;
+  };
+  std::vector<Target> targets;
+  const std::vector<Eigen::Vector3d> &vertices = cell.vertices();
+  std::vector<Eigen::Vector3d> vertex_normal(vertices.size(), Eigen::Vector3d::Zero());
+  std::map<std::pair<int, int>, Eigen::Vector3d> edge_normal;
+  for (const Face &f : cell.faces())
+    for (size_t i = 0; i < f.vertices.size(); ++i) {
+      const int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
+      vertex_normal[static_cast<size_t>(a)] += f.plane.normal;
+      auto [it, fresh] = edge_normal.try_emplace({std::min(a, b), std::max(a, b)}, f.plane.normal);
+      if (!fresh) it->second += f.plane.normal;
+    }
+  for (size_t v = 0; v < vertices.size(); ++v)
+    targets.push_back({vertices[v], -vertex_normal[v].normalized()});
+  const double spacing = size / (4.0 * std::sqrt(static_cast<double>(n_spheres)));
+  for (const auto &[edge, normal] : edge_normal) {
+    const Eigen::Vector3d &a = vertices[static_cast<size_t>(edge.first)];
+    const Eigen::Vector3d &b = vertices[static_cast<size_t>(edge.second)];
+    const int pieces = std::max(1, static_cast<int>(std::ceil((b - a).norm() / spacing)));
+    for (int k = 1; k < pieces; ++k)
+      targets.push_back({a + (b - a) * (static_cast<double>(k) / pieces), -normal.normalized()});
+  }
+  for (const Eigen::Vector3d &x : surface_sample_points(cell, std::max(64, 16 * n_spheres))) {
+    const Face *nearest = &cell.faces().front();
+    for (const Face &f : cell.faces())
+      if (std::abs(f.plane.signed_distance(x)) < std::abs(nearest->plane.signed_distance(x))) nearest = &f;
+    targets.push_back({x, -nearest->plane.normal});
+  }
+
+  // Candidates: along each target's inward direction, and on the medial axis.
+  std::vector<Sphere> candidates;
+  const auto add = [&](const Eigen::Vector3d &x) {
+    const double r = radius_at(x);
+    if (r > 0.0) candidates.push_back({x, r});
+  };
+  for (const Target &t : targets)
+    for (int k = 2; k <= 9; ++k) add(t.x + std::ldexp(size, -k) * t.inward);
+  for (const Eigen::Vector3d &x : sample_points(cell, std::max(128, 8 * n_spheres)))
+    add(towards_medial_axis(cell, x));
+
+  // gap(c, t): how far target t lies outside candidate c; reach(t): the least over candidates and
+  // the core, what a target can at best come within.
+  const size_t n_targets = targets.size();
+  const auto gap_to = [&](const Sphere &s, const Target &t) {
+    return static_cast<float>((t.x - s.centre).norm() - s.radius);
+  };
+  std::vector<float> gap(candidates.size() * n_targets);
+  std::vector<float> reach(n_targets, std::numeric_limits<float>::infinity());
+  std::vector<float> core_gap(n_targets, std::numeric_limits<float>::infinity());
+  for (size_t t = 0; t < n_targets; ++t) {
+    for (const Sphere &s : spheres) core_gap[t] = std::min(core_gap[t], gap_to(s, targets[t]));
+    reach[t] = core_gap[t];
+    for (size_t c = 0; c < candidates.size(); ++c) {
+      gap[c * n_targets + t] = gap_to(candidates[c], targets[t]);
+      reach[t] = std::min(reach[t], gap[c * n_targets + t]);
+    }
+  }
+
+  // The greedy cover of every target to within g of its reach: the chosen candidates, or none
+  // when it needs more than the budget.
+  const size_t words = (n_targets + 63) / 64;
+  std::vector<std::uint64_t> holds(candidates.size() * words);
+  const auto cover = [&](float g, std::vector<size_t> &chosen) {
+    chosen.clear();
+    std::fill(holds.begin(), holds.end(), 0);
+    std::vector<std::uint64_t> open(words, 0);
+    size_t left = 0;
+    for (size_t t = 0; t < n_targets; ++t)
+      if (core_gap[t] > reach[t] + g) open[t / 64] |= std::uint64_t{1} << (t % 64), ++left;
+    for (size_t c = 0; c < candidates.size(); ++c)
+      for (size_t t = 0; t < n_targets; ++t)
+        if (gap[c * n_targets + t] <= reach[t] + g) holds[c * words + t / 64] |= std::uint64_t{1} << (t % 64);
+    const std::vector<std::uint64_t> must = open;
+    const auto gain_of = [&](size_t c) {
+      size_t gain = 0;
+      for (size_t w = 0; w < words; ++w) gain += static_cast<size_t>(__builtin_popcountll(holds[c * words + w] & open[w]));
+      return gain;
+    };
+    // Lazy greedy: the most new targets (ties: the larger sphere, then the first); a gain only
+    // shrinks as targets get covered, so a stale gain bounds the true one from above.
+    struct Key {
+      size_t gain;
+      double radius;
+      size_t index;
+      bool operator<(const Key &o) const {
+        if (gain != o.gain) return gain < o.gain;
+        if (radius != o.radius) return radius < o.radius;
+        return index > o.index;
+      }
+    };
+    std::priority_queue<Key> queue;
+    for (size_t c = 0; c < candidates.size(); ++c)
+      if (const size_t gain = gain_of(c); gain > 0) queue.push({gain, candidates[c].radius, c});
+    while (left > 0) {
+      if (static_cast<int>(chosen.size()) == 2 * budget || queue.empty()) return false;
+      Key top = queue.top();
+      queue.pop();
+      top.gain = gain_of(top.index);
+      if (top.gain == 0) continue;
+      if (!queue.empty() && top < queue.top()) {
+        queue.push(top);
+        continue;
+      }
+      for (size_t w = 0; w < words; ++w) open[w] &= ~holds[top.index * words + w];
+      left -= top.gain;
+      chosen.push_back(top.index);
+    }
+    // Drop picks whose targets the others cover too, the earliest (most general) kept longest.
+    for (size_t k = chosen.size(); k-- > 0 && static_cast<int>(chosen.size()) > 0;) {
+      std::vector<std::uint64_t> others(words, 0);
+      for (size_t j = 0; j < chosen.size(); ++j)
+        if (j != k)
+          for (size_t w = 0; w < words; ++w) others[w] |= holds[chosen[j] * words + w];
+      bool redundant = true;
+      for (size_t w = 0; w < words && redundant; ++w) redundant = (must[w] & ~others[w]) == 0;
+      if (redundant) chosen.erase(chosen.begin() + static_cast<std::ptrdiff_t>(k));
+    }
+    return static_cast<int>(chosen.size()) <= budget;
+  };
+  float high = 0.0f;
+  for (size_t t = 0; t < n_targets; ++t) high = std::max(high, core_gap[t] - reach[t]);
+  std::vector<size_t> chosen, best_chosen;
+  float low = 0.0f;
+  if (cover(low, chosen)) {
+    best_chosen = chosen;
+  } else {
+    for (int iteration = 0; iteration < 24 && high - low > 1e-4f * static_cast<float>(size); ++iteration) {
+      const float mid = 0.5f * (low + high);
+      if (cover(mid, chosen)) {
+        high = mid;
+        best_chosen = chosen;
+      } else {
+        low = mid;
+      }
+    }
+  }
+  for (const size_t c : best_chosen) spheres.push_back(candidates[c]);
+  return spheres;
+}
+
+ClumpMethod parse_clump_method(const std::string &keyword, const std::string &text) {
+  if (text == "cover") return ClumpMethod::cover;
+  if (text == "surface") return ClumpMethod::surface;
+  throw std::invalid_argument("keyword " + keyword + ": '" + text + "' is not allowed; allowed are cover, surface");
+}
+
+std::vector<Sphere> fill_by(ClumpMethod method, const ConvexPolyhedron &cell, int n_spheres,
+                            const std::function<double(const Eigen::Vector3d &)> &room) {
+  return method == ClumpMethod::surface ? fill_surface(cell, n_spheres, room) : fill_within(cell, n_spheres, room);
 }
 
 ClumpQuality clump_quality(const ConvexPolyhedron &cell, const std::vector<Sphere> &spheres,

@@ -8,6 +8,7 @@
 #include "model/polyhedron.h"
 
 #include <functional>
+#include <string>
 #include <vector>
 
 namespace crush {
@@ -32,6 +33,31 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres);
 std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
                                 const std::function<double(const Eigen::Vector3d &)> &room);
 
+// Surface-reaching cover (docs/model.md §3.6): spheres that bring every point of the cell's
+// surface, its vertices and edges included, as close to the clump as n_spheres allow. A core of
+// max(1, n/8) spheres of the greedy maximum cover (fill_within) keeps the clump solid inside; the
+// rest is a greedy set cover of surface targets (the vertices, points along the edges at most
+// size/(4√n) apart, and max(64, 16·n) points spread over the faces) by candidate spheres: centres
+// along each target's inward bisector (the negative sum of its faces' normals) at depths size·2⁻ᵏ,
+// k = 2..9, and on the medial axis, each with the largest radius the cell (and room(x)) allows.
+// A target is covered when it lies within g of a sphere beyond the least any candidate reaches;
+// g is the smallest, found by bisection, whose cover (picks that others make redundant dropped)
+// needs no more spheres than are left. Radii are shrunk like fill()'s, so every sphere lies
+// strictly inside. Deterministic; returns at most n_spheres spheres (none when no point has room).
+// Throws std::runtime_error for n_spheres < 1.
+std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
+                                 const std::function<double(const Eigen::Vector3d &)> &room = nullptr);
+
+// How a clump is built (keywords `clump` of crush/feed, `fragment_clump` of fix breakage/tavares):
+// `cover`, the greedy maximum cover of the volume (fill_within); `surface`, the surface-reaching
+// cover (fill_surface).
+enum class ClumpMethod { cover, surface };
+// "cover" or "surface"; throws std::invalid_argument naming the keyword otherwise.
+ClumpMethod parse_clump_method(const std::string &keyword, const std::string &text);
+// The clump of the cell by that method, every sphere limited by room(x) when given.
+std::vector<Sphere> fill_by(ClumpMethod method, const ConvexPolyhedron &cell, int n_spheres,
+                            const std::function<double(const Eigen::Vector3d &)> &room);
+
 struct ClumpQuality {
   double coverage = 0.0;             // fraction of the cell's volume inside the union of spheres
   double largest_surface_gap = 0.0;  // max over the cell's surface of the distance to the clump
@@ -46,6 +72,13 @@ ClumpQuality clump_quality(const ConvexPolyhedron &cell, const std::vector<Spher
 // number (a low-discrepancy sequence in 4-D) to pick a tetrahedron of the centroid fan by volume
 // and a point inside it. Deterministic.
 std::vector<Eigen::Vector3d> sample_points(const ConvexPolyhedron &cell, int count);
+
+// n unit vectors spread evenly over the sphere (a Fibonacci lattice). Deterministic.
+std::vector<Eigen::Vector3d> fibonacci_directions(int n);
+
+// Points spread uniformly over the cell's surface, by the same sequence: a face triangle by area,
+// a point inside it. Deterministic.
+std::vector<Eigen::Vector3d> surface_sample_points(const ConvexPolyhedron &cell, int count);
 
 }  // namespace crush
 

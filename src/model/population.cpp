@@ -49,12 +49,12 @@ long long Population::add_body(long long parent, int generation, const ConvexPol
 }
 
 long long Population::feed(const ConvexPolyhedron &shape, double density, int spheres,
-                           int atom_type, const Pose &pose) {
+                           int atom_type, const Pose &pose, ClumpMethod method) {
   const MassProperties mp = shape.mass_properties(density);
   const Eigen::Matrix3d axes = right_handed(mp.principal_axes);
   const ConvexPolyhedron principal =
       shape.transformed(axes.transpose(), -axes.transpose() * mp.centroid);
-  const std::vector<Sphere> clump = fill_within(principal, spheres, nullptr);
+  const std::vector<Sphere> clump = fill_by(method, principal, spheres, nullptr);
   NewBody body;
   body.id = add_body(0, 0, principal, mp.mass, clump);
   feed_mass_ += mp.mass;

@@ -112,10 +112,10 @@ class Population {
   Population() = default;
   Population(Parameters parameters, FragmentOptions options, long long seed);
 
-  // A fed particle: its shape in any frame, placed by `pose` (that frame in space). The body is
-  // created at the next exchange; returns its id.
+  // A fed particle: its shape in any frame, placed by `pose` (that frame in space), its clump
+  // `spheres` spheres built by `clump`. The body is created at the next exchange; returns its id.
   long long feed(const ConvexPolyhedron &shape, double density, int spheres, int atom_type,
-                 const Pose &pose);
+                 const Pose &pose, ClumpMethod clump = ClumpMethod::cover);
   // A sphere of the simulation that becomes a body (the polyhedron inscribed in it, size its
   // diameter). It exists already; returns its id.
   long long adopt_sphere(double radius, double mass);

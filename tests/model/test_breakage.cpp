@@ -153,6 +153,48 @@ TEST(Breakage, InscribedPolyhedronStaysInsideTheSphere) {
   EXPECT_GT(p.volume(), 0.8 * 4.0 / 3.0 * M_PI * 1e-6);
 }
 
+// fragment_clump surface: the count follows the fragment's size (the parent's largest surface
+// distance at every size), every sphere stays in its cell and clear of the parent's contact
+// partner and of the walls near it, and mass and inertia are the cells' own.
+TEST(Breakage, SurfaceClumpsKeepTheRoomAndTheCellsMassAndInertia) {
+  FragmentOptions options;
+  options.clump = ClumpMethod::surface;
+  options.spheres = 40;
+  EXPECT_EQ(fragment_sphere_count(options, 0.01, 0.02, 40), 10);   // 40 · (1/2)²
+  EXPECT_EQ(fragment_sphere_count(options, 0.02, 0.02, 60), 40);   // at most `spheres`
+  EXPECT_EQ(fragment_sphere_count(options, 0.002, 0.02, 40), 4);   // at least 4
+  FragmentOptions cover;
+  EXPECT_EQ(fragment_sphere_count(cover, 0.002, 0.02, 40), 8);     // cover: always `spheres`
+
+  Parameters p;
+  p.min_size = 2e-3;
+  BreakingBody body = box_body(4, 900.0);
+  body.clump = fill_surface(body.shape, 40);
+  const HeldContact held = face_contact(5e-5, 0.005, 1.0);
+  body.contacts = {held};
+  const Plane wall{{0.0, -1.0, 0.0}, -0.008};  // free side y <= 0.008: the body reaches 1 mm beyond
+  body.walls = {wall};
+  const BreakageOutcome out = break_body(p, options, body, 5);
+  ASSERT_GE(out.fragments.size(), 2u);
+  const double density = body.mass / body.shape.volume();
+  const double size = volume_equivalent_size(body.shape.volume());
+  for (const FragmentBody &f : out.fragments) {
+    const size_t own = f.spheres.size() - static_cast<size_t>(f.held_contacts);
+    EXPECT_LE(own, static_cast<size_t>(fragment_sphere_count(options, f.size, size, 40)));
+    for (size_t k = 0; k < own; ++k) {
+      const Sphere &s = f.spheres[k];
+      EXPECT_GT(f.shape.inscribed_radius(s.centre), s.radius);
+      const Eigen::Vector3d centre = f.offset + f.axes * s.centre;
+      EXPECT_LE(centre.x() + s.radius, held.point.x() - held.overlap + 1e-12);
+      EXPECT_LE(s.radius, wall.signed_distance(centre) + 1e-12);
+    }
+    const MassProperties cell = f.shape.mass_properties(density);
+    EXPECT_NEAR(f.mass, cell.mass, 1e-12 * f.mass);
+    EXPECT_TRUE(f.moments.isApprox(cell.principal_moments, 1e-9));
+  }
+  EXPECT_NEAR(outcome_mass(out), body.mass, 1e-12 * body.mass);
+}
+
 }  // namespace
 }  // namespace crush::tavares
 

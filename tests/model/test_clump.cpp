@@ -18,6 +18,28 @@ void expect_inside(const ConvexPolyhedron &cell, const std::vector<Sphere> &sphe
   }
 }
 
+// 30 points on an ellipsoid of semi-axes 20, 12 and 8 mm (fixed seed): a parent to split.
+std::vector<Eigen::Vector3d> ellipsoid_points() {
+  std::mt19937_64 rng(17);
+  std::vector<Eigen::Vector3d> points;
+  for (int i = 0; i < 30; ++i) {
+    Eigen::Vector3d u;
+    for (int a = 0; a < 3; ++a) u[a] = static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5;
+    points.push_back(Eigen::Vector3d(0.02, 0.012, 0.008).cwiseProduct(u.normalized()));
+  }
+  return points;
+}
+
+// No sphere of one clump overlaps a sphere of another.
+void expect_apart(const std::vector<std::vector<Sphere>> &clumps) {
+  for (size_t i = 0; i < clumps.size(); ++i)
+    for (size_t j = i + 1; j < clumps.size(); ++j)
+      for (const Sphere &a : clumps[i])
+        for (const Sphere &b : clumps[j])
+          EXPECT_GT((a.centre - b.centre).norm(), a.radius + b.radius)
+              << "fragments " << i << " and " << j << " overlap";
+}
+
 TEST(Clump, OneSphereInACubeIsTheInscribedSphere) {
   const ConvexPolyhedron cube = ConvexPolyhedron::box({0, 0, 0}, {1, 1, 1});
   const std::vector<Sphere> one = fill(cube, 1);
@@ -64,13 +86,7 @@ TEST(Clump, MoreSpheresCoverMoreOfAnElongatedBox) {
 }
 
 TEST(Clump, SiblingFragmentsNeverOverlap) {
-  std::mt19937_64 rng(17);
-  std::vector<Eigen::Vector3d> points;
-  for (int i = 0; i < 30; ++i) {
-    Eigen::Vector3d u;
-    for (int a = 0; a < 3; ++a) u[a] = static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5;
-    points.push_back(Eigen::Vector3d(0.02, 0.012, 0.008).cwiseProduct(u.normalized()));
-  }
+  const std::vector<Eigen::Vector3d> points = ellipsoid_points();
   const ConvexPolyhedron parent = ConvexPolyhedron::from_points(points);
   std::vector<double> volumes;
   for (int i = 1; i <= 30; ++i) volumes.push_back(std::sqrt(double(i)));
@@ -84,12 +100,50 @@ TEST(Clump, SiblingFragmentsNeverOverlap) {
     coverage += clump_quality(cell, clumps.back(), 2000).coverage;
   }
   EXPECT_GT(coverage / cells.size(), 0.4) << "mean coverage of 8-sphere clumps";
-  for (size_t i = 0; i < clumps.size(); ++i)
-    for (size_t j = i + 1; j < clumps.size(); ++j)
-      for (const Sphere &a : clumps[i])
-        for (const Sphere &b : clumps[j])
-          EXPECT_GT((a.centre - b.centre).norm(), a.radius + b.radius)
-              << "fragments " << i << " and " << j << " overlap";
+  expect_apart(clumps);
+}
+
+// The surface-reaching clumps of a Voronoi split stay strictly inside their cells, so siblings
+// never overlap, and they reach their cells' surfaces closer than the volume cover does.
+TEST(Clump, SurfaceClumpsOfSiblingFragmentsNeverOverlap) {
+  const std::vector<Eigen::Vector3d> points = ellipsoid_points();
+  const ConvexPolyhedron parent = ConvexPolyhedron::from_points(points);
+  std::vector<double> volumes;
+  for (int i = 1; i <= 12; ++i) volumes.push_back(std::sqrt(double(i)));
+  const std::vector<ConvexPolyhedron> cells = split(parent, volumes, points[0], 5u);
+  std::vector<std::vector<Sphere>> clumps;
+  double gap_surface = 0.0, gap_cover = 0.0;
+  for (const ConvexPolyhedron &cell : cells) {
+    clumps.push_back(fill_surface(cell, 12));
+    ASSERT_GE(clumps.back().size(), 10u);
+    ASSERT_LE(clumps.back().size(), 12u);
+    expect_inside(cell, clumps.back());
+    gap_surface += clump_quality(cell, clumps.back(), 100).largest_surface_gap / cell.equivalent_diameter();
+    gap_cover += clump_quality(cell, fill(cell, 12), 100).largest_surface_gap / cell.equivalent_diameter();
+  }
+  EXPECT_LT(gap_surface, 0.8 * gap_cover) << "mean largest gap of the surface clumps against the cover";
+  expect_apart(clumps);
+}
+
+TEST(Clump, SurfaceClumpKeepsToItsRoomAndNamesABadCount) {
+  const ConvexPolyhedron cube = ConvexPolyhedron::box({0, 0, 0}, {1, 1, 1});
+  // Room: nothing beyond the plane x = 0.7 (a partner there).
+  const auto room = [](const Eigen::Vector3d &x) { return 0.7 - x.x(); };
+  const std::vector<Sphere> spheres = fill_surface(cube, 16, room);
+  ASSERT_FALSE(spheres.empty());
+  for (const Sphere &s : spheres) EXPECT_LE(s.centre.x() + s.radius, 0.7);
+  expect_inside(cube, spheres);
+  const std::vector<Sphere> again = fill_surface(cube, 16, room);
+  ASSERT_EQ(again.size(), spheres.size());
+  for (size_t i = 0; i < spheres.size(); ++i) EXPECT_EQ(again[i].centre, spheres[i].centre);
+  EXPECT_THROW(fill_surface(cube, 0), std::runtime_error);
+  EXPECT_EQ(parse_clump_method("clump", "surface"), ClumpMethod::surface);
+  try {
+    parse_clump_method("fragment_clump", "medial");
+    FAIL() << "no error for an unknown method";
+  } catch (const std::invalid_argument &e) {
+    EXPECT_NE(std::string(e.what()).find("keyword fragment_clump: 'medial'"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Clump, DeterministicAndBadCountNamed) {

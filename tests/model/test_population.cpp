@@ -54,6 +54,30 @@ std::map<long long, Motion> motion_of(const ReplacementPlan &plan) {
   return out;
 }
 
+// The surface-reaching clump changes the contact shape only: mass, centre and inertia are the
+// polyhedron's either way.
+TEST(Population, FedBodyOfASurfaceClumpHasThePolyhedronsMassAndInertia) {
+  Population pop = population();
+  Pose pose;
+  pose.centre = {0.1, 0.2, 0.3};
+  const long long cover = pop.feed(kBox, 2700.0, 20, 1, pose);
+  const long long surface = pop.feed(kBox, 2700.0, 20, 1, pose, ClumpMethod::surface);
+  ASSERT_EQ(pop.pending().size(), 2u);
+  const NewBody &a = pop.pending()[0], &b = pop.pending()[1];
+  EXPECT_EQ(a.id, cover);
+  EXPECT_EQ(b.id, surface);
+  const MassProperties exact = kBox.mass_properties(2700.0);
+  for (const NewBody *body : {&a, &b}) {
+    EXPECT_NEAR(body->mass, exact.mass, 1e-12 * exact.mass);
+    EXPECT_TRUE(body->moments.isApprox(exact.principal_moments, 1e-12));
+    EXPECT_TRUE(body->pose.centre.isApprox(pose.centre, 1e-12));
+  }
+  EXPECT_LE(b.spheres.size(), 20u);
+  const ConvexPolyhedron &principal = pop.bodies().at(surface).shape;
+  EXPECT_LT(clump_quality(principal, b.spheres).largest_surface_gap,
+            clump_quality(principal, a.spheres).largest_surface_gap);
+}
+
 TEST(Population, FedBodyHasTheMassOfItsShapeAndAStrengthFromItsSizeDistribution) {
   Population pop = population();
   const long long id = fed_body(pop);

@@ -41,6 +41,8 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "series_dt|-var series_dt 0|run_until_rest: variable series_dt: 0 is not allowed. allowed is > 0 s"
   "breakage|-var breakage maybe|feed.in: variable breakage: 'maybe' is not allowed. allowed are yes, no"
   "fragment_fill|-var fragment_fill sphere|feed.in: variable fragment_fill: 'sphere' is not allowed. allowed are cell, clump"
+  "feed_clump|-var feed_clump medial|feed.in: variable feed_clump: 'medial' is not allowed. allowed are cover, surface"
+  "fragment_clump|-var fragment_clump medial|feed.in: variable fragment_clump: 'medial' is not allowed. allowed are cover, surface"
   "inherited|-var inherited all|feed.in: variable inherited: 'all' is not allowed. allowed are discount, count"
   "t10_norm|-var t10_norm impact|feed.in: variable t10_norm: 'impact' is not allowed. allowed are e50b, fracture, dimensional"
   "spheres|-var spheres 0|feed.in: variable spheres: 0 is not allowed. allowed is an integer from 1 to 1000"
