@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <boost/math/distributions/chi_squared.hpp>
+#include <boost/math/distributions/normal.hpp>
 #include <boost/math/distributions/students_t.hpp>
 #include <boost/math/quadrature/gauss.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
@@ -26,8 +27,15 @@ using tavares::StrengthDistribution;
 using tavares::T10Normalisation;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kZ975 = 1.959963984540054;   // standard normal 97.5 % quantile
-constexpr double kChi2Half = 1.920729410347062;  // χ²₁(0.95) / 2
+// χ²₁(0.95) / 2, the drop of the log-likelihood at the ends of a 95 % profile-likelihood interval
+// (Boost's quantile gives the next double up; this literal keeps the intervals as they were).
+constexpr double kChi2Half = 1.920729410347062;
+
+// The standard normal 97.5 % quantile (1.95996...), for 95 % intervals.
+double normal_quantile_975() {
+  static const double z = boost::math::quantile(boost::math::normal(), 0.975);
+  return z;
+}
 
 std::string number(double value) { return number_text(value, 6); }
 
@@ -188,35 +196,77 @@ double strength_log_likelihood(const Parameters &parameters, const std::vector<S
   return sum;
 }
 
-StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const StrengthFitOptions &options) {
-  const auto &names = strength_parameter_names();
+namespace {
+
+// The search box of the strength fit in θ (docs/calibration.md): wide enough that an optimum on
+// it means the data do not determine the parameter, not a limit of the search.
+constexpr double kLogEInfBelow = 8.0;   // E∞ from e^-8 of the weakest particle's energy ...
+constexpr double kLogEInfAbove = 3.0;   // ... to e^3 of the strongest's
+constexpr double kD0Below = 1e-4;       // d0 from 1e-4 of the smallest size ...
+constexpr double kD0Above = 100.0;      // ... to 100 times the largest
+constexpr double kPhiLow = 0.05, kPhiHigh = 8.0;
+constexpr double kSigma2Low = 1e-5, kSigma2High = 20.0;
+constexpr double kEmaxExcessLow = 1e-3, kEmaxExcessHigh = 1e4;  // Emax/E50 − 1
+// The starting σ² from the spread of ln E*, kept in a range the optimiser leaves easily.
+constexpr double kSigma2StartLow = 1e-4, kSigma2StartHigh = 10.0;
+// Step of the central-difference Hessian in θ (log coordinates: 0.1 % of a value).
+constexpr double kHessianStep = 1e-3;
+// An optimum closer than this fraction of the search interval to an end is on the bound.
+constexpr double kAtBound = 1e-6;
+
+void check_strength_data(const std::vector<StrengthRecord> &data) {
   for (const StrengthRecord &r : data)
     if (!(r.size > 0.0) || !(r.energy > 0.0) || !std::isfinite(r.size) || !std::isfinite(r.energy))
       throw std::invalid_argument("strength fit: size and fracture energy must be finite and > 0 (size " +
                                   number(r.size) + " m, energy " + number(r.energy) + " J/kg" +
                                   (r.line ? ", line " + std::to_string(r.line) : std::string()) + ")");
+}
+
+// The held values, checked; d0 = 0 holds φ too (it does nothing then).
+std::array<std::optional<double>, kStrengthParameters> checked_fixed(const StrengthFitOptions &options) {
   std::array<std::optional<double>, kStrengthParameters> fixed = options.fixed;
   for (int i = 0; i < kStrengthParameters; ++i) {
     if (!fixed[i]) continue;
     const double v = *fixed[i];
     const bool ok = i == kD0 || i == kPhi ? v >= 0.0 : (i == kEmaxRatio ? v > 1.0 : v > 0.0);
     if (!ok || !std::isfinite(v))
-      throw std::invalid_argument("strength fit: fixed " + names[i] + " = " + number(v) +
+      throw std::invalid_argument("strength fit: fixed " + strength_parameter_names()[i] + " = " + number(v) +
                                   " is not allowed (e_inf, sigma2 > 0; d0, phi >= 0; emax_ratio > 1)");
   }
-  if (fixed[kD0] && *fixed[kD0] == 0.0 && !fixed[kPhi]) fixed[kPhi] = 1.0;  // φ does nothing then
+  if (fixed[kD0] && *fixed[kD0] == 0.0 && !fixed[kPhi]) fixed[kPhi] = 1.0;
+  return fixed;
+}
 
-  // Size classes: records of exactly the same size.
-  std::map<double, std::vector<double>> by_size;
-  for (const StrengthRecord &r : data) by_size[r.size].push_back(r.energy);
+// The strength fit as a minimisation over the free parameters in θ.
+struct StrengthProblem {
+  const std::vector<StrengthRecord> &data;
+  std::array<std::optional<double>, kStrengthParameters> fixed;
+  std::map<double, std::vector<double>> by_size;  // size classes: records of exactly the same size
+  std::vector<int> free;                          // StrengthIndex of each free parameter
+  std::vector<double> lb, ub;                     // their search box in θ
+  Parameters held;                                // limestone defaults with the fixed values
+
+  int k() const { return static_cast<int>(free.size()); }
+  Parameters full(const std::vector<double> &theta) const {
+    Parameters q = held;
+    for (int j = 0; j < k(); ++j) set_strength(q, free[j], from_theta(free[j], theta[j]));
+    return q;
+  }
+  double objective(const std::vector<double> &theta) const { return strength_objective(full(theta), data); }
+};
+
+StrengthProblem strength_problem(const std::vector<StrengthRecord> &data, const StrengthFitOptions &options) {
+  check_strength_data(data);
+  StrengthProblem problem{data, checked_fixed(options), {}, {}, {}, {}, {}};
+  const auto &fixed = problem.fixed;
+  for (const StrengthRecord &r : data) problem.by_size[r.size].push_back(r.energy);
   const int size_law_free = !fixed[kEInf] + !fixed[kD0] + !fixed[kPhi];
-  std::vector<int> free;
   for (int i = 0; i < kStrengthParameters; ++i)
-    if (!fixed[i]) free.push_back(i);
-  const int k = static_cast<int>(free.size());
-  if (static_cast<int>(by_size.size()) < size_law_free)
+    if (!fixed[i]) problem.free.push_back(i);
+  const int k = problem.k();
+  if (static_cast<int>(problem.by_size.size()) < size_law_free)
     throw std::invalid_argument(
-        "strength fit: " + std::to_string(by_size.size()) + " size class(es) cannot determine " +
+        "strength fit: " + std::to_string(problem.by_size.size()) + " size class(es) cannot determine " +
         std::to_string(size_law_free) +
         " free parameters of E50(d) = E∞[1 + (d0/d)^φ]; test at least that many sizes or fix some "
         "of e_inf, d0, phi");
@@ -224,94 +274,92 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
     throw std::invalid_argument("strength fit: " + std::to_string(data.size()) +
                                 " particles are too few for " + std::to_string(k) +
                                 " free parameters (at least " + std::to_string(2 * k + 2) + ")");
-
   double e_lo = data[0].energy, e_hi = data[0].energy;
   for (const StrengthRecord &r : data) e_lo = std::min(e_lo, r.energy), e_hi = std::max(e_hi, r.energy);
-  const double d_min = by_size.begin()->first, d_max = by_size.rbegin()->first;
-
+  const double d_min = problem.by_size.begin()->first, d_max = problem.by_size.rbegin()->first;
   std::vector<double> lower(kStrengthParameters), upper(kStrengthParameters);
-  lower[kEInf] = std::log(e_lo) - 8.0, upper[kEInf] = std::log(e_hi) + 3.0;
-  lower[kD0] = std::log(d_min * 1e-4), upper[kD0] = std::log(d_max * 100.0);
-  lower[kPhi] = 0.05, upper[kPhi] = 8.0;
-  lower[kSigma2] = std::log(1e-5), upper[kSigma2] = std::log(20.0);
-  lower[kEmaxRatio] = std::log(1e-3), upper[kEmaxRatio] = std::log(1e4);
-
-  Parameters p;  // limestone defaults for anything not fitted
+  lower[kEInf] = std::log(e_lo) - kLogEInfBelow, upper[kEInf] = std::log(e_hi) + kLogEInfAbove;
+  lower[kD0] = std::log(d_min * kD0Below), upper[kD0] = std::log(d_max * kD0Above);
+  lower[kPhi] = kPhiLow, upper[kPhi] = kPhiHigh;
+  lower[kSigma2] = std::log(kSigma2Low), upper[kSigma2] = std::log(kSigma2High);
+  lower[kEmaxRatio] = std::log(kEmaxExcessLow), upper[kEmaxRatio] = std::log(kEmaxExcessHigh);
+  for (int i : problem.free) problem.lb.push_back(lower[i]), problem.ub.push_back(upper[i]);
   for (int i = 0; i < kStrengthParameters; ++i)
-    if (fixed[i]) set_strength(p, i, *fixed[i]);
+    if (fixed[i]) set_strength(problem.held, i, *fixed[i]);
+  return problem;
+}
 
-  StrengthFit fit;
-  const auto full = [&](const std::vector<double> &theta) {
-    Parameters q = p;
-    for (int j = 0; j < k; ++j) set_strength(q, free[j], from_theta(free[j], theta[j]));
-    return q;
-  };
-  const Objective objective = [&](const std::vector<double> &theta) {
-    return strength_objective(full(theta), data);
-  };
-  std::vector<double> lb, ub;
-  for (int i : free) lb.push_back(lower[i]), ub.push_back(upper[i]);
+// A starting point for one (d0, φ): E∞ through the median of the largest class, Emax/E50 above the
+// largest observed E/E50 and σ² from the spread of ln E*.
+std::vector<double> strength_start(const StrengthProblem &problem, double d0, double phi) {
+  const auto &fixed = problem.fixed;
+  const double d_max = problem.by_size.rbegin()->first;
+  const double median_largest = median_of(problem.by_size.rbegin()->second);
+  Parameters q = problem.held;
+  q.d0 = d0, q.phi = phi;
+  q.e_inf = fixed[kEInf] ? *fixed[kEInf] : median_largest / (1.0 + std::pow(d0 / d_max, phi));
+  double ratio_max = 1.0;
+  for (const StrengthRecord &r : problem.data) ratio_max = std::max(ratio_max, r.energy / tavares::e50_of_size(q, r.size));
+  q.emax_ratio = fixed[kEmaxRatio] ? *fixed[kEmaxRatio] : std::max(3.0, 1.3 * ratio_max);
+  if (!fixed[kSigma2]) {
+    double ss = 0.0;
+    for (const StrengthRecord &r : problem.data) {
+      const double e50 = tavares::e50_of_size(q, r.size), emax = q.emax_ratio * e50;
+      const double z = std::log(r.energy / e50) + std::log((emax - e50) / (emax - r.energy));
+      ss += z * z;
+    }
+    q.sigma2 = std::clamp(ss / problem.data.size(), kSigma2StartLow, kSigma2StartHigh);
+  }
+  std::vector<double> theta;
+  for (int i : problem.free) theta.push_back(to_theta(i, get_strength(q, i)));
+  return theta;
+}
 
-  // Starting points: size law through the class medians of the largest class, a few (d0, φ), then
-  // Emax/E50 above the largest observed E/E50 and σ² from the spread of ln E*.
-  const double median_largest = median_of(by_size.rbegin()->second);
+// The best θ: from options.start alone when given, else from a grid of 3 × 3 (d0, φ) starts
+// (BOBYQA, then Nelder–Mead from where it stopped), polished by BOBYQA.
+std::vector<double> strength_optimum(const StrengthProblem &problem, const StrengthFitOptions &options, int &evaluations) {
+  const int k = problem.k();
+  const double d_min = problem.by_size.begin()->first, d_max = problem.by_size.rbegin()->first;
+  const Objective objective = [&](const std::vector<double> &theta) { return problem.objective(theta); };
+  const auto &lb = problem.lb, &ub = problem.ub;
   std::vector<double> d0_starts = {0.1 * d_min, d_min, std::sqrt(d_min * d_max)};
   std::vector<double> phi_starts = {0.7, 1.5, 3.0};
-  if (fixed[kD0]) d0_starts = {*fixed[kD0]};
-  if (fixed[kPhi]) phi_starts = {*fixed[kPhi]};
+  if (problem.fixed[kD0]) d0_starts = {*problem.fixed[kD0]};
+  if (problem.fixed[kPhi]) phi_starts = {*problem.fixed[kPhi]};
   double best = std::numeric_limits<double>::infinity();
   std::vector<double> best_theta;
   if (k == 0) d0_starts.clear();  // nothing to fit: the fixed values are evaluated as they are
   if (options.start && k > 0) {
-    for (int i : free) best_theta.push_back(to_theta(i, get_strength(*options.start, i)));
+    for (int i : problem.free) best_theta.push_back(to_theta(i, get_strength(*options.start, i)));
     for (int j = 0; j < k; ++j) best_theta[j] = std::clamp(best_theta[j], lb[j], ub[j]);
-    minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
-    best = minimise(nlopt::LN_NELDERMEAD, objective, best_theta, lb, ub, fit.evaluations);
+    minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, evaluations);
+    best = minimise(nlopt::LN_NELDERMEAD, objective, best_theta, lb, ub, evaluations);
     d0_starts.clear();  // no other starts
   }
   for (double d0 : d0_starts)
     for (double phi : phi_starts) {
-      Parameters q = p;
-      q.d0 = d0, q.phi = phi;
-      q.e_inf = fixed[kEInf] ? *fixed[kEInf] : median_largest / (1.0 + std::pow(d0 / d_max, phi));
-      double ratio_max = 1.0;
-      for (const StrengthRecord &r : data)
-        ratio_max = std::max(ratio_max, r.energy / tavares::e50_of_size(q, r.size));
-      q.emax_ratio = fixed[kEmaxRatio] ? *fixed[kEmaxRatio] : std::max(3.0, 1.3 * ratio_max);
-      if (!fixed[kSigma2]) {
-        double ss = 0.0;
-        for (const StrengthRecord &r : data) {
-          const double e50 = tavares::e50_of_size(q, r.size), emax = q.emax_ratio * e50;
-          const double z = std::log(r.energy / e50) + std::log((emax - e50) / (emax - r.energy));
-          ss += z * z;
-        }
-        q.sigma2 = std::clamp(ss / data.size(), 1e-4, 10.0);
-      }
-      std::vector<double> theta;
-      for (int i : free) theta.push_back(to_theta(i, get_strength(q, i)));
-      double value = minimise(nlopt::LN_BOBYQA, objective, theta, lb, ub, fit.evaluations);
-      value = minimise(nlopt::LN_NELDERMEAD, objective, theta, lb, ub, fit.evaluations);
+      std::vector<double> theta = strength_start(problem, d0, phi);
+      double value = minimise(nlopt::LN_BOBYQA, objective, theta, lb, ub, evaluations);
+      value = minimise(nlopt::LN_NELDERMEAD, objective, theta, lb, ub, evaluations);
       if (value < best) best = value, best_theta = theta;
     }
-  // Polish the best.
-  if (k > 0) best = minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, fit.evaluations);
+  if (k > 0) minimise(nlopt::LN_BOBYQA, objective, best_theta, lb, ub, evaluations);
+  return best_theta;
+}
 
-  fit.parameters = full(best_theta);
-  fit.n = static_cast<int>(data.size());
-  fit.free_parameters = k;
-  fit.log_likelihood = strength_log_likelihood(fit.parameters, data);
-  fit.aic = 2.0 * k - 2.0 * fit.log_likelihood;
-
-  // Observed information: central-difference Hessian of −ℓ in θ; covariance its inverse.
+// Observed information: the central-difference Hessian of −ℓ in θ at the optimum; the covariance
+// is its inverse when it is positive definite (empty otherwise).
+Eigen::MatrixXd strength_covariance(const StrengthProblem &problem, const std::vector<double> &best_theta) {
+  const int k = problem.k();
   Eigen::MatrixXd hessian(k, k);
-  const double h = 1e-3;
-  const double f0 = objective(best_theta);
+  const double h = kHessianStep;
+  const double f0 = problem.objective(best_theta);
   for (int a = 0; a < k; ++a)
     for (int b = a; b < k; ++b) {
       auto at = [&](double da, double db) {
         std::vector<double> t = best_theta;
         t[a] += da, t[b] += db;
-        return objective(t);
+        return problem.objective(t);
       };
       const double value = a == b ? (at(h, 0) - 2.0 * f0 + at(-h, 0)) / (h * h)
                                   : (at(h, h) - at(h, -h) - at(-h, h) + at(-h, -h)) / (4.0 * h * h);
@@ -319,27 +367,35 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
     }
   const bool definite =
       k > 0 && Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(hessian).eigenvalues().minCoeff() > 0.0;
-  const Eigen::MatrixXd covariance = definite ? Eigen::MatrixXd(hessian.inverse()) : Eigen::MatrixXd();
+  return definite ? Eigen::MatrixXd(hessian.inverse()) : Eigen::MatrixXd();
+}
+
+// Values, 95 % intervals (normal in θ, mapped back) and bound notes of every parameter.
+void strength_estimates(const StrengthProblem &problem, const std::vector<double> &best_theta, StrengthFit &fit) {
+  const auto &names = strength_parameter_names();
+  const int k = problem.k();
+  const Eigen::MatrixXd covariance = strength_covariance(problem, best_theta);
+  const bool definite = covariance.size() > 0;
   if (k > 0 && !definite)
     fit.notes.push_back("the observed information is not positive definite: no confidence intervals "
                         "(the data do not determine every free parameter; fix some)");
-
   for (int i = 0; i < kStrengthParameters; ++i) {
     Estimate &e = fit.estimates[i];
     e.name = names[i];
     e.value = get_strength(fit.parameters, i);
-    e.fixed = static_cast<bool>(fixed[i]);
+    e.fixed = static_cast<bool>(problem.fixed[i]);
     e.low = e.high = e.value;
   }
+  const double z = normal_quantile_975();
   for (int j = 0; j < k; ++j) {
-    const int i = free[j];
+    const int i = problem.free[j];
+    const double lb = problem.lb[j], ub = problem.ub[j];
     Estimate &e = fit.estimates[i];
-    const double span = 1e-6 * (ub[j] - lb[j]);
-    e.at_bound = best_theta[j] - lb[j] < span || ub[j] - best_theta[j] < span;
+    const double span = kAtBound * (ub - lb);
+    e.at_bound = best_theta[j] - lb < span || ub - best_theta[j] < span;
     if (e.at_bound)
       fit.notes.push_back(names[i] + " is at the bound of its search range (" +
-                          number(from_theta(i, best_theta[j] - lb[j] < span ? lb[j] : ub[j])) +
-                          "): its interval is unreliable" +
+                          number(from_theta(i, best_theta[j] - lb < span ? lb : ub)) + "): its interval is unreliable" +
                           (i == kEmaxRatio ? std::string("; the data do not show the upper truncation, "
                                                          "consider fixing emax_ratio")
                                            : std::string()));
@@ -348,11 +404,13 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
       continue;
     }
     const double se = std::sqrt(covariance(j, j));
-    e.low = from_theta(i, best_theta[j] - kZ975 * se);
-    e.high = from_theta(i, best_theta[j] + kZ975 * se);
+    e.low = from_theta(i, best_theta[j] - z * se);
+    e.high = from_theta(i, best_theta[j] + z * se);
   }
+}
 
-  // Goodness of fit: the fitted P(E; d) against each class, and all transforms pooled.
+// Goodness of fit: the fitted P(E; d) against each class, and all transforms pooled.
+void strength_classes(const std::map<double, std::vector<double>> &by_size, StrengthFit &fit) {
   std::vector<double> pooled;
   for (auto &[size, energies] : by_size) {
     SizeClassFit c;
@@ -371,6 +429,21 @@ StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const Strength
     fit.classes.push_back(std::move(c));
   }
   fit.pooled = ks_uniform(pooled);
+}
+
+}  // namespace
+
+StrengthFit fit_strength(const std::vector<StrengthRecord> &data, const StrengthFitOptions &options) {
+  const StrengthProblem problem = strength_problem(data, options);
+  StrengthFit fit;
+  const std::vector<double> best_theta = strength_optimum(problem, options, fit.evaluations);
+  fit.parameters = problem.full(best_theta);
+  fit.n = static_cast<int>(data.size());
+  fit.free_parameters = problem.k();
+  fit.log_likelihood = strength_log_likelihood(fit.parameters, data);
+  fit.aic = 2.0 * problem.k() - 2.0 * fit.log_likelihood;
+  strength_estimates(problem, best_theta, fit);
+  strength_classes(problem.by_size, fit);
   return fit;
 }
 
@@ -463,83 +536,87 @@ double t10_model(const T10Terms &terms, double A, double b_prime) {
   return A * sum;
 }
 
-T10Fit fit_t10(const std::vector<T10Record> &data, T10Normalisation norm, const Parameters &strength) {
-  T10Fit fit;
-  fit.norm = norm;
-  fit.n = static_cast<int>(data.size());
-  if (fit.n < 3)
-    throw std::invalid_argument("t10 fit: " + std::to_string(fit.n) +
-                                " (energy, t10) pairs are too few for A and b' (at least 3)");
+namespace {
+
+// The t10 search: A in [kAMin, 100] %, b′ such that b′ times the median x is in
+// [kBxLow, kBxHigh] (from no curvature over the data to saturation at the weakest impact).
+constexpr double kAMin = 1e-9, kAMax = 100.0;
+constexpr double kBxLow = 1e-5, kBxHigh = 1e3;
+constexpr int kProfileGrid = 400;  // points of ln b′ on which A is profiled out for the start
+
+struct T10Problem {
+  const std::vector<T10Record> &data;
   std::vector<T10Terms> terms;
+  double lnb_lo = 0.0, lnb_hi = 0.0;
+  int n() const { return static_cast<int>(data.size()); }
+  double rss(double A, double b) const {
+    double sum = 0.0;
+    for (int i = 0; i < n(); ++i) {
+      const double r = data[i].t10 - t10_model(terms[i], A, b);
+      sum += r * r;
+    }
+    return sum;
+  }
+};
+
+T10Problem t10_problem(const std::vector<T10Record> &data, T10Normalisation norm, const Parameters &strength) {
+  if (data.size() < 3)
+    throw std::invalid_argument("t10 fit: " + std::to_string(data.size()) +
+                                " (energy, t10) pairs are too few for A and b' (at least 3)");
+  T10Problem problem{data, {}};
   std::vector<double> xs;
   for (const T10Record &r : data) {
     if (!(r.energy > 0.0) || !(r.t10 >= 0.0 && r.t10 <= 100.0))
       throw std::invalid_argument("t10 fit: energy must be > 0 and t10 in [0, 100] %" +
                                   (r.line ? std::string(" (line ") + std::to_string(r.line) + ")" : ""));
-    terms.push_back(t10_terms(norm, strength, r));
-    for (double x : terms.back().x) xs.push_back(x);
+    problem.terms.push_back(t10_terms(norm, strength, r));
+    for (double x : problem.terms.back().x) xs.push_back(x);
   }
   const double x_median = median_of(xs);
-  const double lnb_lo = std::log(1e-5 / x_median), lnb_hi = std::log(1e3 / x_median);
+  problem.lnb_lo = std::log(kBxLow / x_median), problem.lnb_hi = std::log(kBxHigh / x_median);
+  return problem;
+}
+
+// The start {A, ln b′}: on a grid of ln b′, A by linear least squares (the model is linear in A).
+std::vector<double> t10_start(const T10Problem &problem) {
   const auto profile = [&](double b, double &A) {
     double sy = 0.0, ff = 0.0;
-    for (int i = 0; i < fit.n; ++i) {
-      const double f = t10_model(terms[i], 1.0, b);
-      sy += f * data[i].t10, ff += f * f;
+    for (int i = 0; i < problem.n(); ++i) {
+      const double f = t10_model(problem.terms[i], 1.0, b);
+      sy += f * problem.data[i].t10, ff += f * f;
     }
-    A = std::clamp(ff > 0.0 ? sy / ff : 1.0, 1e-9, 100.0);
-    double rss = 0.0;
-    for (int i = 0; i < fit.n; ++i) {
-      const double r = data[i].t10 - t10_model(terms[i], A, b);
-      rss += r * r;
-    }
-    return rss;
+    A = std::clamp(ff > 0.0 ? sy / ff : 1.0, kAMin, kAMax);
+    return problem.rss(A, b);
   };
   double best = std::numeric_limits<double>::infinity(), best_lnb = 0.0, best_A = 1.0;
-  for (int g = 0; g <= 400; ++g) {
-    const double lnb = lnb_lo + (lnb_hi - lnb_lo) * g / 400.0;
+  for (int g = 0; g <= kProfileGrid; ++g) {
+    const double lnb = problem.lnb_lo + (problem.lnb_hi - problem.lnb_lo) * g / static_cast<double>(kProfileGrid);
     double A;
     const double rss = profile(std::exp(lnb), A);
     if (rss < best) best = rss, best_lnb = lnb, best_A = A;
   }
-  const Objective objective = [&](const std::vector<double> &v) {
-    double rss = 0.0;
-    for (int i = 0; i < fit.n; ++i) {
-      const double r = data[i].t10 - t10_model(terms[i], v[0], std::exp(v[1]));
-      rss += r * r;
-    }
-    return rss;
-  };
-  std::vector<double> v = {best_A, best_lnb};
-  int evaluations = 0;
-  fit.rss = minimise(nlopt::LN_BOBYQA, objective, v, {1e-9, lnb_lo}, {100.0, lnb_hi}, evaluations);
-  const double A = v[0], b = std::exp(v[1]);
+  return {best_A, best_lnb};
+}
 
-  double mean = 0.0;
-  for (const T10Record &r : data) mean += r.t10 / fit.n;
-  double tss = 0.0;
-  for (const T10Record &r : data) tss += (r.t10 - mean) * (r.t10 - mean);
-  fit.r2 = tss > 0.0 ? 1.0 - fit.rss / tss : kNaN;
-  fit.rmse = std::sqrt(fit.rss / fit.n);
-  fit.aic = fit.n * std::log(std::max(fit.rss, 1e-300) / fit.n) + 4.0;
-
-  // Covariance s²(JᵀJ)⁻¹, J = ∂t10/∂(A, b′).
+// 95 % intervals from the covariance s²(JᵀJ)⁻¹, J = ∂t10/∂(A, b′), Student t with n − 2 dof;
+// the predictions at the data.
+void t10_intervals(const T10Problem &problem, T10Fit &fit) {
+  const double A = fit.A.value, b = fit.b_prime.value;
   Eigen::MatrixXd J(fit.n, 2);
   for (int i = 0; i < fit.n; ++i) {
+    const T10Terms &terms = problem.terms[i];
     double dA = 0.0, db = 0.0;
-    for (std::size_t j = 0; j < terms[i].x.size(); ++j) {
-      const double x = terms[i].x[j], w = terms[i].weights[j];
+    for (std::size_t j = 0; j < terms.x.size(); ++j) {
+      const double x = terms.x[j], w = terms.weights[j];
       dA += w * -std::expm1(-b * x);
       db += w * A * x * std::exp(-b * x);
     }
     J(i, 0) = dA, J(i, 1) = db;
-    fit.predicted.push_back(t10_model(terms[i], A, b));
+    fit.predicted.push_back(t10_model(terms, A, b));
   }
   const double s2 = fit.rss / (fit.n - 2);
   const Eigen::Matrix2d jtj = J.transpose() * J;
   const double t = student_t975(fit.n - 2);
-  fit.A = {"A", A, kNaN, kNaN, false, A >= 100.0 - 1e-9 || A <= 1e-8};
-  fit.b_prime = {"b_prime", b, kNaN, kNaN, false, v[1] <= lnb_lo + 1e-9 || v[1] >= lnb_hi - 1e-9};
   if (std::abs(jtj.determinant()) > 1e-300 * std::max(1.0, jtj.norm())) {
     const Eigen::Matrix2d cov = s2 * jtj.inverse();
     if (cov(0, 0) >= 0.0 && cov(1, 1) >= 0.0) {
@@ -547,6 +624,31 @@ T10Fit fit_t10(const std::vector<T10Record> &data, T10Normalisation norm, const 
       fit.b_prime.low = b - t * std::sqrt(cov(1, 1)), fit.b_prime.high = b + t * std::sqrt(cov(1, 1));
     }
   }
+}
+
+}  // namespace
+
+T10Fit fit_t10(const std::vector<T10Record> &data, T10Normalisation norm, const Parameters &strength) {
+  const T10Problem problem = t10_problem(data, norm, strength);
+  T10Fit fit;
+  fit.norm = norm;
+  fit.n = problem.n();
+  const Objective objective = [&](const std::vector<double> &v) { return problem.rss(v[0], std::exp(v[1])); };
+  std::vector<double> v = t10_start(problem);
+  int evaluations = 0;
+  fit.rss = minimise(nlopt::LN_BOBYQA, objective, v, {kAMin, problem.lnb_lo}, {kAMax, problem.lnb_hi}, evaluations);
+  const double A = v[0], b = std::exp(v[1]);
+  double mean = 0.0;
+  for (const T10Record &r : data) mean += r.t10 / fit.n;
+  double tss = 0.0;
+  for (const T10Record &r : data) tss += (r.t10 - mean) * (r.t10 - mean);
+  fit.r2 = tss > 0.0 ? 1.0 - fit.rss / tss : kNaN;
+  fit.rmse = std::sqrt(fit.rss / fit.n);
+  fit.aic = fit.n * std::log(std::max(fit.rss, 1e-300) / fit.n) + 4.0;  // 2 parameters
+  // On a bound: within rounding of the ends of the search.
+  fit.A = {"A", A, kNaN, kNaN, false, A >= kAMax - 1e-9 || A <= 1e-8};
+  fit.b_prime = {"b_prime", b, kNaN, kNaN, false, v[1] <= problem.lnb_lo + 1e-9 || v[1] >= problem.lnb_hi - 1e-9};
+  t10_intervals(problem, fit);
   if (fit.A.at_bound)
     fit.notes.push_back("A is at its bound (" + number(A) + " %); A is limited to (0, 100]");
   if (fit.b_prime.at_bound)
@@ -671,25 +773,28 @@ double repeated_log_likelihood(double gamma, const Parameters &strength,
   return sum;
 }
 
-RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters &strength) {
-  RepeatedFit fit;
-  const std::vector<Group> groups = group_repeated(data);
-  fit.n = static_cast<int>(data.size());
-  if (fit.n < 3) throw std::invalid_argument("gamma fit: at least 3 particles are needed");
-  bool any_repeated = false;
-  for (const Group &g : groups) any_repeated = any_repeated || g.k_max() > 1 || !g.survived.empty();
-  if (!any_repeated)
-    throw std::invalid_argument("gamma fit: every particle broke at its first impact, so the data say "
-                                "nothing about damage; test at a lower impact energy");
+namespace {
+
+// γ is searched in [kGammaLow, kGammaHigh] (a very weak to a practically absent damage law), on a
+// grid of kGammaGrid + 1 points of ln γ first.
+constexpr double kGammaLow = 0.05, kGammaHigh = 200.0;
+constexpr int kGammaGrid = 60;
+// The model distribution of impacts to breakage is followed to at most this many impacts.
+constexpr int kMostModelImpacts = 10000;
+// Pearson χ² cells are merged until their expected count reaches this (the usual rule).
+constexpr double kLeastExpected = 5.0;
+
+// The maximum of ℓ(γ) and its 95 % profile-likelihood interval (notes where it reaches a bound).
+void gamma_maximum(const std::vector<Group> &groups, const Parameters &strength, RepeatedFit &fit) {
   const auto loglik = [&](double ln_gamma) {
     double sum = 0.0;
     for (const Group &g : groups) sum += group_log_likelihood(g, strength, std::exp(ln_gamma));
     return sum;
   };
-  const double lo = std::log(0.05), hi = std::log(200.0);
+  const double lo = std::log(kGammaLow), hi = std::log(kGammaHigh);
   double best = -std::numeric_limits<double>::infinity(), best_x = 0.0;
-  for (int i = 0; i <= 60; ++i) {
-    const double x = lo + (hi - lo) * i / 60.0;
+  for (int i = 0; i <= kGammaGrid; ++i) {
+    const double x = lo + (hi - lo) * i / static_cast<double>(kGammaGrid);
     const double l = loglik(x);
     if (l > best) best = l, best_x = x;
   }
@@ -701,7 +806,6 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
   fit.log_likelihood = best;
   fit.aic = 2.0 - 2.0 * best;
   fit.gamma = {"gamma", std::exp(ln_g), kNaN, kNaN, false, ln_g <= lo + 1e-9 || ln_g >= hi - 1e-9};
-  // Profile likelihood interval.
   const double target = best - kChi2Half;
   const auto side = [&](double end) {
     const auto f = [&](double v) { return loglik(v) - target; };
@@ -718,93 +822,128 @@ RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters 
   };
   fit.gamma.low = side(lo);
   fit.gamma.high = side(hi);
+}
 
-  // Goodness of fit per group: observed vs model distribution of the impacts to breakage.
-  double chi2 = 0.0;
-  int cells = 0, chi2_groups = 0;
-  for (const Group &g : groups) {
-    const StrengthDistribution s(strength, g.size);
-    const int k_broken = g.counts.empty() ? 0 : g.counts.rbegin()->first;
-    RepeatedGroup out;
-    out.size = g.size, out.energy = g.energy, out.n = g.n;
-    for (const auto &[n, count] : g.survived) out.survived += count;
-    // Censored at one N with every breakage at or before it: the cells are k = 1..N and "whole
-    // after N". Censored otherwise: no χ² cells for this group.
-    const bool one_censoring = g.survived.size() == 1 && k_broken <= g.survived.begin()->first;
-    if (one_censoring) out.censored_at = g.survived.begin()->first;
-    const bool chi2_cells = g.survived.empty() || one_censoring;
-    if (!chi2_cells)
-      fit.notes.push_back("group " + number(g.size) + " m, " + number(g.energy) +
-                          " J/kg: censored at several impact counts, left out of the chi2 test");
-    const int k_obs = one_censoring ? out.censored_at : std::max(k_broken, 1);
-    // Model distribution up to where it is complete (or 10000 impacts).
-    const std::vector<double> t = breakage_thresholds(g.energy, fit.gamma.value, 10000, s.emax());
-    std::vector<double> p;
-    double previous = 0.0, mean = 0.0;
-    for (std::size_t k = 0; k < t.size() || previous < 1.0; ++k) {
-      const double c = k < t.size() ? s.cdf(t[k]) : 1.0;
-      p.push_back(std::max(0.0, c - previous));
-      mean += (k + 1.0) * p.back();
-      previous = std::max(previous, c);
-      if (k >= t.size()) break;
-    }
-    double sum = 0.0;
-    for (const auto &[k, count] : g.counts) sum += static_cast<double>(k) * count;
-    if (one_censoring) {
-      // Means of min(k, N).
-      mean = 0.0;
-      double cumulative = 0.0;
-      for (int k = 1; k <= out.censored_at && k <= static_cast<int>(p.size()); ++k)
-        mean += k * p[k - 1], cumulative += p[k - 1];
-      mean += out.censored_at * std::max(0.0, 1.0 - cumulative);
-      sum += static_cast<double>(out.censored_at) * out.survived;
-    }
-    out.mean_model = mean;
-    out.mean_observed = g.survived.empty() || one_censoring ? sum / g.n : kNaN;
-    const int k_plot = !g.survived.empty() ? g.survived.begin()->first
-                                           : std::max(k_obs, std::min<int>(static_cast<int>(p.size()), 2 * k_obs));
-    double cum_o = 0.0, cum_m = 0.0;
-    for (int k = 1; k <= k_plot; ++k) {
-      const auto it = g.counts.find(k);
-      cum_o += it == g.counts.end() ? 0.0 : static_cast<double>(it->second) / g.n;
-      cum_m += k <= static_cast<int>(p.size()) ? p[k - 1] : 0.0;
-      out.observed_cumulative.push_back(cum_o);
-      out.model_cumulative.push_back(std::min(1.0, cum_m));
-    }
-    // Cells k = 1..k_obs and the tail k > k_obs, merged from the left to an expected count ≥ 5.
-    std::vector<double> expected, observed;
-    double tail = 1.0;
-    for (int k = 1; k <= k_obs; ++k) {
-      const double pk = k <= static_cast<int>(p.size()) ? p[k - 1] : 0.0;
-      tail -= pk;
-      expected.push_back(g.n * pk);
-      const auto it = g.counts.find(k);
-      observed.push_back(it == g.counts.end() ? 0.0 : it->second);
-    }
-    expected.push_back(g.n * std::max(0.0, tail));
-    observed.push_back(one_censoring ? out.survived : 0.0);
-    std::vector<double> me, mo;
-    double ae = 0.0, ao = 0.0;
-    for (std::size_t i = 0; i < expected.size(); ++i) {
-      ae += expected[i], ao += observed[i];
-      if (ae >= 5.0) me.push_back(ae), mo.push_back(ao), ae = ao = 0.0;
-    }
-    if (ae > 0.0 || ao > 0.0) {
-      if (me.empty()) me.push_back(ae), mo.push_back(ao);
-      else me.back() += ae, mo.back() += ao;
-    }
-    if (chi2_cells) {
-      for (std::size_t i = 0; i < me.size(); ++i)
-        if (me[i] > 0.0) chi2 += (mo[i] - me[i]) * (mo[i] - me[i]) / me[i];
-      cells += static_cast<int>(me.size());
-      ++chi2_groups;
-    }
-    fit.groups.push_back(std::move(out));
+// The model's P(break at impact k), k = 1, 2, ..., up to where it is complete, and its mean.
+std::vector<double> impacts_distribution(const Group &g, const StrengthDistribution &s, double gamma, double &mean) {
+  const std::vector<double> t = breakage_thresholds(g.energy, gamma, kMostModelImpacts, s.emax());
+  std::vector<double> p;
+  double previous = 0.0;
+  mean = 0.0;
+  for (std::size_t k = 0; k < t.size() || previous < 1.0; ++k) {
+    const double c = k < t.size() ? s.cdf(t[k]) : 1.0;
+    p.push_back(std::max(0.0, c - previous));
+    mean += (k + 1.0) * p.back();
+    previous = std::max(previous, c);
+    if (k >= t.size()) break;
   }
-  fit.chi2 = chi2;
-  fit.chi2_dof = cells - chi2_groups - 1;
-  fit.chi2_p = fit.chi2_dof > 0 ? boost::math::cdf(boost::math::complement(
-                                      boost::math::chi_squared(fit.chi2_dof), chi2))
+  return p;
+}
+
+// Expected and observed counts merged from the left to an expected count ≥ kLeastExpected.
+void merge_cells(const std::vector<double> &expected, const std::vector<double> &observed, std::vector<double> &me,
+                 std::vector<double> &mo) {
+  double ae = 0.0, ao = 0.0;
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    ae += expected[i], ao += observed[i];
+    if (ae >= kLeastExpected) me.push_back(ae), mo.push_back(ao), ae = ao = 0.0;
+  }
+  if (ae > 0.0 || ao > 0.0) {
+    if (me.empty()) me.push_back(ae), mo.push_back(ao);
+    else me.back() += ae, mo.back() += ao;
+  }
+}
+
+// The sums of the Pearson χ² over the groups that have cells.
+struct Chi2Sum {
+  double chi2 = 0.0;
+  int cells = 0, groups = 0;
+};
+
+// Cells k = 1..k_obs and the tail k > k_obs (whole after N when censored at N), added to the sum.
+void add_chi2_cells(const Group &g, const std::vector<double> &p, int k_obs, double survived_whole, Chi2Sum &sum) {
+  std::vector<double> expected, observed;
+  double tail = 1.0;
+  for (int k = 1; k <= k_obs; ++k) {
+    const double pk = k <= static_cast<int>(p.size()) ? p[k - 1] : 0.0;
+    tail -= pk;
+    expected.push_back(g.n * pk);
+    const auto it = g.counts.find(k);
+    observed.push_back(it == g.counts.end() ? 0.0 : it->second);
+  }
+  expected.push_back(g.n * std::max(0.0, tail));
+  observed.push_back(survived_whole);
+  std::vector<double> me, mo;
+  merge_cells(expected, observed, me, mo);
+  for (std::size_t i = 0; i < me.size(); ++i)
+    if (me[i] > 0.0) sum.chi2 += (mo[i] - me[i]) * (mo[i] - me[i]) / me[i];
+  sum.cells += static_cast<int>(me.size());
+  ++sum.groups;
+}
+
+// One group's goodness of fit: observed vs model distribution of the impacts to breakage.
+RepeatedGroup group_fit(const Group &g, const Parameters &strength, double gamma, std::vector<std::string> &notes,
+                        Chi2Sum &chi2) {
+  const StrengthDistribution s(strength, g.size);
+  const int k_broken = g.counts.empty() ? 0 : g.counts.rbegin()->first;
+  RepeatedGroup out;
+  out.size = g.size, out.energy = g.energy, out.n = g.n;
+  for (const auto &[n, count] : g.survived) out.survived += count;
+  // Censored at one N with every breakage at or before it: the cells are k = 1..N and "whole
+  // after N". Censored otherwise: no χ² cells for this group.
+  const bool one_censoring = g.survived.size() == 1 && k_broken <= g.survived.begin()->first;
+  if (one_censoring) out.censored_at = g.survived.begin()->first;
+  const bool chi2_cells = g.survived.empty() || one_censoring;
+  if (!chi2_cells)
+    notes.push_back("group " + number(g.size) + " m, " + number(g.energy) +
+                    " J/kg: censored at several impact counts, left out of the chi2 test");
+  const int k_obs = one_censoring ? out.censored_at : std::max(k_broken, 1);
+  double mean = 0.0;
+  const std::vector<double> p = impacts_distribution(g, s, gamma, mean);
+  double sum = 0.0;
+  for (const auto &[k, count] : g.counts) sum += static_cast<double>(k) * count;
+  if (one_censoring) {
+    // Means of min(k, N).
+    mean = 0.0;
+    double cumulative = 0.0;
+    for (int k = 1; k <= out.censored_at && k <= static_cast<int>(p.size()); ++k) mean += k * p[k - 1], cumulative += p[k - 1];
+    mean += out.censored_at * std::max(0.0, 1.0 - cumulative);
+    sum += static_cast<double>(out.censored_at) * out.survived;
+  }
+  out.mean_model = mean;
+  out.mean_observed = g.survived.empty() || one_censoring ? sum / g.n : kNaN;
+  const int k_plot = !g.survived.empty() ? g.survived.begin()->first
+                                         : std::max(k_obs, std::min<int>(static_cast<int>(p.size()), 2 * k_obs));
+  double cum_o = 0.0, cum_m = 0.0;
+  for (int k = 1; k <= k_plot; ++k) {
+    const auto it = g.counts.find(k);
+    cum_o += it == g.counts.end() ? 0.0 : static_cast<double>(it->second) / g.n;
+    cum_m += k <= static_cast<int>(p.size()) ? p[k - 1] : 0.0;
+    out.observed_cumulative.push_back(cum_o);
+    out.model_cumulative.push_back(std::min(1.0, cum_m));
+  }
+  if (chi2_cells) add_chi2_cells(g, p, k_obs, one_censoring ? out.survived : 0.0, chi2);
+  return out;
+}
+
+}  // namespace
+
+RepeatedFit fit_gamma(const std::vector<RepeatedRecord> &data, const Parameters &strength) {
+  RepeatedFit fit;
+  const std::vector<Group> groups = group_repeated(data);
+  fit.n = static_cast<int>(data.size());
+  if (fit.n < 3) throw std::invalid_argument("gamma fit: at least 3 particles are needed");
+  bool any_repeated = false;
+  for (const Group &g : groups) any_repeated = any_repeated || g.k_max() > 1 || !g.survived.empty();
+  if (!any_repeated)
+    throw std::invalid_argument("gamma fit: every particle broke at its first impact, so the data say "
+                                "nothing about damage; test at a lower impact energy");
+  gamma_maximum(groups, strength, fit);
+  Chi2Sum chi2;
+  for (const Group &g : groups) fit.groups.push_back(group_fit(g, strength, fit.gamma.value, fit.notes, chi2));
+  fit.chi2 = chi2.chi2;
+  fit.chi2_dof = chi2.cells - chi2.groups - 1;
+  fit.chi2_p = fit.chi2_dof > 0 ? boost::math::cdf(boost::math::complement(boost::math::chi_squared(fit.chi2_dof), chi2.chi2))
                                 : kNaN;
   if (fit.gamma.at_bound) fit.notes.push_back("gamma is at the bound of its search range [0.05, 200]");
   fit.notes.push_back("the gamma interval holds the strength parameters fixed at their values");

@@ -508,6 +508,10 @@ std::optional<std::vector<double>> quadratic_minimum(std::vector<std::pair<std::
   return u;
 }
 
+// A free parameter ends on its search bound when it lies within this fraction of the interval
+// from an end.
+constexpr double kNearBound = 0.01;
+
 // The noise level of J, the near-best ranges, and notes on values that ended on their search bound.
 Fit finish(Fit fit, const std::vector<FreeParameter> &free, int seeds) {
   fit.noise = seed_scatter(fit.simulated, seeds);
@@ -519,7 +523,7 @@ Fit finish(Fit fit, const std::vector<FreeParameter> &free, int seeds) {
   for (std::size_t i = 0; i < free.size(); ++i) {
     const double span = free[i].log_scale ? std::log(free[i].high / free[i].low) : free[i].high - free[i].low;
     const double from_low = free[i].log_scale ? std::log(fit.values[i] / free[i].low) : fit.values[i] - free[i].low;
-    if (from_low < 0.01 * span || from_low > 0.99 * span)
+    if (from_low < kNearBound * span || from_low > (1.0 - kNearBound) * span)
       fit.notes.push_back(free[i].name + " = " + number(fit.values[i]) + " lies on its search bound [" + number(free[i].low) + ", " +
                           number(free[i].high) + "]: widen the interval");
   }
@@ -528,15 +532,71 @@ Fit finish(Fit fit, const std::vector<FreeParameter> &free, int seeds) {
 
 }  // namespace
 
-Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, const FitOptions &options, const BatchRunner &runner) {
-  if (experiments.empty()) throw std::invalid_argument("dem fit: no experiments");
-  if (options.seeds < 1) throw std::invalid_argument("dem fit: seeds must be >= 1");
-  if (options.budget < 1) throw std::invalid_argument("dem fit: budget must be >= 1");
-  options.base.validate();
-  const std::vector<FreeParameter> &free = options.free;
+namespace {
 
-  Fit best;
-  std::vector<double> best_unit;
+// The NLopt local derivative-free algorithm of that name (LN_*), or std::invalid_argument.
+nlopt::algorithm local_algorithm(const std::string &name) {
+  nlopt::algorithm algorithm;
+  try {
+    algorithm = static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(name.c_str()));
+  } catch (...) {
+    throw std::invalid_argument("--algorithm " + name + ": unknown");
+  }
+  if (static_cast<int>(algorithm) < 0 || name.rfind("LN_", 0) != 0)
+    throw std::invalid_argument("--algorithm " + name +
+                                ": allowed is an NLopt local derivative-free algorithm (LN_SBPLX, LN_NELDERMEAD, LN_BOBYQA, "
+                                "LN_COBYLA, ...)");
+  return algorithm;
+}
+
+std::string stop_text(nlopt::result result, const FitOptions &options) {
+  switch (result) {
+    case nlopt::FORCED_STOP:
+    case nlopt::MAXEVAL_REACHED: return "budget of " + std::to_string(options.budget) + " candidates used";
+    case nlopt::XTOL_REACHED: return "converged: steps below " + number(options.xtol) + " of every search interval";
+    case nlopt::FTOL_REACHED: return "converged: the objective stopped changing";
+    case nlopt::ROUNDOFF_LIMITED: return "stopped by rounding";
+    default: return "NLopt result " + std::to_string(static_cast<int>(result));
+  }
+}
+
+// One variant's fit: the candidates evaluated in batches by the runner, in unit coordinates u of
+// the free parameters' search box.
+class VariantFit {
+ public:
+  VariantFit(const std::vector<Experiment> &experiments, const Variant &variant, const FitOptions &options,
+             const BatchRunner &runner)
+      : experiments_(experiments), variant_(variant), options_(options), free_(options.free), runner_(runner),
+        limit_(options.budget) {
+    best_.variant = variant;
+    best_.objective = std::numeric_limits<double>::infinity();
+  }
+
+  Fit run() {
+    std::vector<double> u = start();
+    if (free_.empty()) {
+      evaluate(u);
+      best_.stop = "no free parameters: the base parameters evaluated once";
+    } else {
+      const nlopt::algorithm algorithm = local_algorithm(options_.algorithm);
+      const int design = run_design(u);
+      u = best_unit_;
+      // One candidate is kept for the minimum of the quadratic fit (stage 3) when the budget allows.
+      const int quadratic_points = 1 + static_cast<int>(free_.size()) + static_cast<int>(free_.size() * (free_.size() + 1) / 2);
+      limit_ = options_.budget - (options_.budget - design >= 2 && design + 1 >= quadratic_points ? 1 : 0);
+      if (limit_ - design <= 0) {
+        best_.stop = "budget of " + std::to_string(options_.budget) + " candidates used by the design";
+        best_.history = std::move(history_);
+        return finish(best_, free_, options_.seeds);
+      }
+      best_.stop = stop_text(run_local(algorithm, design, u), options_);
+      run_quadratic();
+    }
+    best_.history = std::move(history_);
+    return finish(best_, free_, options_.seeds);
+  }
+
+ private:
   // Every candidate evaluated, by its values: for the quadratic fit and the final choice.
   struct Candidate {
     std::vector<double> unit;
@@ -545,163 +605,167 @@ Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, cons
     Residuals residuals;
     std::vector<Simulated> simulated;
   };
-  std::map<std::vector<double>, Candidate> evaluated;
-  best.variant = variant;
-  best.objective = std::numeric_limits<double>::infinity();
-  std::vector<Evaluation> history;
 
-  const auto parameters_at = [&](const std::vector<double> &u) {
-    Parameters p = options.base;
-    p.t10_norm = variant.t10_norm;
-    p.progeny = variant.progeny;
-    p.inherited = variant.inherited;
-    for (std::size_t i = 0; i < free.size(); ++i) set_parameter(p, free[i].name, free[i].to_value(u[i]));
+  Parameters parameters_at(const std::vector<double> &u) const {
+    Parameters p = options_.base;
+    p.t10_norm = variant_.t10_norm;
+    p.progeny = variant_.progeny;
+    p.inherited = variant_.inherited;
+    for (std::size_t i = 0; i < free_.size(); ++i) set_parameter(p, free_[i].name, free_[i].to_value(u[i]));
     return p;
-  };
+  }
+
   // Points are the same candidate when their values agree to the 10 digits of breakage.in (NLopt
   // proposes points 1e-12 apart).
-  const auto key_of = [&](const std::vector<double> &u) {
+  std::vector<double> key_of(const std::vector<double> &u) const {
     std::vector<double> key;
-    for (std::size_t i = 0; i < free.size(); ++i) key.push_back(*args::parse_real(number_text(free[i].to_value(u[i]), 10)));
+    for (std::size_t i = 0; i < free_.size(); ++i) key.push_back(*args::parse_real(number_text(free_[i].to_value(u[i]), 10)));
     return key;
-  };
+  }
+
+  // The start: each parameter's START, else its base value when inside the interval, else the middle.
+  std::vector<double> start() const {
+    std::vector<double> u;
+    for (const FreeParameter &f : free_) {
+      const double base = parameter_value(options_.base, f.name);
+      u.push_back(f.to_unit(f.start ? *f.start : (base >= f.low && base <= f.high ? base : f.to_value(0.5))));
+    }
+    return u;
+  }
+
   // All runs of a batch of candidates go to the runner at once (so it can run them side by side).
-  const auto evaluate_batch = [&](const std::vector<std::vector<double>> &points) {
+  std::vector<double> evaluate_batch(const std::vector<std::vector<double>> &points) {
     std::vector<Parameters> candidates;
     std::vector<RunRequest> requests;
     for (const std::vector<double> &u : points) {
       candidates.push_back(parameters_at(u));
-      for (std::size_t e = 0; e < experiments.size(); ++e)
-        for (int seed = 1; seed <= options.seeds; ++seed) requests.push_back({e, seed, candidates.back(), variant});
+      for (std::size_t e = 0; e < experiments_.size(); ++e)
+        for (int seed = 1; seed <= options_.seeds; ++seed) requests.push_back({e, seed, candidates.back(), variant_});
     }
-    const std::vector<RunResult> results = runner(requests);
+    const std::vector<RunResult> results = runner_(requests);
     if (results.size() != requests.size()) throw std::runtime_error("dem fit: the runner returned a wrong number of results");
     std::vector<double> objectives;
     auto next = results.begin();
     for (std::size_t c = 0; c < points.size(); ++c) {
       std::vector<Simulated> simulated;
-      for (std::size_t e = 0; e < experiments.size(); ++e, next += options.seeds)
-        simulated.push_back(mean_of_runs(std::vector<RunResult>(next, next + options.seeds)));
-      Residuals r = residuals(experiments, simulated, options.weights);
-      Evaluation ev;
-      ev.number = static_cast<int>(history.size()) + 1;
-      for (std::size_t i = 0; i < free.size(); ++i) ev.values.push_back(free[i].to_value(points[c][i]));
-      ev.objective = r.objective;
-      ev.best = r.objective < best.objective;
-      evaluated[key_of(points[c])] = {points[c], candidates[c], ev.values, r, simulated};
-      if (ev.best) {
-        best.parameters = candidates[c];
-        best.values = ev.values;
-        best.objective = r.objective;
-        best.residuals = std::move(r);
-        best.simulated = std::move(simulated);
-        best_unit = points[c];
-      }
-      history.push_back(ev);
-      objectives.push_back(ev.objective);
-      if (options.progress) options.progress(variant, ev);
+      for (std::size_t e = 0; e < experiments_.size(); ++e, next += options_.seeds)
+        simulated.push_back(mean_of_runs(std::vector<RunResult>(next, next + options_.seeds)));
+      objectives.push_back(record(points[c], candidates[c], residuals(experiments_, simulated, options_.weights), simulated));
     }
     return objectives;
-  };
-  // A point met again (NLopt starts at the best design point) is not run or counted again.
-  // The local stage stops (forced) when `limit` candidates have been evaluated.
-  std::map<std::vector<double>, double> seen;
-  int limit = options.budget;
-  const std::function<double(const std::vector<double> &)> evaluate = [&](const std::vector<double> &u) {
-    const auto it = seen.find(key_of(u));
-    if (it != seen.end()) return it->second;
-    if (static_cast<int>(history.size()) >= limit) throw nlopt::forced_stop();
-    return seen[key_of(u)] = evaluate_batch({u})[0];
-  };
-
-  std::vector<double> u;
-  for (const FreeParameter &f : free) {
-    const double base = parameter_value(options.base, f.name);
-    u.push_back(f.to_unit(f.start ? *f.start : (base >= f.low && base <= f.high ? base : f.to_value(0.5))));
   }
-  if (free.empty()) {
-    evaluate(u);
-    best.stop = "no free parameters: the base parameters evaluated once";
-  } else {
-    nlopt::algorithm algorithm;
-    try {
-      algorithm = static_cast<nlopt::algorithm>(nlopt_algorithm_from_string(options.algorithm.c_str()));
-    } catch (...) {
-      throw std::invalid_argument("--algorithm " + options.algorithm + ": unknown");
+
+  // Books one evaluated candidate (history, best so far, progress); returns its J.
+  double record(const std::vector<double> &u, const Parameters &candidate, Residuals r, std::vector<Simulated> &simulated) {
+    Evaluation ev;
+    ev.number = static_cast<int>(history_.size()) + 1;
+    for (std::size_t i = 0; i < free_.size(); ++i) ev.values.push_back(free_[i].to_value(u[i]));
+    ev.objective = r.objective;
+    ev.best = r.objective < best_.objective;
+    evaluated_[key_of(u)] = {u, candidate, ev.values, r, simulated};
+    if (ev.best) {
+      best_.parameters = candidate;
+      best_.values = ev.values;
+      best_.objective = r.objective;
+      best_.residuals = std::move(r);
+      best_.simulated = std::move(simulated);
+      best_unit_ = u;
     }
-    if (static_cast<int>(algorithm) < 0 || options.algorithm.rfind("LN_", 0) != 0)
-      throw std::invalid_argument("--algorithm " + options.algorithm +
-                                  ": allowed is an NLopt local derivative-free algorithm (LN_SBPLX, LN_NELDERMEAD, LN_BOBYQA, "
-                                  "LN_COBYLA, ...)");
-    // Stage 1: the start and a Halton design over the search box, evaluated as one batch.
-    const int design = std::min(options.budget, options.design >= 0 ? options.design + 1 : 4 * static_cast<int>(free.size()) + 1);
+    history_.push_back(ev);
+    if (options_.progress) options_.progress(variant_, ev);
+    return ev.objective;
+  }
+
+  // A point met again (NLopt starts at the best design point) is not run or counted again. The
+  // local stage stops (forced) when `limit_` candidates have been evaluated.
+  double evaluate(const std::vector<double> &u) {
+    const auto it = seen_.find(key_of(u));
+    if (it != seen_.end()) return it->second;
+    if (static_cast<int>(history_.size()) >= limit_) throw nlopt::forced_stop();
+    return seen_[key_of(u)] = evaluate_batch({u})[0];
+  }
+
+  // Stage 1: the start and a Halton design over the search box, evaluated as one batch; returns
+  // the number of its candidates.
+  int run_design(const std::vector<double> &u) {
+    const int design =
+        std::min(options_.budget, options_.design >= 0 ? options_.design + 1 : 4 * static_cast<int>(free_.size()) + 1);
     std::vector<std::vector<double>> points = {u};
-    for (int n = 1; n < design; ++n) points.push_back(halton_point(n, free.size()));
+    for (int n = 1; n < design; ++n) points.push_back(halton_point(n, free_.size()));
     const std::vector<double> design_objectives = evaluate_batch(points);
-    for (std::size_t i = 0; i < points.size(); ++i) seen[key_of(points[i])] = design_objectives[i];
-    u = best_unit;
-    // One candidate is kept for the minimum of the quadratic fit (stage 3) when the budget allows.
-    const int quadratic_points = 1 + static_cast<int>(free.size()) + static_cast<int>(free.size() * (free.size() + 1) / 2);
-    limit = options.budget - (options.budget - design >= 2 && design + 1 >= quadratic_points ? 1 : 0);
-    const int left = limit - design;
-    if (left <= 0) {
-      best.stop = "budget of " + std::to_string(options.budget) + " candidates used by the design";
-      best.history = std::move(history);
-      return finish(best, free, options.seeds);
-    }
-    // Stage 2: the local optimiser from the best design point.
-    nlopt::opt opt(algorithm, static_cast<unsigned>(free.size()));
-    opt.set_lower_bounds(std::vector<double>(free.size(), 0.0));
-    opt.set_upper_bounds(std::vector<double>(free.size(), 1.0));
+    for (std::size_t i = 0; i < points.size(); ++i) seen_[key_of(points[i])] = design_objectives[i];
+    return design;
+  }
+
+  // Stage 2: the local optimiser from the best design point, with steps of about half the design's
+  // spacing.
+  nlopt::result run_local(nlopt::algorithm algorithm, int design, std::vector<double> &u) {
+    const std::size_t k = free_.size();
+    nlopt::opt opt(algorithm, static_cast<unsigned>(k));
+    opt.set_lower_bounds(std::vector<double>(k, 0.0));
+    opt.set_upper_bounds(std::vector<double>(k, 1.0));
     using Evaluate = std::function<double(const std::vector<double> &)>;
-    Evaluate objective = evaluate;
+    Evaluate objective = [this](const std::vector<double> &x) { return evaluate(x); };
     opt.set_min_objective(
         [](unsigned n, const double *x, double *, void *data) { return (*static_cast<Evaluate *>(data))(std::vector<double>(x, x + n)); },
         &objective);
-    opt.set_maxeval(10 * options.budget);  // points met again cost nothing; `limit` counts the new ones
-    opt.set_xtol_abs(options.xtol);
-    opt.set_initial_step(std::vector<double>(free.size(), design > 1 ? 0.5 / std::pow(design, 1.0 / free.size()) : 0.25));
+    opt.set_maxeval(10 * options_.budget);  // points met again cost nothing; `limit_` counts the new ones
+    opt.set_xtol_abs(options_.xtol);
+    opt.set_initial_step(std::vector<double>(k, design > 1 ? 0.5 / std::pow(design, 1.0 / k) : 0.25));
     double value = 0.0;
-    nlopt::result result = nlopt::FAILURE;
     try {
-      result = opt.optimize(u, value);
+      return opt.optimize(u, value);
     } catch (const nlopt::roundoff_limited &) {
-      result = nlopt::ROUNDOFF_LIMITED;
+      return nlopt::ROUNDOFF_LIMITED;
     } catch (const nlopt::forced_stop &) {
-      result = nlopt::FORCED_STOP;
-    }
-    switch (result) {
-      case nlopt::FORCED_STOP:
-      case nlopt::MAXEVAL_REACHED: best.stop = "budget of " + std::to_string(options.budget) + " candidates used"; break;
-      case nlopt::XTOL_REACHED: best.stop = "converged: steps below " + number(options.xtol) + " of every search interval"; break;
-      case nlopt::FTOL_REACHED: best.stop = "converged: the objective stopped changing"; break;
-      case nlopt::ROUNDOFF_LIMITED: best.stop = "stopped by rounding"; break;
-      default: best.stop = "NLopt result " + std::to_string(static_cast<int>(result)); break;
-    }
-    // Stage 3: J is rough (the cascade changes with every parameter), so a quadratic fitted to the
-    // best candidates points at the middle of the low valley. Its minimum is run as one more
-    // candidate, the fit when its J is lower than the best so far.
-    std::vector<std::pair<std::vector<double>, double>> points_j;
-    for (const auto &entry : evaluated) points_j.emplace_back(entry.second.unit, entry.second.residuals.objective);
-    const std::optional<std::vector<double>> q = quadratic_minimum(points_j, free.size());
-    if (q && static_cast<int>(history.size()) < options.budget) {
-      limit = options.budget;
-      const double jq = evaluate(*q);
-      const Candidate &c = evaluated.at(key_of(*q));
-      best.quadratic = c.values;
-      best.quadratic_objective = jq;
-      if (jq < best.objective) {
-        best.parameters = c.parameters;
-        best.values = c.values;
-        best.objective = jq;
-        best.residuals = c.residuals;
-        best.simulated = c.simulated;
-        best.from_quadratic = true;
-      }
+      return nlopt::FORCED_STOP;
     }
   }
-  best.history = std::move(history);
-  return finish(best, free, options.seeds);
+
+  // Stage 3: J is rough (the cascade changes with every parameter), so a quadratic fitted to the
+  // best candidates points at the middle of the low valley. Its minimum is run as one more
+  // candidate, the fit when its J is lower than the best so far.
+  void run_quadratic() {
+    std::vector<std::pair<std::vector<double>, double>> points_j;
+    for (const auto &entry : evaluated_) points_j.emplace_back(entry.second.unit, entry.second.residuals.objective);
+    const std::optional<std::vector<double>> q = quadratic_minimum(points_j, free_.size());
+    if (!q || static_cast<int>(history_.size()) >= options_.budget) return;
+    limit_ = options_.budget;
+    const double jq = evaluate(*q);
+    const Candidate &c = evaluated_.at(key_of(*q));
+    best_.quadratic = c.values;
+    best_.quadratic_objective = jq;
+    if (jq < best_.objective) {
+      best_.parameters = c.parameters;
+      best_.values = c.values;
+      best_.objective = jq;
+      best_.residuals = c.residuals;
+      best_.simulated = c.simulated;
+      best_.from_quadratic = true;
+    }
+  }
+
+  const std::vector<Experiment> &experiments_;
+  const Variant &variant_;
+  const FitOptions &options_;
+  const std::vector<FreeParameter> &free_;
+  const BatchRunner &runner_;
+  int limit_;
+  Fit best_;
+  std::vector<double> best_unit_;
+  std::map<std::vector<double>, Candidate> evaluated_;
+  std::vector<Evaluation> history_;
+  std::map<std::vector<double>, double> seen_;
+};
+
+}  // namespace
+
+Fit fit(const std::vector<Experiment> &experiments, const Variant &variant, const FitOptions &options, const BatchRunner &runner) {
+  if (experiments.empty()) throw std::invalid_argument("dem fit: no experiments");
+  if (options.seeds < 1) throw std::invalid_argument("dem fit: seeds must be >= 1");
+  if (options.budget < 1) throw std::invalid_argument("dem fit: budget must be >= 1");
+  options.base.validate();
+  return VariantFit(experiments, variant, options, runner).run();
 }
 
 }  // namespace crush::calibration::dem

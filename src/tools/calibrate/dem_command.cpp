@@ -520,6 +520,38 @@ void run_dem(const DemOptions &o) {
   write_dem_outputs(o, in, results, order, wall, jobs);
 }
 
+// The options of the search: seeds, budget, design, parallel runs, optimiser and weights.
+void add_search_options(CLI::App *dc, DemOptions *demo) {
+  dc->add_option("--seeds", demo->seeds, "seeds 1..N per experiment and candidate")
+      ->check(CLI::Range(1, 400))
+      ->capture_default_str();
+  dc->add_option("--budget", demo->budget, "most candidates per variant")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  dc->add_option("--design", demo->design,
+                 "candidates of the first, space-filling stage besides the start, run side by side "
+                 "(-1: 4 per free parameter)")
+      ->check(CLI::Range(-1, 100000))
+      ->capture_default_str();
+  dc->add_option("--jobs", demo->jobs, "runs at a time (0: one per core)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  dc->add_option("--algorithm", demo->algorithm, "NLopt local derivative-free algorithm")
+      ->capture_default_str();
+  dc->add_option("--xtol", demo->xtol,
+                 "stop when steps are below this fraction of every search interval")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  dc->add_option("--weight-largest", demo->weight_largest,
+                 "weight of the largest-fragment term (when measured)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  dc->add_option("--weight-broken", demo->weight_broken,
+                 "weight of the fraction-broken term (when measured)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+}
+
 }  // namespace
 
 void setup_dem(CLI::App &app) {
@@ -553,34 +585,7 @@ void setup_dem(CLI::App &app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"discount", "count"}))
       ->capture_default_str();
-  dc->add_option("--seeds", demo->seeds, "seeds 1..N per experiment and candidate")
-      ->check(CLI::Range(1, 400))
-      ->capture_default_str();
-  dc->add_option("--budget", demo->budget, "most candidates per variant")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  dc->add_option("--design", demo->design,
-                 "candidates of the first, space-filling stage besides the start, run side by side "
-                 "(-1: 4 per free parameter)")
-      ->check(CLI::Range(-1, 100000))
-      ->capture_default_str();
-  dc->add_option("--jobs", demo->jobs, "runs at a time (0: one per core)")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
-  dc->add_option("--algorithm", demo->algorithm, "NLopt local derivative-free algorithm")
-      ->capture_default_str();
-  dc->add_option("--xtol", demo->xtol,
-                 "stop when steps are below this fraction of every search interval")
-      ->check(CLI::PositiveNumber)
-      ->capture_default_str();
-  dc->add_option("--weight-largest", demo->weight_largest,
-                 "weight of the largest-fragment term (when measured)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
-  dc->add_option("--weight-broken", demo->weight_broken,
-                 "weight of the fraction-broken term (when measured)")
-      ->check(CLI::NonNegativeNumber)
-      ->capture_default_str();
+  add_search_options(dc, demo.get());
   dc->add_option("--size", demo->size, "fragment size the sieves see: d_sieve or d_eq")
       ->check(CLI::IsMember({"d_sieve", "d_eq"}))
       ->capture_default_str();
