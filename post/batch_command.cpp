@@ -4,12 +4,13 @@
 #include "post/run_ledger.h"
 
 #include "model/arguments.h"
-
-#include <boost/math/distributions/students_t.hpp>
+#include "model/csv.h"
+#include "model/statistics.h"
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <set>
@@ -39,6 +40,13 @@ std::vector<std::string> find_ledgers(const std::vector<std::string> &dirs) {
   return ledgers;
 }
 
+// −1, 0, 1: numbers by value, other texts alphabetically.
+int compare_values(const std::string &a, const std::string &b) {
+  const auto na = args::parse_real(a), nb = args::parse_real(b);
+  if (na && nb) return *na < *nb ? -1 : *na > *nb ? 1 : 0;
+  return a < b ? -1 : a > b ? 1 : 0;
+}
+
 std::string passing_name(double sieve_mm) { return format("passing_%g", sieve_mm); }
 
 std::string parameters_text(const BatchGroup &g, const std::string &skip = "") {
@@ -60,18 +68,8 @@ nlohmann::json statistic_json(const Statistic &s) {
 }  // namespace
 
 Statistic statistic(const std::vector<double> &values) {
-  Statistic s;
-  s.n = static_cast<int>(values.size());
-  if (s.n == 0) return s;
-  for (double v : values) s.mean += v;
-  s.mean /= s.n;
-  if (s.n < 2) return s;
-  double ss = 0.0;
-  for (double v : values) ss += (v - s.mean) * (v - s.mean);
-  s.sd = std::sqrt(ss / (s.n - 1));
-  const boost::math::students_t t(s.n - 1);
-  s.ci95 = boost::math::quantile(t, 0.975) * s.sd / std::sqrt(static_cast<double>(s.n));
-  return s;
+  const stats::Summary summary = stats::summarize(values);
+  return {summary.n, summary.mean, summary.sd, stats::ci95_half_width(summary)};
 }
 
 std::optional<std::string> BatchGroup::parameter(const std::string &key) const {
@@ -129,6 +127,8 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
     }
     if (!all_energy) values.erase("e_dissipated_J_per_kg");
     for (const auto &[name, v] : values) g.measures[name] = statistic(v);
+    g.values = std::move(values);
+    g.runs = static_cast<int>(g.products.size());
     std::vector<long long> seeds = g.seeds;
     std::sort(seeds.begin(), seeds.end());
     if (std::adjacent_find(seeds.begin(), seeds.end()) != seeds.end())
@@ -137,6 +137,49 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
     out.push_back(std::move(g));
   }
   return out;
+}
+
+std::vector<BatchGroup> read_batch_table(const std::string &path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("batch --table: cannot read " + path);
+  std::vector<std::string> columns;
+  std::vector<BatchGroup> groups;
+  for (const csv::Record &record : csv::read_records(in)) {
+    const std::vector<std::string> &fields = record.fields;
+    const std::string where = csv::where(path, record.line);
+    if (columns.empty()) {
+      columns = fields;
+      if (std::find(columns.begin(), columns.end(), "runs") == columns.end())
+        throw std::runtime_error(where + "no column 'runs': not a table of crush-post batch");
+      continue;
+    }
+    if (fields.size() != columns.size())
+      throw std::runtime_error(where + std::to_string(fields.size()) + " fields, the header has " +
+                               std::to_string(columns.size()));
+    BatchGroup g;
+    const auto runs_at = std::find(columns.begin(), columns.end(), "runs") - columns.begin();
+    for (std::ptrdiff_t i = 0; i < runs_at; ++i)
+      if (!fields[i].empty()) g.parameters.emplace_back(columns[i], fields[i]);
+    std::sort(g.parameters.begin(), g.parameters.end());
+    const auto runs = args::parse_real(fields[runs_at]);
+    if (!runs || *runs < 1) throw std::runtime_error(where + "runs = '" + fields[runs_at] + "'; allowed: a count >= 1");
+    g.runs = static_cast<int>(*runs);
+    for (std::size_t i = runs_at + 1; i + 1 < columns.size(); ++i) {
+      const std::string &c = columns[i];
+      if (c.size() < 5 || c.compare(c.size() - 5, 5, "_mean") != 0 || columns[i + 1] != c.substr(0, c.size() - 5) + "_ci95")
+        continue;
+      if (fields[i].empty()) continue;
+      const auto mean = args::parse_real(fields[i]);
+      const auto half = fields[i + 1].empty() ? std::optional<double>() : args::parse_real(fields[i + 1]);
+      if (!mean || (!fields[i + 1].empty() && !half))
+        throw std::runtime_error(where + c + " or its ci95 is not a number");
+      const stats::Summary s = half ? stats::summary_from_ci95(g.runs, *mean, *half) : stats::Summary{g.runs, *mean, 0.0};
+      g.measures[c.substr(0, c.size() - 5)] = {s.n, s.mean, s.sd, half};
+    }
+    groups.push_back(std::move(g));
+  }
+  if (groups.empty()) throw std::runtime_error("batch --table: no cases in " + path);
+  return groups;
 }
 
 std::vector<double> batch_class_edges(const std::vector<BatchGroup> &groups) {
@@ -184,13 +227,42 @@ std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups,
   for (const BatchGroup &g : groups)
     if (g.parameter(key)) out.push_back(&g);
   std::stable_sort(out.begin(), out.end(), [&](const BatchGroup *a, const BatchGroup *b) {
-    const std::string va = *a->parameter(key), vb = *b->parameter(key);
-    const auto na = args::parse_real(va), nb = args::parse_real(vb);
-    if (na && nb && *na != *nb) return *na < *nb;
-    if (!(na && nb) && va != vb) return va < vb;
+    if (const int c = compare_values(*a->parameter(key), *b->parameter(key))) return c < 0;
     return parameters_text(*a, key) < parameters_text(*b, key);
   });
   return out;
+}
+
+std::vector<const BatchGroup *> sorted_in_series(const std::vector<BatchGroup> &groups, const std::string &axis) {
+  std::vector<const BatchGroup *> rows = sorted_by(groups, axis);
+  const std::vector<std::string> keys = series_keys(rows, axis);
+  std::stable_sort(rows.begin(), rows.end(), [&](const BatchGroup *a, const BatchGroup *b) {
+    for (const std::string &k : keys)
+      if (const int c = compare_values(a->parameter(k).value_or(""), b->parameter(k).value_or(""))) return c < 0;
+    return false;
+  });
+  return rows;
+}
+
+std::vector<std::string> series_keys(const std::vector<const BatchGroup *> &rows, const std::string &axis) {
+  std::map<std::string, std::set<std::string>> values;
+  for (const BatchGroup *g : rows)
+    for (const auto &[k, v] : g->parameters) values[k].insert(v);
+  const bool shape_axis = axis == "V" || axis == "C";
+  std::vector<std::string> keys;
+  for (const auto &[k, v] : values) {
+    if (k == axis || k == "H" || v.size() < 2) continue;
+    if (shape_axis && k == "shape") continue;
+    if (!shape_axis && (k == "V" || k == "C") && values.count("shape")) continue;
+    keys.push_back(k);
+  }
+  return keys;
+}
+
+std::string series_name(const BatchGroup &group, const std::vector<std::string> &keys) {
+  std::string name;
+  for (const std::string &k : keys) name += (name.empty() ? "" : " ") + k + "=" + group.parameter(k).value_or("-");
+  return name;
 }
 
 namespace {
@@ -213,7 +285,7 @@ std::string batch_csv(const std::vector<const BatchGroup *> &rows, const std::se
   text += "\n";
   for (const BatchGroup *g : rows) {
     for (const std::string &k : keys) text += g->parameter(k).value_or("") + ",";
-    text += std::to_string(g->products.size());
+    text += std::to_string(g->runs);
     for (const std::string &n : names) {
       const auto it = g->measures.find(n);
       if (it == g->measures.end()) text += ",,";
@@ -236,7 +308,7 @@ nlohmann::json batch_json(const std::vector<BatchGroup> &groups, const ProductOp
     nlohmann::json jg;
     for (const auto &[k, v] : g.parameters) jg["parameters"][k] = v;
     if (g.parameters.empty()) jg["parameters"] = nlohmann::json::object();
-    jg["runs"] = g.products.size();
+    jg["runs"] = g.runs;
     jg["seeds"] = g.seeds;
     jg["ledgers"] = g.ledgers;
     for (const auto &[n, s] : g.measures) jg["measures"][n] = statistic_json(s);
@@ -266,7 +338,7 @@ std::string classes_csv(const std::vector<BatchGroup> &groups, const std::set<st
 
 size_t run_count(const std::vector<BatchGroup> &groups) {
   size_t n = 0;
-  for (const BatchGroup &g : groups) n += g.products.size();
+  for (const BatchGroup &g : groups) n += static_cast<size_t>(g.runs);
   return n;
 }
 
@@ -276,8 +348,8 @@ std::string axis_table(const std::string &axis, const std::vector<const BatchGro
                       format("%10s  %-28s %4s  %-20s %-20s %-20s %-16s\n", axis.c_str(), "other parameters",
                              "runs", "eta", "t10_%", "largest_mm", "count");
   for (const BatchGroup *g : rows)
-    table += format("%10s  %-28s %4zu  %-20s %-20s %-20s %-16s\n", g->parameter(axis)->c_str(),
-                    parameters_text(*g, axis).c_str(), g->products.size(),
+    table += format("%10s  %-28s %4d  %-20s %-20s %-20s %-16s\n", g->parameter(axis)->c_str(),
+                    parameters_text(*g, axis).c_str(), g->runs,
                     ci_text(g->measures.at("eta")).c_str(), ci_text(g->measures.at("t10_percent")).c_str(),
                     ci_text(g->measures.at("largest_mm")).c_str(), ci_text(g->measures.at("count")).c_str());
   return table;
@@ -288,7 +360,7 @@ std::string plain_table(const std::vector<BatchGroup> &groups) {
   std::string table =
       "\n" + format("%-40s %4s  %-20s %-20s %-20s\n", "parameters", "runs", "eta", "t10_%", "largest_mm");
   for (const BatchGroup &g : groups)
-    table += format("%-40s %4zu  %-20s %-20s %-20s\n", parameters_text(g).c_str(), g.products.size(),
+    table += format("%-40s %4d  %-20s %-20s %-20s\n", parameters_text(g).c_str(), g.runs,
                     ci_text(g.measures.at("eta")).c_str(), ci_text(g.measures.at("t10_percent")).c_str(),
                     ci_text(g.measures.at("largest_mm")).c_str());
   return table;
@@ -296,38 +368,57 @@ std::string plain_table(const std::vector<BatchGroup> &groups) {
 
 }  // namespace
 
+std::vector<BatchGroup> batch_input(const std::vector<std::string> &dirs, const std::string &table,
+                                    const ProductOptions &options, const std::vector<std::string> &ignored_keys) {
+  if (!table.empty() && !dirs.empty())
+    throw std::runtime_error("give run folders or --table " + table + ", not both");
+  if (table.empty() && dirs.empty()) throw std::runtime_error("give run folders, or --table FILE (a batch CSV)");
+  return table.empty() ? collect_batch(dirs, options, ignored_keys) : read_batch_table(table);
+}
+
 void setup_batch(CLI::App &app) {
   struct Options {
     std::vector<std::string> dirs;
+    std::string table;
     MeasureOptions measure;
     std::vector<std::string> ignore, axes = {"rpm", "V", "C"};
     std::string json, csv, out;
   };
   auto o = std::make_shared<Options>();
-  CLI::App *cmd = app.add_subcommand("batch", "mean and 95 % confidence interval of the measures per parameter set");
-  cmd->add_option("DIR", o->dirs, "run folder with ledger.csv, or a folder with run folders below it")->required();
+  CLI::App *cmd = app.add_subcommand(
+      "batch", "mean and 95 % confidence interval of the measures per parameter set, and their trends against each axis");
+  cmd->add_option("DIR", o->dirs, "run folder with ledger.csv, or a folder with run folders below it");
+  cmd->add_option("--table", o->table,
+                  "instead of run folders, the cases of a batch CSV written earlier (batch.csv): trends over the "
+                  "case means only (no Jonckheere-Terpstra, no size classes)");
   add_measure_options(*cmd, o->measure);
   cmd->add_option("--ignore", o->ignore, "header keys that do not define a parameter set (comma-separated)")
       ->delimiter(',');
   cmd->add_option("--axes", o->axes, "header keys to tabulate against (comma-separated)")
       ->delimiter(',')
       ->capture_default_str();
-  cmd->add_option("--json", o->json, "write groups and statistics as JSON to FILE");
+  cmd->add_option("--json", o->json, "write groups, statistics and trends as JSON to FILE");
   cmd->add_option("--csv", o->csv, "write one row per parameter set (mean and ci95 of every measure) to FILE");
   cmd->add_option("--out", o->out,
-                  "write batch.json, batch.csv, batch_<axis>.csv and batch_classes.csv into folder DIR");
+                  "write batch.json, batch.csv, batch_<axis>.csv, batch_classes.csv, trends_<axis>.csv and "
+                  "differences_<axis>.csv (each with its <stem>.json of metadata) and trends.md into folder DIR");
   cmd->callback([o] {
     const ProductOptions options = o->measure.product_options();
-    const std::vector<BatchGroup> groups = collect_batch(o->dirs, options, o->ignore);
+    const std::vector<BatchGroup> groups = batch_input(o->dirs, o->table, options, o->ignore);
     const std::vector<std::string> names = batch_measure_names(options.sieves_mm);
     const std::set<std::string> keys = parameter_keys(groups);
     std::vector<const BatchGroup *> all;
     for (const BatchGroup &g : groups) all.push_back(&g);
 
     nlohmann::json j = batch_json(groups, options);
+    if (!o->table.empty()) j["from_table"] = o->table;
     std::string table = format("%zu runs in %zu parameter sets; size %s, mm; mean ± 95 %% CI\n",
                                run_count(groups), groups.size(), to_string(options.size).c_str());
+    std::string sentences;
     std::vector<OutputFile> outputs;
+    const nlohmann::json about = {{"written_by", "crush-post batch"},
+                                  {"input", o->table.empty() ? "run folders" : "table " + o->table},
+                                  {"size_definition", to_string(options.size)}};
     for (const std::string &axis : o->axes) {
       const auto rows = sorted_by(groups, axis);
       if (rows.empty()) continue;
@@ -335,7 +426,16 @@ void setup_batch(CLI::App &app) {
       nlohmann::json ja = nlohmann::json::array();
       for (const BatchGroup *g : rows) ja.push_back(static_cast<int>(g - groups.data()));
       j["against"][axis] = ja;
-      if (!o->out.empty()) outputs.push_back({o->out + "/batch_" + axis + ".csv", batch_csv(rows, keys, names, options)});
+      const AxisTrends trends = axis_trends(groups, axis, names);
+      j["trends"][axis] = trends.json;
+      if (!trends.markdown.empty()) sentences += "\n" + trends.markdown;
+      if (o->out.empty()) continue;
+      outputs.push_back({o->out + "/batch_" + axis + ".csv", batch_csv(rows, keys, names, options)});
+      for (const auto &[stem, text] : {std::pair<std::string, std::string>{"trends_" + axis, trends.csv_trends},
+                                       std::pair<std::string, std::string>{"differences_" + axis, trends.csv_differences}}) {
+        outputs.push_back({o->out + "/" + stem + ".csv", text});
+        outputs.push_back({o->out + "/" + stem + ".json", trends_metadata(stem + ".csv", about).dump(2) + "\n"});
+      }
     }
     if (!j.contains("against")) table += plain_table(groups);
     const std::string json = j.dump(2) + "\n";
@@ -345,10 +445,12 @@ void setup_batch(CLI::App &app) {
       std::filesystem::create_directories(o->out);
       outputs.push_back({o->out + "/batch.json", json});
       outputs.push_back({o->out + "/batch.csv", batch_csv(all, keys, names, options)});
-      outputs.push_back({o->out + "/batch_classes.csv", classes_csv(groups, keys, options)});
+      if (o->table.empty()) outputs.push_back({o->out + "/batch_classes.csv", classes_csv(groups, keys, options)});
+      outputs.push_back({o->out + "/trends.md", sentences.empty() ? std::string("No axis has two or more cases.\n")
+                                                                  : sentences.substr(1)});
     }
     write_outputs(outputs);
-    std::cout << table;
+    std::cout << table << sentences;
   });
 }
 

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <set>
 #include <stdexcept>
@@ -213,22 +214,26 @@ std::vector<Figure> product_figures(const Ledger &ledger, const Product &p) {
   return figures;
 }
 
-// Keys that a series of a batch plot against `axis` is told apart by: the other parameters that vary
-// among the groups, less those that follow from the shape (H, V, C) or make the axis (the shape,
-// when plotting against V or C).
-std::vector<std::string> series_keys(const std::vector<const BatchGroup *> &rows, const std::string &axis) {
-  std::map<std::string, std::set<std::string>> values;
-  for (const BatchGroup *g : rows)
-    for (const auto &[k, v] : g->parameters) values[k].insert(v);
-  const bool shape_axis = axis == "V" || axis == "C";
-  std::vector<std::string> keys;
-  for (const auto &[k, v] : values) {
-    if (k == axis || k == "H" || v.size() < 2) continue;
-    if (shape_axis && k == "shape") continue;
-    if (!shape_axis && (k == "V" || k == "C") && values.count("shape")) continue;
-    keys.push_back(k);
+// The trends of one measure in a figure's title: "increases in 6 of 7 series, p ≤ 0.004 (Jonckheere-Terpstra)".
+std::string trend_line(const nlohmann::json &trends, const std::string &measure) {
+  int up = 0, down = 0, total = 0;
+  double worst = 0.0;
+  std::string test;
+  for (const nlohmann::json &t : trends) {
+    if (t["measure"] != measure) continue;
+    ++total;
+    const std::string d = t["direction"];
+    up += d == "increases";
+    down += d == "decreases";
+    if (d != "not resolved") worst = std::max(worst, t["p"].get<double>());
+    test = t["test"];
   }
-  return keys;
+  if (total == 0 || test.empty()) return "";
+  std::string text = "trend (" + test + ", α 0.05): ";
+  if (up + down == 0) return text + format("none resolved in %d series", total);
+  if (up) text += format("increases in %d", up);
+  if (down) text += std::string(up ? ", " : "") + format("decreases in %d", down);
+  return text + format(" of %d series (p ≤ ", total) + p_text(worst) + ")";
 }
 
 std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups, const std::vector<std::string> &axes) {
@@ -239,20 +244,21 @@ std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups, const s
   double feed_mm = 0.0;
   for (const BatchGroup &g : groups)
     for (const Product &p : g.products) feed_mm = std::max(feed_mm, p.feed_size_mm);
+  if (feed_mm == 0.0) feed_mm = std::numeric_limits<double>::infinity();  // cases from a table: no feed size
   const std::vector<Measure> measures = {{"eta", "eta", "η", 0.0, 1.0},
                                          {"t10_percent", "t10", "t10 (%)", 0.0, 100.0},
                                          {"largest_mm", "largest", "largest fragment (mm)", 0.0, feed_mm}};
   std::vector<Figure> figures;
   for (const std::string &axis : axes) {
-    const std::vector<const BatchGroup *> rows = sorted_by(groups, axis);
+    const std::vector<const BatchGroup *> rows = sorted_in_series(groups, axis);
     if (rows.empty()) continue;
     const std::vector<std::string> keys = series_keys(rows, axis);
+    const nlohmann::json trends = axis_trends(groups, axis, {"eta", "t10_percent", "largest_mm"}).json;
     for (const Measure &m : measures) {
       std::vector<std::string> series_names;
       std::vector<std::string> blocks;
       for (const BatchGroup *g : rows) {
-        std::string name;
-        for (const std::string &k : keys) name += (name.empty() ? "" : " ") + k + "=" + g->parameter(k).value_or("-");
+        const std::string name = series_name(*g, keys);
         const auto at = std::find(series_names.begin(), series_names.end(), name);
         const std::size_t index = static_cast<std::size_t>(at - series_names.begin());
         if (at == series_names.end()) {
@@ -271,14 +277,19 @@ std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups, const s
       std::string plot = "plot ";
       for (std::size_t i = 0; i < blocks.size(); ++i) {
         data += "# series: " + (series_names[i].empty() ? "all" : series_names[i]) + "\n" + blocks[i] + "\n\n";
-        plot += (i ? ", " : "") + std::string("'") + name + ".dat' index " + std::to_string(i) +
-                " using 1:2:3:4 with yerrorlines pt 7 title " +
-                gnuplot_string(series_names[i].empty() ? "mean ± 95 % CI" : series_names[i]) + " noenhanced";
+        const std::string index = "'" + name + ".dat' index " + std::to_string(i);
+        const std::string line = "lt " + std::to_string(i + 1);
+        plot += (i ? ", " : "") + index + " using 1:3:4 with filledcurves fc " + line +
+                " fs transparent solid 0.15 noborder notitle, " + index + " using 1:2 with linespoints " + line +
+                " lw 2 pt 7 title " + gnuplot_string(series_names[i].empty() ? "mean ± 95 % CI" : series_names[i]) +
+                " noenhanced";
       }
+      const std::string trend = trend_line(trends, m.key);
       figures.push_back({name, data,
-                         "set title " + gnuplot_string(m.label + " against " + axis + " (mean ± 95 % CI over seeds)") +
+                         "set title " + gnuplot_string(m.label + " against " + axis + " (mean, 95 % CI band over seeds)" +
+                                                       (trend.empty() ? "" : "\n" + trend)) +
                              " noenhanced\nset xlabel " + gnuplot_string(axis) + " noenhanced\nset ylabel " +
-                             gnuplot_string(m.label) + " noenhanced\nset grid\nset key below font ',10'\n" +
+                             gnuplot_string(m.label) + " noenhanced\nset grid\nset key below reverse Left font ',10'\n" +
                              "set offsets graph 0.05, graph 0.05, 0, 0\nset yrange [" + number(m.low) + ":*]\n" +
                              plot + "\n"});
     }
@@ -312,8 +323,7 @@ std::vector<Figure> batch_class_figures(const std::vector<BatchGroup> &groups) {
                          "; low/high: mean ± ci95 clipped to the physical range); one block per parameter set\n";
       std::string plot = "plot ";
       for (std::size_t i = 0; i < rows.size(); ++i) {
-        std::string label;
-        for (const std::string &k : keys) label += (label.empty() ? "" : " ") + k + "=" + rows[i]->parameter(k).value_or("-");
+        std::string label = series_name(*rows[i], keys);
         if (label.empty()) label = "mean ± 95 % CI";
         data += "# set: " + label + format(" (%zu runs)\n", rows[i]->products.size());
         const double shift = std::pow(1.04, static_cast<double>(i) - 0.5 * static_cast<double>(rows.size() - 1));
@@ -345,6 +355,7 @@ std::vector<Figure> batch_class_figures(const std::vector<BatchGroup> &groups) {
 void setup_plot(CLI::App &app) {
   struct Options {
     std::vector<std::string> inputs;
+    std::string table;
     bool batch = false;
     std::string energy;
     MeasureOptions measure;
@@ -357,6 +368,8 @@ void setup_plot(CLI::App &app) {
   CLI::App *cmd = app.add_subcommand("plot", "PNG and SVG figures (gnuplot) of a ledger or, with --batch, of run folders");
   cmd->add_option("INPUT", o->inputs, "ledger.csv, or run folders with --batch");
   cmd->add_flag("--batch", o->batch, "INPUT are run folders: plot eta, t10 and the largest fragment against rpm, V and C");
+  cmd->add_option("--table", o->table,
+                  "with --batch, instead of run folders: the cases of a batch CSV written earlier (batch.csv)");
   cmd->add_option("--axes", o->axes, "with --batch: header keys to plot against (comma-separated)")
       ->delimiter(',')
       ->check(CLI::IsMember({"rpm", "V", "C"}))
@@ -375,7 +388,14 @@ void setup_plot(CLI::App &app) {
     const ProductOptions options = o->measure.product_options();
     std::vector<Figure> figures;
     if (!o->energy.empty()) figures.push_back(energy_budget_figure(read_named_table(o->energy)));
-    if (o->inputs.empty() && !o->energy.empty()) {
+    if (!o->table.empty() && !o->batch) throw std::runtime_error("plot: --table goes with --batch");
+    if (o->batch && !o->table.empty()) {
+      const std::vector<BatchGroup> groups = batch_input(o->inputs, o->table, options, {});
+      std::vector<Figure> batch = batch_figures(groups, o->axes);
+      if (batch.empty()) throw std::runtime_error("plot --batch: no case has an rpm, V or C column");
+      if (o->classes) throw std::runtime_error("plot --batch --table: --classes needs the run folders");
+      figures.insert(figures.end(), batch.begin(), batch.end());
+    } else if (o->inputs.empty() && !o->energy.empty()) {
       // the energy budget alone
     } else if (o->inputs.empty()) {
       throw std::runtime_error("plot: give a ledger, run folders with --batch, or --energy TIMESERIES");

@@ -69,15 +69,49 @@ struct BatchGroup {
   std::vector<long long> seeds;
   std::vector<Product> products;
   std::vector<std::vector<Piece>> pieces;     // per run: fragments and fines rows, sizes in mm
+  std::map<std::string, std::vector<double>> values;  // per measure, one value per run
   std::map<std::string, Statistic> measures;  // eta, t10_percent, largest_mm, ... passing_<s>
+  int runs = 0;
   std::optional<std::string> parameter(const std::string &key) const;
 };
 // The measures in table order, the passing ones last.
 std::vector<std::string> batch_measure_names(const std::vector<double> &sieves_mm);
 std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, const ProductOptions &options,
                                       const std::vector<std::string> &ignored_keys);
+// The cases of a batch CSV written earlier (batch.csv, batch_<axis>.csv: the parameters, runs, and
+// mean and ci95 of every measure) when the run folders are gone: measures only, no runs' values.
+std::vector<BatchGroup> read_batch_table(const std::string &path);
+// The cases from run folders (collect_batch) or from a batch CSV (read_batch_table): exactly one of them.
+std::vector<BatchGroup> batch_input(const std::vector<std::string> &dirs, const std::string &table,
+                                    const ProductOptions &options, const std::vector<std::string> &ignored_keys);
 // Groups having the key, sorted by its value (numerically where it is a number).
 std::vector<const BatchGroup *> sorted_by(const std::vector<BatchGroup> &groups, const std::string &key);
+// Keys that a series of cases against `axis` is told apart by: the other parameters that vary among
+// the groups, less those that follow from the shape (H, V, C) or make the axis (the shape, against V
+// or C).
+std::vector<std::string> series_keys(const std::vector<const BatchGroup *> &rows, const std::string &axis);
+// The groups having the axis key, series after series (in the order of their keys' values), each
+// in axis order.
+std::vector<const BatchGroup *> sorted_in_series(const std::vector<BatchGroup> &groups, const std::string &axis);
+// "shape=1" of a group's series keys ("" for none).
+std::string series_name(const BatchGroup &group, const std::vector<std::string> &keys);
+
+// Trend statistics against one axis (trends.cpp, src/model/statistics.h): per series and measure,
+// the monotone trend (Jonckheere–Terpstra over the runs; the Welch straight-line contrast over the
+// case means), a peak or dip inside the range, the Welch differences of neighbouring cases with 95 %
+// intervals, and the seeds per case that would resolve each at 80 % power.
+struct AxisTrends {
+  std::string axis;
+  std::string csv_trends, csv_differences;  // trends_<axis>.csv, differences_<axis>.csv
+  nlohmann::json json;                      // the same, with the tests named
+  std::string markdown;                     // sentences and the η table for a README
+};
+AxisTrends axis_trends(const std::vector<BatchGroup> &groups, const std::string &axis,
+                       const std::vector<std::string> &measures);
+// A p-value in two digits, three near 0.05 (so that a resolved p never reads "0.05").
+std::string p_text(double p);
+// The metadata of a CSV table (its columns and what they mean), written beside it as <stem>.json.
+nlohmann::json trends_metadata(const std::string &table, const nlohmann::json &about);
 
 // Edges of the √2 size classes (mm): the standard sieves 0.85 .. 19 mm continued by factors of √2
 // both ways until they hold sizes smallest_mm .. largest_mm; class k is (edges[k-1], edges[k]].

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -213,6 +214,104 @@ TEST(PostBatch, MeanAndStudentConfidenceIntervalPerParameterSet) {
   EXPECT_NE(bad.status, 0);
   EXPECT_NE(bad.err.find("broken/ledger.csv:1:"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(dir / "bad.json"));
+}
+
+// The rows of a CSV table whose first line is its header: column name → values.
+std::map<std::string, std::vector<std::string>> csv_columns(const fs::path &path) {
+  std::istringstream in(slurp(path));
+  auto split = [](const std::string &line) {
+    std::vector<std::string> f;
+    std::stringstream s(line);
+    for (std::string x; std::getline(s, x, ',');) f.push_back(x);
+    if (!line.empty() && line.back() == ',') f.emplace_back();
+    return f;
+  };
+  std::string line;
+  std::getline(in, line);
+  const std::vector<std::string> names = split(line);
+  std::map<std::string, std::vector<std::string>> columns;
+  while (std::getline(in, line)) {
+    const std::vector<std::string> f = split(line);
+    EXPECT_EQ(f.size(), names.size()) << line;
+    for (std::size_t i = 0; i < names.size() && i < f.size(); ++i) columns[names[i]].push_back(f[i]);
+  }
+  return columns;
+}
+
+// η rising with rpm (3 seeds per speed, every run above every run of a slower speed) for shape 5 and
+// flat for shape 7: the trend of shape 5 is found (Jonckheere–Terpstra exact: every one of the
+// 12!/(3!)^4 orderings but one is less extreme) and that of shape 7 is not; the neighbouring
+// differences carry Welch intervals, whether read from the runs or from the batch table.
+TEST(PostBatch, TrendsAgainstRotorSpeedFromRunsAndFromTheTable) {
+  const fs::path dir = fresh_dir("batch_trends");
+  const int rpm[] = {1000, 1100, 1300, 1500};
+  const double flat[] = {0.31, 0.26, 0.36};
+  for (int r = 0; r < 4; ++r)
+    for (int s = 0; s < 3; ++s) {
+      const std::string rpm_text = std::to_string(rpm[r]);
+      write(dir / "runs" / ("rpm" + rpm_text + "_shape5_seed" + std::to_string(s)) / "ledger.csv",
+            ledger_with_eta(0.2 + 0.15 * r + 0.05 * s, s + 1, "rpm=" + rpm_text + " shape=5 V=0.92 C=25"));
+      write(dir / "runs" / ("rpm" + rpm_text + "_shape7_seed" + std::to_string(s)) / "ledger.csv",
+            ledger_with_eta(flat[(s + r) % 3], s + 1, "rpm=" + rpm_text + " shape=7 V=0.92 C=10"));
+    }
+  const Result r = crush_post("batch " + (dir / "runs").string() + " --axes rpm --out " + (dir / "out").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto t = csv_columns(dir / "out/trends_rpm.csv");
+  std::size_t rise = t["series"].size(), still = t["series"].size();
+  for (std::size_t i = 0; i < t["series"].size(); ++i) {
+    if (t["measure"][i] != "eta") continue;
+    if (t["series"][i] == "shape=5") rise = i;
+    if (t["series"][i] == "shape=7") still = i;
+  }
+  ASSERT_LT(rise, t["series"].size());
+  ASSERT_LT(still, t["series"].size());
+  EXPECT_EQ(t["direction"][rise], "increases");
+  EXPECT_EQ(t["test"][rise], "Jonckheere-Terpstra");
+  EXPECT_EQ(t["jt_method"][rise], "exact");
+  EXPECT_NEAR(std::stod(t["jt_p_increase"][rise]), 1.0 / 369600.0, 1e-9);
+  EXPECT_EQ(t["direction"][still], "not resolved");
+  EXPECT_GT(std::stod(t["p"][still]), 0.3);
+  const nlohmann::json about = read_json(dir / "out/trends_rpm.json");
+  EXPECT_EQ(about["table"], "trends_rpm.csv");
+  EXPECT_NE(about["tests"]["trend"].get<std::string>().find("Jonckheere"), std::string::npos);
+  const std::string words = slurp(dir / "out/trends.md");
+  EXPECT_NE(words.find("η against rotor speed"), std::string::npos) << words;
+  EXPECT_NE(words.find("increases for shape 5"), std::string::npos) << words;
+  EXPECT_NE(words.find("not resolved with 3 seeds per case for shape 7 (p = 1"), std::string::npos) << words;
+
+  // 1000 → 1100 rpm of shape 5: means 0.25 and 0.40, sd 0.05 each: Welch df 4, half-width
+  // t(0.975, 4)·0.05·√(2/3).
+  auto d = csv_columns(dir / "out/differences_rpm.csv");
+  const double half = 2.776445105 * 0.05 * std::sqrt(2.0 / 3.0);
+  bool found = false;
+  for (std::size_t i = 0; i < d["series"].size(); ++i)
+    if (d["series"][i] == "shape=5" && d["measure"][i] == "eta" && d["from"][i] == "1000") {
+      found = true;
+      EXPECT_NEAR(std::stod(d["difference"][i]), 0.15, 1e-9);
+      EXPECT_NEAR(std::stod(d["ci95_low"][i]), 0.15 - half, 1e-5);
+      EXPECT_NEAR(std::stod(d["ci95_high"][i]), 0.15 + half, 1e-5);
+      EXPECT_EQ(d["resolved"][i], "yes");
+    }
+  EXPECT_TRUE(found);
+
+  const Result again = crush_post("batch --table " + (dir / "out/batch.csv").string() + " --axes rpm --out " +
+                                      (dir / "from_table").string(), dir);
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(csv_columns(dir / "from_table/differences_rpm.csv")["ci95_low"], d["ci95_low"]);
+  t = csv_columns(dir / "from_table/trends_rpm.csv");
+  EXPECT_EQ(t["test"][rise], "Welch straight line");
+  EXPECT_EQ(t["direction"][rise], "increases");
+  EXPECT_TRUE(t["jt_p"][rise].empty());
+  EXPECT_FALSE(fs::exists(dir / "from_table/batch_classes.csv"));
+
+  // The figure from the table: the mean as a line, its interval as a band, the trends in the title.
+  const Result plot = crush_post("plot --batch --table " + (dir / "out/batch.csv").string() + " --axes rpm --out " +
+                                     (dir / "figures").string(), dir);
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  expect_png(dir / "figures/eta_vs_rpm.png");
+  const std::string script = slurp(dir / "figures/eta_vs_rpm.gp");
+  EXPECT_NE(script.find("using 1:3:4 with filledcurves"), std::string::npos) << script;
+  EXPECT_NE(script.find("increases in 1 of 2 series"), std::string::npos) << script;
 }
 
 TEST(PostPlot, ProductAndBatchFiguresAreValidPngAndSvg) {
