@@ -110,6 +110,23 @@ case $case in
     grep -q "^| 5 | 1.000 ± 0.000 (2) | – |" "$res/README.md" || fail "study README: the η table of shape 5"
     grep -q "η against V needs two or more of shapes 1-5" "$res/README.md" || fail "study README: the V note"
     [[ $(grep -vc "^#" "$res/tables/batch_classes.csv") -gt 2 ]] || fail "study: no size classes"
+    # The trends against C (shapes 5 and 7 at 1000 rpm): tables with their header first and their
+    # metadata beside them, and the README's sentences; against rpm one speed per shape: no trend.
+    for f in trends_C differences_C trends_rpm; do
+      head -n1 "$res/tables/$f.csv" | grep -q "^axis,series,measure," || fail "study: $f.csv does not start with its header"
+      grep -q "\"table\": \"$f.csv\"" "$res/tables/$f.json" || fail "study: no metadata $f.json"
+    done
+    grep -q "^C,,eta,2,4,10;25," "$res/tables/trends_C.csv" || fail "study: η against C at 1000 rpm"
+    [[ $(wc -l < "$res/tables/trends_rpm.csv") == 1 ]] || fail "study: a trend against rpm from one speed"
+    grep -q "^## What the data resolve" "$res/README.md" || fail "study README: no trends section"
+    grep -q "^- η against the face count C (Jonckheere–Terpstra over the runs)\|^- η .* with the face count C" "$res/README.md" ||
+      fail "study README: no η sentence against C"
+    # --from-results recomputes the same tables from them, the trends over the case means.
+    "$root/scripts/study" --from-results "$res" --out "$out/f" > "$out/from.txt" 2>&1 || { tail -5 "$out/from.txt"; fail "study --from-results failed"; }
+    cmp -s "$res/tables/batch.csv" "$out/f/results/tables/batch.csv" || fail "study --from-results: batch.csv differs"
+    cmp -s "$res/tables/differences_C.csv" "$out/f/results/tables/differences_C.csv" || fail "study --from-results: differences_C.csv differs"
+    grep -q "Welch straight-line trend over the case means" "$out/f/results/README.md" || fail "study --from-results: README trends"
+    [[ -s $out/f/results/figures/eta_vs_C.png && -s $out/f/results/figures/mass_classes_shape5.png ]] || fail "study --from-results: figures"
     # A second call runs nothing more (the broken runs are tried again and fail again).
     CRUSH_BUILD=$build "$root/scripts/study" --shapes "5 7" --rpm "1000" --seeds "1 2" --out "$out/s" "${short[@]}" > "$out/again.txt" 2>&1 ||
       { tail -5 "$out/again.txt"; fail "study again: failed"; }
