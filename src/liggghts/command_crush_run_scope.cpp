@@ -12,7 +12,7 @@
 #include "input.h"
 #include "lammps.h"
 
-#include "liggghts/style_registry.h"
+#include "liggghts/private_access.h"
 
 namespace crush::glue {
 

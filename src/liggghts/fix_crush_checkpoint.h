@@ -20,9 +20,11 @@
 
 #include "fix.h"
 
+#include "liggghts/interruption.h"
+
 namespace LAMMPS_NS {
 
-class FixCrushCheckpoint : public Fix {
+class FixCrushCheckpoint : public Fix, public crush::glue::Checkpoint {
  public:
   FixCrushCheckpoint(LAMMPS *lmp, int narg, char **arg);
   ~FixCrushCheckpoint() override;
@@ -31,10 +33,10 @@ class FixCrushCheckpoint : public Fix {
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
 
-  const std::string &restart_file() const { return restart_file_; }
-  const std::string &ledger_file() const { return ledger_file_; }
-  // tend as the deck gave it (empty: not given).
-  const std::string &tend() const { return tend_; }
+  std::string checkpoint_id() const override { return id; }
+  const std::string &restart_file() const override { return restart_file_; }
+  const std::string &ledger_file() const override { return ledger_file_; }
+  const std::string &tend() const override { return tend_; }
 
  private:
   std::string restart_file_, ledger_file_;

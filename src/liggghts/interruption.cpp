@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "comm.h"
+#include "fix.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
@@ -19,7 +20,6 @@
 #include "universe.h"
 #include "update.h"
 
-#include "liggghts/fix_crush_checkpoint.h"
 #include "model/ledger.h"
 #include "model/text.h"
 
@@ -105,7 +105,7 @@ void say(LAMMPS_NS::LAMMPS *lmp, const std::string &line) {
 }
 
 // Adds interrupted=SIGNAL (and tend) to the ledger's header; the rows stay as the fix wrote them.
-std::string mark_ledger(const LAMMPS_NS::FixCrushCheckpoint &fix, int signal) {
+std::string mark_ledger(const Checkpoint &fix, int signal) {
   if (fix.ledger_file().empty()) return "";
   std::vector<std::pair<std::string, std::string>> keys = {{"interrupted", signal_name(signal)}};
   if (!fix.tend().empty()) keys.emplace_back("tend", fix.tend());
@@ -150,7 +150,7 @@ void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal) {
                           : "during set-up (before the first run)";
   say(lmp, std::string("liggghts-crush: interrupted by ") + signal_name(signal) + " " + where);
   for (int i = 0; i < lmp->modify->nfix; ++i) {
-    auto *fix = dynamic_cast<LAMMPS_NS::FixCrushCheckpoint *>(lmp->modify->fix[i]);
+    const auto *fix = dynamic_cast<const Checkpoint *>(lmp->modify->fix[i]);
     if (!fix) continue;
     std::string done;
     if (ran) {
@@ -165,7 +165,7 @@ void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal) {
       if (!marked.empty()) done += "; " + marked;
     }
     if (!fix->tend().empty()) done += "; tend " + fix->tend() + " s";
-    say(lmp, "liggghts-crush: fix " + std::string(fix->id) + ": " + done);
+    say(lmp, "liggghts-crush: fix " + fix->checkpoint_id() + ": " + done);
   }
 }
 

@@ -29,8 +29,19 @@ int interruption_signal();
 void set_synchronised_stop(bool on);
 bool agree_on_stop(LAMMPS_NS::LAMMPS *lmp);
 
+// What a fix crush/checkpoint (src/liggghts/fix_crush_checkpoint.h) gives finish_interrupted: the
+// fix derives from it, and finish_interrupted finds it among the instance's fixes.
+class Checkpoint {
+ public:
+  virtual ~Checkpoint() = default;
+  virtual std::string checkpoint_id() const = 0;  // the fix ID, for the message
+  virtual const std::string &restart_file() const = 0;
+  virtual const std::string &ledger_file() const = 0;  // empty: none
+  virtual const std::string &tend() const = 0;          // as the deck gave it; empty: not given
+};
+
 // Called on every rank after the input has stopped because of a signal: restart files, ledger
-// marks, one line saying what was written.
+// marks (for every Checkpoint among the fixes), one line saying what was written.
 void finish_interrupted(LAMMPS_NS::LAMMPS *lmp, int signal);
 
 // LIGGGHTS 3.8.0 sometimes prints a line of freed memory after an error message (its "special

@@ -1,9 +1,5 @@
-// The only file that reaches into LIGGGHTS's private members.
-//
-// Modify::fix_map is private and Input::command_map is protected; so are the variable names and
-// the random generators of Variable (crush/run_scope). The
-// explicit-instantiation access idiom below is the one legal way to name them from outside: access
-// checks do not apply to the template arguments of an explicit instantiation.
+// Registration of the project's styles (the tables below) into LIGGGHTS's style maps, through
+// src/liggghts/private_access.h.
 //
 // `clear` destroys Modify and Force and builds new ones with only the built-in styles. Input::clear()
 // then calls LAMMPS::post_create() through the PLT of libliggghts.so, so the definition of
@@ -16,15 +12,7 @@
 
 #include <dlfcn.h>
 
-#include <map>
-
-#include "fix.h"
-#include "input.h"
 #include "lammps.h"
-#include "modify.h"
-
-#include "random_mars.h"
-#include "variable.h"
 
 #include "liggghts/command_crush_check.h"
 #include "liggghts/command_crush_run_scope.h"
@@ -37,47 +25,10 @@
 #include "liggghts/fix_crush_output.h"
 #include "liggghts/fix_crush_rotor.h"
 #include "liggghts/fix_crush_stream.h"
+#include "liggghts/private_access.h"
 
 namespace crush::glue {
 namespace {
-
-template <typename Tag, typename Tag::type Member>
-struct MemberThief {
-  friend typename Tag::type stolen(Tag) { return Member; }
-};
-
-struct FixMapTag {
-  using type = std::map<std::string, FixCreator> *LAMMPS_NS::Modify::*;
-  friend type stolen(FixMapTag);
-};
-struct CommandMapTag {
-  using type = std::map<std::string, CommandCreator> *LAMMPS_NS::Input::*;
-  friend type stolen(CommandMapTag);
-};
-
-struct VariableCountTag {
-  using type = int LAMMPS_NS::Variable::*;
-  friend type stolen(VariableCountTag);
-};
-struct VariableNamesTag {
-  using type = char **LAMMPS_NS::Variable::*;
-  friend type stolen(VariableNamesTag);
-};
-struct RandomEqualTag {
-  using type = LAMMPS_NS::RanMars *LAMMPS_NS::Variable::*;
-  friend type stolen(RandomEqualTag);
-};
-struct RandomAtomTag {
-  using type = LAMMPS_NS::RanMars *LAMMPS_NS::Variable::*;
-  friend type stolen(RandomAtomTag);
-};
-
-template struct MemberThief<FixMapTag, &LAMMPS_NS::Modify::fix_map>;
-template struct MemberThief<CommandMapTag, &LAMMPS_NS::Input::command_map>;
-template struct MemberThief<VariableCountTag, &LAMMPS_NS::Variable::nvar>;
-template struct MemberThief<VariableNamesTag, &LAMMPS_NS::Variable::names>;
-template struct MemberThief<RandomEqualTag, &LAMMPS_NS::Variable::randomequal>;
-template struct MemberThief<RandomAtomTag, &LAMMPS_NS::Variable::randomatom>;
 
 struct FixStyle {
   const char *name;
@@ -133,31 +84,9 @@ const StyleInfo kContactModels[] = {
 void register_styles(LAMMPS_NS::LAMMPS *lmp) {
   register_contact_styles();
   if (!lmp || !lmp->modify) return;
-  auto &fixes = *(lmp->modify->*stolen(FixMapTag{}));
-  for (const FixStyle &f : kFixes) fixes[f.name] = f.create;
-  if (lmp->input) {
-    auto &commands = *(lmp->input->*stolen(CommandMapTag{}));
-    for (const CommandStyle &c : kCommands) commands[c.name] = c.run;
-  }
-}
-
-std::vector<std::string> variable_names(LAMMPS_NS::LAMMPS *lmp) {
-  std::vector<std::string> out;
-  if (!lmp || !lmp->input || !lmp->input->variable) return out;
-  LAMMPS_NS::Variable *v = lmp->input->variable;
-  const int n = v->*stolen(VariableCountTag{});
-  char **names = v->*stolen(VariableNamesTag{});
-  for (int i = 0; i < n; ++i) out.emplace_back(names[i]);
-  return out;
-}
-
-void reset_variable_random(LAMMPS_NS::LAMMPS *lmp) {
-  if (!lmp || !lmp->input || !lmp->input->variable) return;
-  LAMMPS_NS::Variable *v = lmp->input->variable;
-  for (LAMMPS_NS::RanMars *LAMMPS_NS::Variable::*member : {stolen(RandomEqualTag{}), stolen(RandomAtomTag{})}) {
-    delete (v->*member);
-    (v->*member) = nullptr;
-  }
+  for (const FixStyle &f : kFixes) add_fix_style(lmp, f.name, f.create);
+  if (lmp->input)
+    for (const CommandStyle &c : kCommands) add_command_style(lmp, c.name, c.run);
 }
 
 std::vector<StyleInfo> registered_styles() {

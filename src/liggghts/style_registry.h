@@ -5,15 +5,9 @@
 #include <string>
 #include <vector>
 
-namespace LAMMPS_NS {
-class LAMMPS;
-class Fix;
-}  // namespace LAMMPS_NS
+#include "liggghts/private_access.h"
 
 namespace crush::glue {
-
-using FixCreator = LAMMPS_NS::Fix *(*)(LAMMPS_NS::LAMMPS *, int, char **);
-using CommandCreator = void (*)(LAMMPS_NS::LAMMPS *, int, char **);
 
 template <class T>
 LAMMPS_NS::Fix *create_fix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
@@ -31,13 +25,6 @@ struct StyleInfo {
 // contact models to LIGGGHTS's process-wide granular factories. Idempotent; runs again by itself
 // after `clear` (see style_registry.cpp).
 void register_styles(LAMMPS_NS::LAMMPS *lmp);
-
-// The names of the variables defined now, in definition order (Variable keeps them private).
-std::vector<std::string> variable_names(LAMMPS_NS::LAMMPS *lmp);
-
-// Drops the generators of random()/normal() in equal- and atom-style variables: the next use seeds
-// them again with its own seed, as in a fresh process (LIGGGHTS seeds them once per process).
-void reset_variable_random(LAMMPS_NS::LAMMPS *lmp);
 
 // The styles register_styles adds, for the help text.
 std::vector<StyleInfo> registered_styles();
