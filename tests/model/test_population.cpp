@@ -170,9 +170,9 @@ TEST(Population, BreaksAboveItsFractureEnergyIntoFragmentsThatConserveMassAndMom
   Eigen::Vector3d moment = pop.fines_moment();
   for (const NewBody &b : plan.create) moment += b.mass * b.pose.centre;
   EXPECT_TRUE(moment.isApprox(parent.mass * pose.centre, 1e-9));
-  if (pop.fines_mass() > 1e-6 * parent.mass) {
-    EXPECT_GT(pop.fines_kinetic_energy(), 0.0);
-  }
+  // This breakage makes fines (the seed is fixed), so the fines carry kinetic energy away.
+  ASSERT_GT(pop.fines_mass(), 1e-6 * parent.mass);
+  EXPECT_GT(pop.fines_kinetic_energy(), 0.0);
   Population copy = population();
   copy.restore(pop.serialise());
   EXPECT_EQ(copy.fines_kinetic_energy(), pop.fines_kinetic_energy());

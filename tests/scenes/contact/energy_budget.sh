@@ -19,13 +19,18 @@ trap 'rm -f "$log"' EXIT
   -var steps 800 -var dt_fraction "$(awk -v e="$e" 'BEGIN { print (e == 1 ? 0.05 : 0.1) }')" -log none -echo none > "$log" 2>&1 || { tail -20 "$log"; echo "FAIL: the deck did not run"; exit 1; }
 awk -v e="$e" -v p="$partner" -v ranks="${mpirun:+2}" '
   function abs(x) { return x < 0 ? -x : x }
+  # The column names of the "budget" lines, from the "budget_columns" line of the deck.
+  $1 == "budget_columns" { for (i = 2; i <= NF; i++) col[$i] = i; next }
+  function field(name) { if (!(name in col)) { print "FAIL: no column " name " in budget_columns"; missing = 1; exit 1 }; return $col[name] }
   $1 == "budget_start" { ke0 = $2; next }
   $1 != "budget" { next }
-  { ke = $3; el = $4; hy = $5; fr = $6; created = $7; lost = $8; walls = $10; n++
+  { ke = field("ke"); el = field("elastic"); hy = field("hysteresis"); fr = field("friction")
+    created = field("created"); lost = field("lost"); walls = field("walls_trapezoidal"); n++
     accounted = ke + el + hy + fr + lost - created
     r = abs(ke0 + walls - accounted) / ke0; if (r > worst) worst = r
     if (created != 0 || lost != 0) other = 1 }
   END {
+    if (missing) exit 1
     if (n < 10 || !(ke0 > 0)) { print "FAIL: too few budget lines (" n ") or no kinetic energy at the start"; exit 1 }
     expected = (1 - e * e) * ke0; d = hy + fr
     scale = e < 1 ? expected : ke0
