@@ -2,6 +2,7 @@
 // laboratory tests (docs/calibration.md), the report, fit.json, breakage.in and the figures.
 #include "tools/calibrate/calibrate.h"
 
+#include "calibration/calibration_dem.h"
 #include "model/arguments.h"
 #include "model/ledger.h"
 #include "model/version.h"
@@ -62,23 +63,7 @@ Parameters parse_set(const std::vector<std::string> &set, StrengthFitOptions &fi
     if (!value) throw InputError("--set " + kv + ": '" + kv.substr(eq + 1) + "' is not a number");
     const int index = static_cast<int>(it - names.begin());
     fit_options.fixed[index] = *value;
-    switch (index) {
-      case kEInf:
-        given.e_inf = *value;
-        break;
-      case kD0:
-        given.d0 = *value;
-        break;
-      case kPhi:
-        given.phi = *value;
-        break;
-      case kSigma2:
-        given.sigma2 = *value;
-        break;
-      default:
-        given.emax_ratio = *value;
-        break;
-    }
+    calibration::dem::set_parameter(given, key, *value);  // the same names as the DEM fit's
   }
   try {
     given.validate();
