@@ -121,6 +121,14 @@ foreach(partner mesh sphere)
            COMMAND ${SCENES}/contact/follow_flight.sh ${CRUSH_EXE} ${partner}
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 endforeach()
+# Golden regression data of the contact models (tests/scenes/golden): 32 spheres and a mesh plate,
+# forces, torques and contact energies after setup and after 100 and 200 steps, to 1e-12 relative,
+# serially, on 2 ranks and after a restart read on 1 and 2 ranks.
+add_test(NAME contact.golden
+         COMMAND ${SCENES}/golden/golden.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
+                 ${CMAKE_CURRENT_BINARY_DIR}/golden
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(contact.golden PROPERTIES PROCESSORS 2)
 # Serial and 2 ranks give the same thermo output (to 1e-9 relative: summation order).
 add_test(NAME contact.serial_vs_mpi
          COMMAND ${SCENES}/contact/mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun
