@@ -5,6 +5,7 @@
 #include "model/arguments.h"
 #include "model/ledger.h"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
@@ -98,5 +99,27 @@ Ledger read_run_ledger(const std::string &path) {
   return ledger;
 }
 
+std::string scene_title(const LedgerHeader &h) {
+  std::string scene = h.find("deck").value_or(h.find("rate_kg_s") ? "stream" : h.find("rpm") ? "rotary_impact" : "run");
+  std::replace(scene.begin(), scene.end(), '_', ' ');
+  std::string title = scene;
+  if (auto rpm = h.find("rpm")) title += ", " + *rpm + " rpm";
+  if (auto ramp = h.find("ramp"); ramp && *ramp != "0") title += " (ramp " + *ramp + " s)";
+  if (auto rate = h.number("rate_kg_s")) title += format(", %.3g kg/s", *rate);
+  if (auto speed = h.find("speed")) title += ", " + *speed + " m/s";
+  if (auto shape = h.find("shape"); shape && !h.find("rate_kg_s")) title += ", shape " + *shape;
+  if (auto particle = h.find("particle"); particle && *particle != "polyhedron") title += " (" + *particle + ")";
+  return title + ", seed " + std::to_string(h.seed);
+}
+
+std::string run_scene_title(const std::string &run_dir) {
+  const std::string path = run_dir + "/ledger.csv";
+  if (run_dir.empty() || !std::filesystem::exists(path)) return "";
+  try {
+    return scene_title(read_ledger(path).header);
+  } catch (const std::exception &) {
+    return "";
+  }
+}
 
 }  // namespace crush::post

@@ -37,8 +37,8 @@ struct NamedTable {
 NamedTable read_named_table(const std::string &path);
 
 // The energy budget of docs/model.md §8 over time (the e_* columns and energy_residual of a deck's
-// timeseries.txt): energy_budget.png/svg.
-Figure energy_budget_figure(const NamedTable &series);
+// timeseries.txt): energy_budget.png/svg, titled with the run's scene (run_scene_title; "" for none).
+Figure energy_budget_figure(const NamedTable &series, const std::string &scene);
 
 }  // namespace crush::post
 

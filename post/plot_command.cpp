@@ -32,35 +32,32 @@ std::string number(double v) { return format("%.9g", v); }
 
 // "rotary impact, 1000 rpm, shape 7, seed 1: t10 = 2.31 %, η = 0.205" from the ledger's header keys.
 std::string product_title(const LedgerHeader &h, const Product &p) {
-  std::string scene = h.find("deck").value_or(h.find("rpm") ? "rotary_impact" : "run");
-  std::replace(scene.begin(), scene.end(), '_', ' ');
-  std::string title = scene;
-  if (auto rpm = h.find("rpm")) title += ", " + *rpm + " rpm";
-  if (auto ramp = h.find("ramp"); ramp && *ramp != "0") title += " (ramp " + *ramp + " s)";
-  if (auto speed = h.find("speed")) title += ", " + *speed + " m/s";
-  if (auto shape = h.find("shape")) title += ", shape " + *shape;
-  if (auto particle = h.find("particle"); particle && *particle != "polyhedron") title += " (" + *particle + ")";
-  title += ", seed " + std::to_string(h.seed);
-  return title + format(": t10 = %.3g %%, η = %.3g", p.t10_percent, p.eta);
+  return scene_title(h) + format(": t10 = %.3g %%, η = %.3g", p.t10_percent, p.eta);
 }
 
-// Upper size of the unresolved fines (mm): the run's min_size when the header has it, else the
-// largest fines row; 0 without fines.
-double fines_limit_mm(const Ledger &ledger) {
-  if (auto min_size = ledger.header.number("min_size")) return 1e3 * *min_size;
+// Upper size of the unresolved fines (mm) and whether it is the run's min_size (ledger v2 header)
+// or, for a v1 ledger, the largest fines row; 0 without fines.
+struct FinesLimit {
+  double mm = 0.0;
+  bool min_size = false;
+};
+FinesLimit fines_limit(const Ledger &ledger) {
+  if (ledger.header.min_size) return {1e3 * *ledger.header.min_size, true};
   double limit = 0.0;
   for (const LedgerRow &r : ledger.rows)
     if (r.kind == LedgerKind::fines) limit = std::max(limit, 1e3 * r.d_eq);
-  return limit;
+  return {limit, false};
 }
 
-// A shaded band over the fines sizes (below x_mm) with its label, drawn behind the data.
-std::string fines_band(double x_mm) {
-  if (!(x_mm > 0.0)) return "";
-  return "set object 1 rect from graph 0, graph 0 to first " + number(x_mm) +
+// A shaded band over the fines sizes (up to the limit) with its label, drawn behind the data.
+std::string fines_band(const FinesLimit &limit) {
+  if (!(limit.mm > 0.0)) return "";
+  const std::string x = number(limit.mm);
+  return "set object 1 rect from graph 0, graph 0 to first " + x +
          ", graph 1 behind fc rgb '#e8e8e8' fs solid 1.0 noborder\n" + "set label 1 " +
-         gnuplot_string(format("fines < %.3g mm\n(not simulated)", x_mm)) + " at first " + number(x_mm) +
-         ", graph 0.97 right offset -0.5,0 font ',9' tc rgb '#606060'\n";
+         gnuplot_string(format(limit.min_size ? "fines: ≤ min_size %.3g mm\n(not simulated)" : "fines ≤ %.3g mm\n(not simulated)",
+                               limit.mm)) +
+         " at first " + x + ", graph 0.97 right offset -0.5,0 font ',9' tc rgb '#606060' noenhanced\n";
 }
 
 struct Extent {
@@ -113,7 +110,7 @@ Figure cumulative_figure(const Ledger &ledger, const Product &p, const std::stri
                          gnuplot_string("size " + size + " (mm)") + " noenhanced\n" +
                          "set ylabel 'cumulative mass passing (%)'\nset logscale x\nset grid\n" +
                          "set xrange [" + number(x.low) + ":" + number(x.high) + "]\nset yrange [0:100]\n" +
-                         "set key right bottom opaque font ',10'\n" + fines_band(fines_limit_mm(ledger));
+                         "set key below font ',10'\n" + fines_band(fines_limit(ledger));
   commands += "plot 'cumulative_passing.dat' index 1 using 1:2 with lines lw 2 lc rgb '#1f5fa8' title " +
               gnuplot_string(format("passing (every piece: %d fragments + fines)", p.count)) +
               ", '' index 0 using 1:2 with points pt 7 ps 1.3 lc rgb '#c0392b' title 'sieves'";
@@ -158,8 +155,8 @@ std::vector<Figure> class_figures(const Ledger &ledger, const Product &p, const 
                              "set logscale x\nset grid\n" + xrange + "set style fill solid 0.7 border -1\n";
   std::vector<Figure> figures;
   figures.push_back({"mass_distribution", data,
-                     common + fines_band(fines_limit_mm(ledger)) +
-                         "set ylabel 'mass (% of the product) per class'\nset yrange [0:*]\nset key left top opaque\n"
+                     common + fines_band(fines_limit(ledger)) +
+                         "set ylabel 'mass (% of the product) per class'\nset yrange [0:*]\nset key below\n"
                          "plot 'mass_distribution.dat' using 3:4:1:2:(0):4 with boxxyerror lc rgb '#1f5fa8' title 'fragments', "
                          "'' using 3:($4+$5):1:2:4:($4+$5) with boxxyerror lc rgb '#aaaaaa' title 'fines (unresolved)'\n"});
   std::string note;
@@ -177,9 +174,11 @@ std::vector<Figure> class_figures(const Ledger &ledger, const Product &p, const 
     note = format("%d fragments, mean %.3g mm, largest %.3g mm", p.count, p.mean_mm, p.largest_mm);
   }
   if (p.fines_mass_kg > 0.0) note += format("; fines %.3g %% of the mass", 100.0 * p.fines_mass_kg / total);
+  // the note below the plot, where no bar can be
   figures.push_back({"number_histogram", data,
                      common + "set ylabel 'number of fragments per class'\nset yrange [0:*]\nset offsets 0, 0, 1, 0\n"
-                         "set key off\nset label 2 " + gnuplot_string(note) + " at graph 0.02, graph 0.95 left front noenhanced\n"
+                         "set key off\nset bmargin 5\nset label 2 " + gnuplot_string(note) +
+                         " at screen 0.5, screen 0.03 center front noenhanced\n"
                          "plot 'number_histogram.dat' using 3:6:1:2:(0):6 with boxxyerror lc rgb '#1f5fa8', "
                          "'' using 3:($6 > 0 ? $6 : 1/0):(sprintf('%d', $6)) with labels offset 0,0.7\n"});
   return figures;
@@ -200,7 +199,7 @@ Figure eta_figure(const Product &p, const std::string &title) {
               gnuplot_string("size " + to_string(p.size) + " (mm), bins of " + number(p.bin_mm) + " mm") +
               " noenhanced\nset ylabel 'mass (% of the product) per bin'\nset grid\nset xrange [0:*]\n"
               "set yrange [0:*]\nset style fill solid 0.7 border -1\nset boxwidth " + number(p.bin_mm) +
-              " absolute\nset key left top opaque\n"
+              " absolute\nset key below\n"
               "plot 'eta_bins.dat' using 3:($5 == 1 ? $4 : 1/0) with boxes lc rgb '#27ae60' title " +
               gnuplot_string(format("maximum continuous interval %.3g-%.3g mm: η = %.3g", from, to, p.eta)) +
               ", '' using 3:($5 == 0 ? $4 : 1/0) with boxes lc rgb '#aaaaaa' title 'other bins'\n"};
@@ -387,7 +386,8 @@ void setup_plot(CLI::App &app) {
   cmd->callback([o] {
     const ProductOptions options = o->measure.product_options();
     std::vector<Figure> figures;
-    if (!o->energy.empty()) figures.push_back(energy_budget_figure(read_named_table(o->energy)));
+    if (!o->energy.empty()) figures.push_back(energy_budget_figure(read_named_table(o->energy),
+                                                                 run_scene_title(std::filesystem::path(o->energy).parent_path().string())));
     if (!o->table.empty() && !o->batch) throw std::runtime_error("plot: --table goes with --batch");
     if (o->batch && !o->table.empty()) {
       const std::vector<BatchGroup> groups = batch_input(o->inputs, o->table, options, {});

@@ -22,6 +22,13 @@ std::optional<std::string> incomplete_reason(const std::string &path, const Ledg
 // read_ledger, then the check above: throws std::runtime_error naming the file and the reason.
 Ledger read_run_ledger(const std::string &path);
 
+// The scene of a run in words, from its ledger header: "rotary impact, 1000 rpm, shape 7, seed 1",
+// "impact plate, 25.2 m/s, shape 5, seed 3", "stream, 1000 rpm, 0.1 kg/s, seed 1" (figure titles).
+std::string scene_title(const LedgerHeader &header);
+
+// scene_title of the ledger.csv in a run folder; "" when there is none or it cannot be read.
+std::string run_scene_title(const std::string &run_dir);
+
 }  // namespace crush::post
 
 #endif

@@ -4,6 +4,7 @@
 // energies (the peak e_c of every damage and breakage event).
 #include "post/figure.h"
 #include "post/post.h"
+#include "post/run_ledger.h"
 
 #include "model/ledger.h"
 
@@ -38,45 +39,72 @@ std::vector<std::vector<double>> thinned(const NamedTable &t, const std::vector<
   return out;
 }
 
-std::string title_of(const NamedTable &t, const std::string &what) {
-  return what + ": " + std::filesystem::path(t.path).parent_path().filename().string();
+// "what: scene" with the scene of the run's ledger (run_scene_title), or just "what" without one.
+std::string title_of(const std::string &scene, const std::string &what) {
+  return scene.empty() ? what : what + ": " + scene;
 }
 
-Figure force_figure(const NamedTable &t) {
+// The peak normal force since the previous row, the largest normal force and the summed contact
+// force of the sampled step, in colours told apart; on a log axis when the positive forces span more
+// than two decades (zeros, no contact, are left out there).
+Figure force_figure(const NamedTable &t, const std::string &scene) {
   const std::size_t time = t.column("time", kWhy);
-  std::vector<std::pair<std::string, std::string>> shown;
-  if (t.has("peak_normal_force")) shown.push_back({"peak_normal_force", "largest normal contact force since the last row"});
+  struct Shown {
+    std::string name, label, colour;
+  };
+  std::vector<Shown> shown;
+  if (t.has("peak_normal_force"))
+    shown.push_back({"peak_normal_force", "largest normal contact force since the last row", "#c0392b"});
   if (t.has("largest_normal_force"))
-    shown.push_back({"largest_normal_force", "largest normal contact force at the sampled step"});
-  shown.push_back({"contact_force", "contact force summed over the spheres at the sampled step"});
+    shown.push_back({"largest_normal_force", "largest normal contact force at the sampled step", "#1f5fa8"});
+  shown.push_back({"contact_force", "contact force summed over the spheres at the sampled step", "#27ae60"});
   std::vector<std::size_t> at;
-  for (const auto &[name, label] : shown) at.push_back(t.column(name, kWhy));
+  for (const Shown &s : shown) at.push_back(t.column(s.name, kWhy));
   std::string data = "# time_ms";
-  for (const auto &[name, label] : shown) data += " " + name + "(N)";
+  for (const Shown &s : shown) data += " " + s.name + "(N)";
   data += "\n";
+  double low = 0.0, high = 0.0;
   for (const std::vector<double> &row : thinned(t, at)) {
     data += number(1e3 * row[time]);
-    for (std::size_t c : at) data += " " + number(row[c]);
+    for (std::size_t c : at) {
+      data += " " + number(row[c]);
+      if (row[c] > 0.0) {
+        low = low > 0.0 ? std::min(low, row[c]) : row[c];
+        high = std::max(high, row[c]);
+      }
+    }
     data += "\n";
   }
+  const bool log_axis = low > 0.0 && high > 100.0 * low;
+  // drawn from the last (the sum, thin) to the first (the peak), so that the peaks stay visible
   std::string plot = "plot ";
-  for (std::size_t k = 0; k < shown.size(); ++k)
-    plot += (k ? ", " : "") + std::string("'contact_force.dat' using 1:") + std::to_string(k + 2) +
-            " with lines lw " + (k == 0 ? "2" : "1") + " title " + gnuplot_string(shown[k].second);
+  for (std::size_t k = shown.size(); k-- > 0;)
+    plot += (k + 1 < shown.size() ? ", " : "") + std::string("'contact_force.dat' using 1:") +
+            (log_axis ? "($" + std::to_string(k + 2) + " > 0 ? $" + std::to_string(k + 2) + " : 1/0)"
+                      : std::to_string(k + 2)) +
+            " with lines lw " + (k == 0 ? "2" : k + 1 == shown.size() ? "1" : "1.5") + " lc rgb '" + shown[k].colour + "' title " +
+            gnuplot_string(shown[k].label);
   return {"contact_force", data,
-          "set title " + gnuplot_string(title_of(t, "contact forces")) + " noenhanced\nset xlabel 'time (ms)'\n"
-          "set ylabel 'force (N)'\nset grid\nset key left top opaque font ',10'\nset yrange [0:*]\n" + plot + "\n"};
+          "set title " + gnuplot_string(title_of(scene, "contact forces")) + " noenhanced\nset xlabel 'time (ms)'\n"
+          "set ylabel 'force (N)'\nset grid\nset key below font ',10'\n" +
+              (log_axis ? "set logscale y\nset format y '10^{%L}'\n" : "set yrange [0:*]\n") + plot + "\n"};
 }
 
-// Bodies alive and breakage events against time; from events.csv when given (every event at its
-// time), otherwise from the time series' breakage_events column.
-Figure bodies_figure(const NamedTable &t, const std::vector<BreakageEvent> *events) {
+// Bodies against time: those simulated (alive) and those taken out of the simulation (retired or
+// lost, when the time series has the columns; otherwise the bodies column alone), and below, on
+// their own axes, the cumulative breakage and damage events (from events.csv when given: every
+// event at its time; otherwise the time series' breakage_events).
+Figure bodies_figure(const NamedTable &t, const std::vector<BreakageEvent> *events, const std::string &scene) {
   const std::size_t time = t.column("time", kWhy), bodies = t.column("bodies", kWhy);
-  std::string data = "# time_ms bodies breakage_events (time series)\n";
+  const bool split = t.has("bodies_simulated") && t.has("bodies_retired");
+  const std::size_t alive = split ? t.column("bodies_simulated", kWhy) : bodies;
+  const std::size_t retired = split ? t.column("bodies_retired", kWhy) : bodies;
   const std::size_t breakages = t.has("breakage_events") ? t.column("breakage_events", kWhy) : bodies;
-  for (const std::vector<double> &row : thinned(t, {bodies, breakages}))
-    data += number(1e3 * row[time]) + " " + number(row[bodies]) + " " +
+  std::string data = "# time_ms bodies_simulated bodies_retired breakage_events (time series)\n";
+  for (const std::vector<double> &row : thinned(t, {})) {
+    data += number(1e3 * row[time]) + " " + number(row[alive]) + " " + (split ? number(row[retired]) : "NaN") + " " +
             (t.has("breakage_events") ? number(row[breakages]) : std::string("NaN")) + "\n";
+  }
   data += "\n\n# time_ms cumulative_breakage_events cumulative_damage_events (events.csv)\n";
   // a staircase from 0 at the first row through every event to the count at the last row
   int broken = 0, damaged = 0;
@@ -88,25 +116,38 @@ Figure bodies_figure(const NamedTable &t, const std::vector<BreakageEvent> *even
     }
   data += number(1e3 * std::max(t.rows.back()[time], events && !events->empty() ? events->back().time : 0.0)) + " " +
           std::to_string(broken) + " " + std::to_string(damaged) + "\n";
-  std::string plot = "plot 'bodies.dat' index 0 using 1:2 with steps lw 2 title 'bodies alive (time series)'";
+  const std::vector<double> &last = t.rows.back();
+  std::string top = "plot 'bodies.dat' index 0 using 1:2 with steps lw 2 lc rgb '#1f5fa8' title " +
+                    gnuplot_string(format(split ? "simulated: %.0f at the end" : "bodies: %.0f at the end", last[alive]));
+  if (split)
+    top += ", '' index 0 using 1:3 with steps lw 2 dt 2 lc rgb '#8e44ad' title " +
+           gnuplot_string(format("retired or lost: %.0f at the end", last[retired]));
+  std::string bottom;
   if (events)
-    plot += ", '' index 1 using 1:2 axes x1y2 with steps lw 2 title " +
-            gnuplot_string(format("breakage events (events.csv, %d)", broken)) +
-            ", '' index 1 using 1:3 axes x1y2 with steps lw 1 dt 2 title " +
-            gnuplot_string(format("damage events (events.csv, %d)", damaged));
+    bottom = "plot 'bodies.dat' index 1 using 1:2 with steps lw 2 lc rgb '#c0392b' title " +
+             gnuplot_string(format("breakage events: %d (left axis)", broken)) +
+             ", '' index 1 using 1:3 axes x1y2 with steps lw 1.5 dt 2 lc rgb '#27ae60' title " +
+             gnuplot_string(format("damage events: %d (right axis)", damaged));
   else if (t.has("breakage_events"))
-    plot += ", '' index 0 using 1:3 axes x1y2 with steps lw 2 title 'breakage events (time series)'";
-  return {"bodies", data,
-          "set title " + gnuplot_string(title_of(t, "bodies and breakage")) + " noenhanced\nset xlabel 'time (ms)'\n"
-          "set ylabel 'bodies'\nset y2label 'events (cumulative)'\nset ytics nomirror\nset y2tics\nset grid\n"
-          "set yrange [0:*]\nset y2range [0:" + number(1.15 * std::max({broken, damaged, 1})) + "]\n"
-          "set offsets 0, 0, graph 0.12, 0\n"
-          "set key left top opaque font ',10'\n" + plot + "\n"};
+    bottom = "plot 'bodies.dat' index 0 using 1:4 with steps lw 2 lc rgb '#c0392b' title 'breakage events (time series)'";
+  // two panels with fixed margins (nothing overlaps), each key right of its panel, off the data
+  std::string commands = "set multiplot title " + gnuplot_string(title_of(scene, "bodies and breakage")) +
+                         " noenhanced\nset lmargin at screen 0.09\nset rmargin at screen 0.62\nset grid\n"
+                         "set tmargin at screen 0.9\nset bmargin at screen 0.56\nset format x ''\n"
+                         "set ylabel 'bodies'\nset yrange [0:*]\nset offsets 0, 0, graph 0.1, 0\n"
+                         "set key at screen 0.99, screen 0.9 right top font ',10' spacing 1.2\n" + top + "\n";
+  if (!bottom.empty())
+    commands += "set tmargin at screen 0.5\nset bmargin at screen 0.12\nset format x '%g'\nset xlabel 'time (ms)'\n"
+                "set key at screen 0.99, screen 0.5 right top\n"
+                "set ylabel 'breakage events'\nset y2label 'damage events'\nset ytics nomirror\nset y2tics\n"
+                "set yrange [0:" + number(1.25 * std::max(broken, 1)) + "]\nset y2range [0:" +
+                number(1.25 * std::max(damaged, 1)) + "]\n" + bottom + "\n";
+  return {"bodies", data, commands + "unset multiplot\n"};
 }
 
 // Power of the walls per kg of feed, P = d(e_walls)/dt averaged over windows of `window_s`, and
 // their work in kWh/t (1 kWh/t = 3600 J/kg). Only moving walls do work: in the rotary scene the rotor.
-Figure power_figure(const NamedTable &t, double window_s) {
+Figure power_figure(const NamedTable &t, double window_s, const std::string &scene) {
   const std::size_t time = t.column("time", kWhy), walls = t.column("e_walls", kWhy);
   const double span = t.rows.back()[time] - t.rows.front()[time];
   const double w = window_s > 0.0 ? window_s : span / 200.0;
@@ -129,11 +170,11 @@ Figure power_figure(const NamedTable &t, double window_s) {
   }
   const double total = t.rows.back()[walls];
   return {"rotor_power", data,
-          "set title " + gnuplot_string(title_of(t, format("power of the moving walls: work %.4g J/kg = %.3g kWh/t, peak %.4g W/kg",
-                                                   total, total / 3600.0, peak))) +
+          "set title " + gnuplot_string(title_of(scene, format("power of the moving walls: work %.4g J/kg = %.3g kWh/t, peak %.4g W/kg",
+                                                       total, total / 3600.0, peak))) +
               " noenhanced\nset xlabel 'time (ms)'\nset ylabel 'power (W per kg of feed)'\n"
               "set y2label 'work (kWh per t of feed)'\nset ytics nomirror\nset y2tics\nset grid\n"
-              "set key left top opaque font ',10'\n"
+              "set key below font ',10'\n"
               "set yrange [0:*]\nset y2range [0:*]\n"
               "plot 'rotor_power.dat' using 1:3:1:2:(0):3 with boxxyerror fs solid 0.5 noborder lc rgb '#8e44ad' title " +
               gnuplot_string("power, mean over " + format("%.3g", 1e3 * w) + " ms") +
@@ -142,7 +183,7 @@ Figure power_figure(const NamedTable &t, double window_s) {
 
 // Histogram of the peak specific energies e_c of the loading cycles that damaged or broke a body
 // (events.csv), 5 logarithmic classes per decade.
-Figure cycle_energy_figure(const std::vector<BreakageEvent> &events, const std::string &path) {
+Figure cycle_energy_figure(const std::vector<BreakageEvent> &events, const std::string &scene) {
   double low = 0.0, high = 0.0;
   for (const BreakageEvent &e : events)
     if (e.e_c > 0.0) {
@@ -171,11 +212,11 @@ Figure cycle_energy_figure(const std::vector<BreakageEvent> &events, const std::
     data += "NaN NaN NaN 0 0\n";
   }
   std::string commands = "set title " +
-                         gnuplot_string(format("specific energies of the loading cycles: %d damage, %d breakage: ", damaged, broken) +
-                                        std::filesystem::path(path).parent_path().filename().string()) +
+                         gnuplot_string(title_of(scene, format("specific energies of the loading cycles: %d damage, %d breakage",
+                                                               damaged, broken))) +
                          " noenhanced\nset xlabel 'peak specific contact energy e_c of the cycle (J/kg)'\n"
                          "set ylabel 'cycles per class'\nset logscale x\nset grid\nset yrange [0:*]\n"
-                         "set style fill solid 0.7 border -1\nset key left top opaque\n";
+                         "set style fill solid 0.7 border -1\nset key below\n";
   if (high > 0.0)
     commands += "plot 'cycle_energy.dat' using 3:4:1:2:(0):4 with boxxyerror lc rgb '#1f5fa8' title 'damage', "
                 "'' using 3:($4+$5):1:2:4:($4+$5) with boxxyerror lc rgb '#c0392b' title 'breakage'\n";
@@ -187,7 +228,7 @@ Figure cycle_energy_figure(const std::vector<BreakageEvent> &events, const std::
 
 }  // namespace
 
-Figure energy_budget_figure(const NamedTable &t) {
+Figure energy_budget_figure(const NamedTable &t, const std::string &scene) {
   const std::vector<std::pair<std::string, std::string>> terms = {
       {"e_input", "input"},           {"e_kinetic", "kinetic"},   {"e_potential", "potential"},
       {"e_elastic", "elastic stored"}, {"e_hysteresis", "normal hysteresis"}, {"e_friction", "friction"},
@@ -211,12 +252,13 @@ Figure energy_budget_figure(const NamedTable &t) {
     plot += (k ? ", " : "") + std::string("'energy_budget.dat' using 1:") + std::to_string(k + 3) +
             " with lines lw " + (k == 0 ? "3 dt 2" : "2") + " title " + gnuplot_string(terms[k].second);
   const std::string commands =
-      "set multiplot layout 2,1 title " + gnuplot_string(title_of(t, "energy budget")) + " noenhanced\n"
+      // fixed margins: the title above both panels, the key right of them, nothing on the curves
+      "set multiplot title " + gnuplot_string(title_of(scene, "energy budget")) + " noenhanced\n"
       "set lmargin at screen 0.1\nset rmargin at screen 0.7\nset autoscale xfix\n"
-      "set size 1,0.68\nset origin 0,0.32\nset grid\nset key at screen 0.99, screen 0.9 right top\n"
+      "set tmargin at screen 0.9\nset bmargin at screen 0.4\nset grid\nset key at screen 0.99, screen 0.9 right top\n"
       "set ylabel 'J/kg of feed'\n"
       "set format x ''\n" + plot + "\n"
-      "set size 1,0.32\nset origin 0,0\nset format x '%g'\nset xlabel 'time (ms)'\n"
+      "set tmargin at screen 0.34\nset bmargin at screen 0.1\nset format x '%g'\nset xlabel 'time (ms)'\n"
       "set ylabel 'residual'\nset logscale y\nset format y '10^{%L}'\nset key off\n"
       "plot 'energy_budget.dat' using 1:($2 > 0 ? $2 : 1e-16) with lines lw 2 title 'energy residual'\n"
       "unset logscale y\nunset multiplot\n";
@@ -253,10 +295,11 @@ void setup_series(CLI::App &app) {
     const NamedTable table = read_named_table(series_path);
     std::vector<BreakageEvent> events;
     if (!events_path.empty()) events = read_events(events_path);
-    std::vector<Figure> figures = {force_figure(table), energy_budget_figure(table),
-                                   bodies_figure(table, events_path.empty() ? nullptr : &events),
-                                   power_figure(table, 1e-3 * o->window_ms)};
-    if (!events_path.empty()) figures.push_back(cycle_energy_figure(events, events_path));
+    const std::string scene = run_scene_title(!o->run.empty() ? o->run : std::filesystem::path(series_path).parent_path().string());
+    std::vector<Figure> figures = {force_figure(table, scene), energy_budget_figure(table, scene),
+                                   bodies_figure(table, events_path.empty() ? nullptr : &events, scene),
+                                   power_figure(table, 1e-3 * o->window_ms, scene)};
+    if (!events_path.empty()) figures.push_back(cycle_energy_figure(events, scene));
     else std::cerr << "series: no events.csv given or found: no cycle_energy figure\n";
     draw_all(o->out, figures, o->formats);
   });

@@ -8,6 +8,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "atom.h"
 #include "comm.h"
 #include "dump.h"
 #include "error.h"
@@ -33,7 +34,7 @@ namespace {
 
 const char *const kUsage =
     "use fix ID group crush/output interval DT [offset T] [file|append FILE] [title TEXT] [row TEXT] "
-    "[peak f_ID|f_ID[N]|v_NAME] [dump DUMP-ID PATTERN PVD]... [resume yes|no]";
+    "[digits N] [peak f_ID|f_ID[N]|v_NAME] [dump DUMP-ID PATTERN PVD]... [resume yes|no]";
 
 // The folder of a path with its trailing '/', or "" for a bare file name.
 std::string folder_of(const std::string &path) {
@@ -95,6 +96,8 @@ void FixCrushOutput::read_arguments(const std::vector<std::string> &words) {
       title_ = a.value();
     } else if (key == "row") {
       row_ = a.value();
+    } else if (key == "digits") {
+      digits_ = integer(key, a.value(), 1, 17);
     } else if (key == "peak") {
       peak_name_ = a.value();
       if (peak_name_.rfind("f_", 0) != 0 && peak_name_.rfind("v_", 0) != 0)
@@ -109,7 +112,7 @@ void FixCrushOutput::read_arguments(const std::vector<std::string> &words) {
       dumps_.push_back({a.value(0), a.value(1), a.value(2), -1, {}});
     } else {
       throw std::invalid_argument(
-          unknown_keyword(key, {"interval", "offset", "file", "append", "title", "row", "peak", "dump", "resume"}));
+          unknown_keyword(key, {"interval", "offset", "file", "append", "title", "row", "digits", "peak", "dump", "resume"}));
     }
     a.next(nvalues);
   }
@@ -179,6 +182,10 @@ void FixCrushOutput::setup(int) {
   }
   for (DumpOutput &d : dumps_) {
     const bigint step = update->ntimestep;
+    if (atom->natoms == 0) {
+      output->last_dump[d.index] = step;  // Output::setup, which comes next, writes no empty frame
+      continue;
+    }
     if (step % output->every_dump[d.index] == 0 && output->last_dump[d.index] != step) {
       d.entries.push_back({t, relative_to(crush::dump_file_name(d.pattern, step), folder_of(d.pvd))});
       write_collection(d);
@@ -209,7 +216,7 @@ void FixCrushOutput::write_row() {
   input->substitute(copy_, work_, max_copy_, max_work_, 0);
   modify->addstep_compute(update->ntimestep + 1);
   if (fp_) {
-    std::fprintf(fp_, "%s\n", copy_);
+    std::fprintf(fp_, "%s\n", digits_ > 0 ? crush::rounded_row(copy_, digits_).c_str() : copy_);
     std::fflush(fp_);
   }
 }
@@ -217,7 +224,7 @@ void FixCrushOutput::write_row() {
 // The dump writes in this step (Output::write runs after end_of_step when output->next is now).
 void FixCrushOutput::dump_now(DumpOutput &d, double t) {
   const bigint step = update->ntimestep;
-  if (output->last_dump[d.index] == step) return;
+  if (output->last_dump[d.index] == step || atom->natoms == 0) return;
   output->next_dump[d.index] = step;
   output->next_dump_any = std::min(output->next_dump_any, step);
   output->next = std::min(output->next, step);

@@ -2,17 +2,20 @@
 // crush/contact dt_action adapt or follow changes it during a run).
 //
 //   fix ID group crush/output interval DT [offset T] [file|append FILE] [title TEXT] [row TEXT]
-//       [peak f_ID|f_ID[N]|v_NAME] [dump DUMP-ID PATTERN PVD]... [resume yes|no]
+//       [digits N] [peak f_ID|f_ID[N]|v_NAME] [dump DUMP-ID PATTERN PVD]... [resume yes|no]
 //
 // At the first step at or after every t = k·DT on the clock LIGGGHTS time + T (offset, s, default 0:
 // the deck's own clock, e.g. the rotary deck's fall time before the simulation):
 // - row: the text, with $(...) and ${...} substituted as fix print does, is written as one line to
-//   FILE (file: a new file with the title line first; append: added to FILE);
+//   FILE (file: a new file with the title line first; append: added to FILE); with digits N
+//   (1 to 17) its non-integer numbers are written with N significant digits (crush::rounded_row);
 // - dump: the dump DUMP-ID writes in this step; its file (PATTERN with '*' the step, as the dump
 //   was given) is added with its time to the ParaView collection PVD (relative to PVD's folder),
 //   which is rewritten whole through a temporary file and a rename after every dump, so it always
 //   lists exactly the files written so far. The fix takes over the dump's timing: the dump's own
 //   interval is set to never (it still writes at step 0 of the first run, which PVD lists too).
+//   While the simulation holds no atom (before a deck's feed is inserted) no dump writes: no
+//   empty frame.
 // resume yes (or 1; default no): a run read from a restart file goes on with the collections: the
 // entries of an existing PVD before the current time are kept.
 // peak: the largest value of the quantity (a global scalar or vector element of a fix, or an
@@ -65,6 +68,7 @@ class FixCrushOutput : public Fix {
   bool peak_fresh_ = true;  // no step since the last row
   bool started_ = false;
   bool resume_ = false;
+  int digits_ = 0;  // 0: the row as substituted
   std::vector<DumpOutput> dumps_;
   char *copy_ = nullptr, *work_ = nullptr;  // fix print's substitution buffers (LAMMPS memory)
   int max_copy_ = 0, max_work_ = 0;

@@ -59,9 +59,11 @@ std::string join(const std::vector<std::string> &fields) {
   return line;
 }
 
-// Reads the version line "# crush-<format> v<N> ..." and returns the words after the version.
-std::vector<std::string> read_version_line(std::istream &in, const std::string &path,
-                                           const std::string &format, int version) {
+// Reads the version line "# crush-<format> v<N> ..." with oldest <= N <= version; returns N and
+// the words after the version.
+std::pair<int, std::vector<std::string>> read_version_line(std::istream &in, const std::string &path,
+                                                           const std::string &format, int version,
+                                                           int oldest) {
   std::string line;
   const Place at{path, 1};
   if (!std::getline(in, line)) fail(at, "empty file, expected '# crush-" + format + " v" +
@@ -72,12 +74,22 @@ std::vector<std::string> read_version_line(std::istream &in, const std::string &
   if (hash != "#" || name != "crush-" + format)
     fail(at, "first line must start with '# crush-" + format + " v" + std::to_string(version) +
                  "', found '" + strip_cr(line) + "'");
-  if (tag != "v" + std::to_string(version))
-    fail(at, "unknown " + format + " format version '" + tag + "' (this build reads v" +
-                 std::to_string(version) + ")");
+  int found = 0;
+  for (int v = oldest; v <= version; ++v)
+    if (tag == "v" + std::to_string(v)) found = v;
+  if (found == 0) {
+    std::string readable = "v" + std::to_string(oldest);
+    for (int v = oldest + 1; v <= version; ++v) readable += (v == version ? " and v" : ", v") + std::to_string(v);
+    fail(at, "unknown " + format + " format version '" + tag + "' (this build reads " + readable + ")");
+  }
   std::vector<std::string> rest;
   for (std::string w; words >> w;) rest.push_back(w);
-  return rest;
+  return {found, rest};
+}
+
+std::vector<std::string> read_version_line(std::istream &in, const std::string &path,
+                                           const std::string &format, int version) {
+  return read_version_line(in, path, format, version, version).second;
 }
 
 void expect_columns(std::istream &in, const Place &at, const std::vector<std::string> &columns) {
@@ -181,11 +193,13 @@ const std::vector<std::string> &ledger_columns() {
 
 void write_ledger(const std::string &path, const Ledger &ledger) {
   const LedgerHeader &h = ledger.header;
-  static const std::set<std::string> reserved = {"feed_mass", "feed_size", "seed", "time"};
+  static const std::set<std::string> reserved = {"feed_mass", "feed_size", "seed", "time", "min_size"};
+  if (!h.min_size || !std::isfinite(*h.min_size) || !(*h.min_size > 0.0))
+    throw std::runtime_error("ledger " + path + ": the header needs min_size > 0 (m); nothing written");
   std::string text = "# crush-ledger v" + std::to_string(kLedgerVersion) +
                      " feed_mass=" + format_double(h.feed_mass) +
                      " feed_size=" + format_double(h.feed_size) + " seed=" + std::to_string(h.seed) +
-                     " time=" + format_double(h.time);
+                     " time=" + format_double(h.time) + " min_size=" + format_double(*h.min_size);
   for (const auto &[key, value] : h.extra) {
     check_header_token(key, "key");
     check_header_token(value, "value of " + key);
@@ -220,7 +234,8 @@ Ledger read_ledger(const std::string &path) {
   LedgerHeader &h = ledger.header;
   const Place first{path, 1};
   std::set<std::string> seen;
-  for (const std::string &pair : read_version_line(in, path, "ledger", kLedgerVersion)) {
+  const auto [version, pairs] = read_version_line(in, path, "ledger", kLedgerVersion, kOldestLedgerVersion);
+  for (const std::string &pair : pairs) {
     const auto eq = pair.find('=');
     if (eq == std::string::npos || eq == 0)
       fail(first, "header entry '" + pair + "' is not key=value");
@@ -230,10 +245,13 @@ Ledger read_ledger(const std::string &path) {
     else if (key == "feed_size") h.feed_size = parse_double(value, first, "feed_size");
     else if (key == "seed") h.seed = parse_integer(value, first, "seed");
     else if (key == "time") h.time = parse_double(value, first, "time");
+    else if (key == "min_size") h.min_size = parse_double(value, first, "min_size");
     else h.extra.emplace_back(key, value);
   }
   for (const char *key : {"feed_mass", "feed_size", "seed", "time"})
     if (!seen.count(key)) fail(first, std::string("header lacks the required key ") + key);
+  if (version >= 2 && !seen.count("min_size")) fail(first, "header lacks the required key min_size (ledger v2)");
+  if (h.min_size && !(*h.min_size > 0.0)) fail(first, "min_size = " + format_double(*h.min_size) + " m must be > 0");
   if (!(h.feed_mass > 0.0)) fail(first, "feed_mass must be > 0 kg");
   if (!(h.feed_size > 0.0)) fail(first, "feed_size must be > 0 m");
   if (const auto e = h.find("e_dissipated")) parse_double(*e, first, "e_dissipated");

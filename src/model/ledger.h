@@ -1,4 +1,4 @@
-// The files a run writes (docs/model.md §9): the fragment ledger (ledger.csv v1),
+// The files a run writes (docs/model.md §9): the fragment ledger (ledger.csv v2, v1 read too),
 // the body polyhedra (shapes.csv v1) and the damage/breakage event log (events.csv v1). This is the
 // one reader and writer of these formats, shared by the breakage fix and crush-post. Writers replace
 // the file atomically (temporary file, then rename); readers validate the version, the columns, every
@@ -16,17 +16,22 @@
 
 namespace crush {
 
-constexpr int kLedgerVersion = 1;
+constexpr int kLedgerVersion = 2;        // written; v2 = v1 + the required header key min_size
+constexpr int kOldestLedgerVersion = 1;  // read: v1 files have no min_size
 constexpr int kShapesVersion = 1;
 constexpr int kEventsVersion = 1;
 constexpr double kLedgerMassTolerance = 1e-9;  // allowed relative mismatch of sum(mass) and feed_mass
 
-// Header line: "# crush-ledger v1 feed_mass=<kg> feed_size=<m> seed=<n> time=<s> [key=value ...]".
+// Header line: "# crush-ledger v2 feed_mass=<kg> feed_size=<m> seed=<n> time=<s> min_size=<m>
+// [key=value ...]".
 struct LedgerHeader {
   double feed_mass = 0.0;  // kg
   double feed_size = 0.0;  // m
   long long seed = 0;
   double time = 0.0;  // s
+  // Pieces at or below this size were not simulated but written as fines rows (m; docs/model.md
+  // §3.7). Required by the writer; absent when read from a v1 file.
+  std::optional<double> min_size;
   // Further key=value pairs in file order (rpm, shape, V, C, e_dissipated in J/kg, ...).
   std::vector<std::pair<std::string, std::string>> extra;
 
@@ -66,11 +71,12 @@ struct Ledger {
 // The column names of the CSV header row of ledger.csv v1, in order.
 const std::vector<std::string> &ledger_columns();
 
-// Writes ledger.csv atomically. Numbers are written in shortest round-trip form, so reading the
-// file back gives the same doubles. Throws when the rows' masses do not add up to feed_mass.
+// Writes ledger.csv (v2) atomically. Numbers are written in shortest round-trip form, so reading the
+// file back gives the same doubles. Throws when the rows' masses do not add up to feed_mass or the
+// header has no min_size.
 void write_ledger(const std::string &path, const Ledger &ledger);
 
-// Reads and validates ledger.csv: version, column row, 21 fields per row, kind, integers, finite
+// Reads and validates ledger.csv (v1 or v2): version, the header's required keys, column row, 21 fields per row, kind, integers, finite
 // numbers, mass > 0, sizes > 0, a >= b >= c, d_eq = d_sieve for fines, and the mass balance
 // |sum(mass) - feed_mass| <= 1e-9 feed_mass. Errors name path:line.
 Ledger read_ledger(const std::string &path);

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <regex>
+#include <sstream>
 #include <stdexcept>
 
 namespace crush {
@@ -56,6 +57,25 @@ std::string dump_file_name(const std::string &pattern, long long step) {
   const std::size_t star = pattern.find('*');
   if (star == std::string::npos) return pattern;
   return pattern.substr(0, star) + std::to_string(step) + pattern.substr(star + 1);
+}
+
+std::string rounded_row(const std::string &row, int digits) {
+  std::istringstream fields(row);
+  std::string out;
+  for (std::string field; fields >> field;) {
+    if (!out.empty()) out += ' ';
+    const bool integer = field.find_first_of(".eE") == std::string::npos;
+    char *end = nullptr;
+    const double value = std::strtod(field.c_str(), &end);
+    if (integer || *end != '\0' || !std::isfinite(value)) {
+      out += field;
+      continue;
+    }
+    char text[40];
+    std::snprintf(text, sizeof text, "%.*g", digits, value);
+    out += text;
+  }
+  return out;
 }
 
 }  // namespace crush

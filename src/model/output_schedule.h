@@ -44,6 +44,12 @@ std::string pvd_collection(const std::vector<CollectionEntry> &entries);
 // The entries of a .pvd text written by pvd_collection (its DataSet lines; anything else is skipped).
 std::vector<CollectionEntry> read_pvd_collection(const std::string &text);
 
+// A row of whitespace-separated fields with every non-integer number written with `digits`
+// significant digits (%.Ng; 1 <= digits <= 17): LIGGGHTS writes $(...) with 20 digits, most of
+// them noise. Integers (step counts, body counts: no '.', 'e', 'E', "inf", "nan") and words stay
+// as they are; fields are separated by one space.
+std::string rounded_row(const std::string &row, int digits);
+
 // `pattern` with its '*' replaced by the step (the file name of a LIGGGHTS dump with one file per
 // step, no padding); unchanged without '*'.
 std::string dump_file_name(const std::string &pattern, long long step);

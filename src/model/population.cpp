@@ -323,6 +323,7 @@ Ledger Population::ledger(const std::map<long long, Pose> &poses, double time,
   ledger.header.feed_size = feed_size_;
   ledger.header.seed = seed_;
   ledger.header.time = time;
+  ledger.header.min_size = parameters_.min_size;
   for (const auto &[key, value] : labels) ledger.header.set(key, value);
   std::map<long long, const Pose *> pending_poses;
   for (const NewBody &b : pending_) pending_poses[b.id] = &b.in_space;

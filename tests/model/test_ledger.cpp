@@ -36,6 +36,7 @@ Ledger sample_ledger() {
   l.header.feed_size = 0.02;
   l.header.seed = 42;
   l.header.time = 0.125;
+  l.header.min_size = 1.5e-3;
   l.header.set("rpm", "1300");
   l.header.set("shape", "5");
   l.header.set("e_dissipated", "123.5");
@@ -88,13 +89,15 @@ TEST(Ledger, WriteThenReadGivesTheSameNumbersExactly) {
   const std::string path = temp_path("roundtrip.csv");
   write_ledger(path, l);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
-  EXPECT_EQ(slurp(path).rfind("# crush-ledger v1 feed_mass=0.009 feed_size=0.02 seed=42 time=0.125 "
-                              "rpm=1300 shape=5 e_dissipated=123.5\nkind,id,parent,",
+  EXPECT_EQ(slurp(path).rfind("# crush-ledger v2 feed_mass=0.009 feed_size=0.02 seed=42 time=0.125 "
+                              "min_size=0.0015 rpm=1300 shape=5 e_dissipated=123.5\nkind,id,parent,",
                               0),
             0u);
   const Ledger back = read_ledger(path);
   EXPECT_EQ(back.header.feed_mass, 0.009);
   EXPECT_EQ(back.header.seed, 42);
+  EXPECT_EQ(back.header.min_size, 1.5e-3);
+  EXPECT_FALSE(back.header.find("min_size").has_value());  // a header field, not an extra key
   EXPECT_EQ(back.header.number("rpm"), 1300.0);
   EXPECT_EQ(back.header.find("shape"), std::string("5"));
   EXPECT_EQ(back.header.number("e_dissipated"), 123.5);
@@ -132,23 +135,42 @@ TEST(Ledger, MassBalanceToleranceIsOnePartInTenToTheNine) {
   std::ostringstream small, large;
   small.precision(17);
   large.precision(17);
-  small << "# crush-ledger v1 feed_mass=" << 0.009 + 2e-12 << " feed_size=0.02 seed=1 time=0";
-  large << "# crush-ledger v1 feed_mass=" << 0.009 + 2e-11 << " feed_size=0.02 seed=1 time=0";
+  small << "# crush-ledger v2 feed_mass=" << 0.009 + 2e-12 << " feed_size=0.02 seed=1 time=0 min_size=0.0015";
+  large << "# crush-ledger v2 feed_mass=" << 0.009 + 2e-11 << " feed_size=0.02 seed=1 time=0 min_size=0.0015";
   EXPECT_NO_THROW(read_ledger(ledger_with_line("tolerance_ok", 1, small.str())));
   expect_error(ledger_with_line("tolerance_bad", 1, large.str()), "tolerance_bad.csv:1:",
                "rows' masses add up to");
 }
 
 TEST(Ledger, UnknownVersionNamesFileLineAndVersion) {
-  expect_error(ledger_with_line("v2", 1, "# crush-ledger v2 feed_mass=0.009 feed_size=0.02 seed=1 time=0"),
-               "v2.csv:1:", "unknown ledger format version 'v2'");
-  expect_error(ledger_with_line("noheader", 1, "kind,id"), "noheader.csv:1:", "# crush-ledger v1");
+  expect_error(ledger_with_line("v3", 1, "# crush-ledger v3 feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0.0015"),
+               "v3.csv:1:", "unknown ledger format version 'v3' (this build reads v1 and v2)");
+  expect_error(ledger_with_line("noheader", 1, "kind,id"), "noheader.csv:1:", "# crush-ledger v2");
+}
+
+// v1 files (written before min_size was in the header) are still read, without a min_size; a v2
+// header must have it, and the writer refuses a header without it.
+TEST(Ledger, VersionOneIsReadWithoutMinSizeAndVersionTwoNeedsIt) {
+  const Ledger v1 = read_ledger(ledger_with_line("v1", 1, "# crush-ledger v1 feed_mass=0.009 feed_size=0.02 seed=1 time=0 rpm=1000"));
+  EXPECT_FALSE(v1.header.min_size.has_value());
+  EXPECT_EQ(v1.header.number("rpm"), 1000.0);
+  EXPECT_EQ(v1.rows.size(), sample_ledger().rows.size());
+  expect_error(ledger_with_line("v2_no_min_size", 1, "# crush-ledger v2 feed_mass=0.009 feed_size=0.02 seed=1 time=0"),
+               "v2_no_min_size.csv:1:", "required key min_size");
+  expect_error(ledger_with_line("v2_zero_min_size", 1, "# crush-ledger v2 feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0"),
+               "v2_zero_min_size.csv:1:", "min_size = 0 m must be > 0");
+  Ledger l = sample_ledger();
+  l.header.min_size.reset();
+  const std::string path = temp_path("no_min_size_write.csv");
+  std::remove(path.c_str());
+  EXPECT_THROW(write_ledger(path, l), std::runtime_error);
+  EXPECT_FALSE(std::filesystem::exists(path));
 }
 
 TEST(Ledger, HeaderNeedsTheRequiredKeys) {
-  expect_error(ledger_with_line("noseed", 1, "# crush-ledger v1 feed_mass=0.009 feed_size=0.02 time=0"),
+  expect_error(ledger_with_line("noseed", 1, "# crush-ledger v2 feed_mass=0.009 feed_size=0.02 time=0 min_size=0.0015"),
                "noseed.csv:1:", "required key seed");
-  expect_error(ledger_with_line("badmass", 1, "# crush-ledger v1 feed_mass=heavy feed_size=0.02 seed=1 time=0"),
+  expect_error(ledger_with_line("badmass", 1, "# crush-ledger v2 feed_mass=heavy feed_size=0.02 seed=1 time=0 min_size=0.0015"),
                "badmass.csv:1:", "feed_mass = 'heavy'");
 }
 

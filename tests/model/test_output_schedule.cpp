@@ -61,3 +61,12 @@ TEST(OutputSchedule, CollectionTextAndDumpFileNames) {
 
 }  // namespace
 }  // namespace crush
+
+// The time series' rows: non-integer numbers to the digits asked, integers and words untouched.
+TEST(OutputSchedule, RoundedRowKeepsIntegersAndRoundsTheRest) {
+  EXPECT_EQ(crush::rounded_row("0.38515783913563319814 1379623 44 4.9346027894314743e-06 nan abc", 10),
+            "0.3851578391 1379623 44 4.934602789e-06 nan abc");
+  EXPECT_EQ(crush::rounded_row("  1e5   2.50000000000000000000  -0 ", 10), "100000 2.5 -0");
+  EXPECT_EQ(crush::rounded_row("0.1 0.30000000000000004", 17), "0.10000000000000001 0.30000000000000004");
+  EXPECT_EQ(crush::rounded_row("", 10), "");
+}

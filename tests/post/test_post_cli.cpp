@@ -543,6 +543,178 @@ TEST(PostSeries, TimeFiguresFromTheTimeSeriesAndTheEventLog) {
   EXPECT_FALSE(fs::exists(dir / "old_figures"));
 }
 
+// The numbers of a CSV table by column (comment lines '#' skipped, the column row first).
+std::map<std::string, std::vector<double>> numeric_columns(const fs::path &path) {
+  std::istringstream in(slurp(path));
+  std::vector<std::string> names;
+  std::map<std::string, std::vector<double>> columns;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    for (std::string cell; std::getline(cells, cell, ',');) fields.push_back(cell);
+    if (names.empty()) {
+      names = fields;
+      continue;
+    }
+    for (size_t i = 0; i < fields.size() && i < names.size(); ++i) {
+      char *end = nullptr;
+      const double v = std::strtod(fields[i].c_str(), &end);
+      columns[names[i]].push_back(*end == '\0' ? v : std::nan(""));
+    }
+  }
+  return columns;
+}
+
+// Every figure of `plot` and `plot --batch` draws what the tables of `product` and `batch` say:
+// the sieve points are sieves.csv, the η bins are bins.csv (and the marked run holds η of
+// product.json), the √2 classes hold the product's mass and fragment count, the fines band ends at
+// the header's min_size (ledger v2), and the batch means are batch_<axis>.csv's.
+TEST(PostFigures, ProductAndBatchDataFilesAgreeWithTheirTables) {
+  const fs::path dir = fresh_dir("figures_tables");
+  // v2: min_size 1 mm in the header, while the largest fines row is 0.5 mm
+  std::string ledger = example_ledger();
+  ledger.replace(0, ledger.find('\n'),
+                 "# crush-ledger v2 feed_mass=0.01 feed_size=0.02 seed=3 time=0.5 min_size=0.001 rpm=1300 V=0.92 C=25");
+  write(dir / "run/ledger.csv", ledger);
+  Result r = crush_post("product " + (dir / "run/ledger.csv").string() + " --out " + (dir / "tables").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = crush_post("plot " + (dir / "run/ledger.csv").string() + " --out " + (dir / "figures").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json product = read_json(dir / "tables/product.json");
+  const auto sieves = numeric_columns(dir / "tables/sieves.csv");
+  const auto drawn_sieves = data_blocks(dir / "figures/cumulative_passing.dat")[0];
+  ASSERT_EQ(drawn_sieves.size(), sieves.at("sieve_mm").size());
+  for (size_t i = 0; i < drawn_sieves.size(); ++i) {
+    EXPECT_NEAR(drawn_sieves[i][0], sieves.at("sieve_mm")[i], 1e-9);
+    EXPECT_NEAR(drawn_sieves[i][1], sieves.at("passing_percent")[i], 1e-6);
+  }
+  EXPECT_NE(slurp(dir / "figures/cumulative_passing.gp").find("to first 1, graph 1"), std::string::npos)
+      << "the fines band must end at min_size = 1 mm";
+  const auto bins = numeric_columns(dir / "tables/bins.csv");
+  const auto drawn_bins = data_blocks(dir / "figures/eta_bins.dat")[0];
+  ASSERT_EQ(drawn_bins.size(), bins.at("lower_mm").size());
+  double in_run = 0.0;
+  for (size_t i = 0; i < drawn_bins.size(); ++i) {
+    EXPECT_NEAR(drawn_bins[i][0], bins.at("lower_mm")[i], 1e-9);
+    EXPECT_NEAR(drawn_bins[i][3], bins.at("mass_percent")[i], 1e-6);
+    if (drawn_bins[i][4] == 1.0) in_run += drawn_bins[i][3];
+  }
+  EXPECT_NEAR(in_run / 100.0, product["eta"].get<double>(), 1e-6);
+  double body_mass = 0.0, fines_mass = 0.0;
+  int fragments = 0;
+  const auto classes = data_blocks(dir / "figures/mass_distribution.dat")[0];
+  for (const auto &c : classes) {
+    body_mass += c[3];
+    fines_mass += c[4];
+    fragments += static_cast<int>(c[5]);
+  }
+  EXPECT_NEAR(fines_mass, 100.0 * product["fines_mass_kg"].get<double>() / product["feed_mass_kg"].get<double>(), 1e-6);
+  EXPECT_NEAR(body_mass + fines_mass, 100.0, 1e-6);
+  EXPECT_EQ(fragments, product["count"].get<int>());
+  int counted = 0;
+  const auto histogram = data_blocks(dir / "figures/number_histogram.dat")[0];
+  for (const auto &c : histogram) counted += static_cast<int>(c[5]);
+  EXPECT_EQ(counted, product["count"].get<int>());
+  // the keys sit below the plots, off the data
+  for (const char *name : {"cumulative_passing", "mass_distribution", "eta_bins"})
+    EXPECT_NE(slurp(dir / "figures" / (std::string(name) + ".gp")).find("set key below"), std::string::npos) << name;
+
+  const fs::path batch = write_batch("figures_tables_batch");
+  r = crush_post("batch " + (batch / "runs").string() + " --out " + (batch / "tables").string(), batch);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = crush_post("plot --batch " + (batch / "runs").string() + " --out " + (batch / "figures").string(), batch);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto table = numeric_columns(batch / "tables/batch_rpm.csv");
+  ASSERT_TRUE(table.count("rpm") && table.count("eta_mean")) << slurp(batch / "tables/batch_rpm.csv");
+  std::map<double, double> drawn;  // rpm -> mean eta, over every series
+  const auto series = data_blocks(batch / "figures/eta_vs_rpm.dat");
+  for (const auto &block : series)
+    for (const auto &row : block) drawn[row[0]] = row[1];
+  ASSERT_EQ(drawn.size(), table.at("rpm").size());
+  for (size_t i = 0; i < table.at("rpm").size(); ++i)
+    EXPECT_NEAR(drawn.at(table.at("rpm")[i]), table.at("eta_mean")[i], 1e-6) << table.at("rpm")[i];
+}
+
+// Every figure of `series` draws what timeseries.txt and events.csv say: the bodies simulated and
+// retired at the end are the last row's, the breakage and damage counts the event log's, each force
+// curve's largest value the column's, the budget's last row the series' last row, the work of the
+// walls its e_walls; forces that span decades go on a log axis; titles name the scene of the run's
+// ledger, not its folder.
+TEST(PostFigures, SeriesDataFilesAgreeWithTheTimeSeriesAndTheEventLog) {
+  const fs::path dir = fresh_dir("figures_series");
+  std::string text =
+      "# time(s) step(-) bodies(-) contact_force(N,sum_over_spheres) largest_normal_force(N) peak_normal_force(N) "
+      "breakage_events(-) e_kinetic(J/kg) e_potential(J/kg) e_elastic(J/kg) e_hysteresis(J/kg) e_friction(J/kg) "
+      "e_created(J/kg) e_lost(J/kg) e_fracture(J/kg) e_fines(J/kg) e_walls(J/kg) e_input(J/kg) e_accounted(J/kg) "
+      "energy_residual(-) bodies_simulated(-) bodies_retired(-)\n";
+  // 200 rows: 1 body, then 9 after a breakage at row 100, 6 of them retired by the end; forces
+  // from 0.01 N to 3000 N
+  for (int i = 0; i < 200; ++i) {
+    const int retired = i < 150 ? 0 : 6, bodies = i < 100 ? 1 : 9;
+    std::ostringstream row;
+    row.precision(10);
+    row << 1e-4 * i << " " << 10 * i << " " << bodies << " " << (i == 120 ? 2500 : 0.01 * (1 + i % 7)) << " "
+        << (i == 120 ? 2000 : 0.02) << " " << (i == 120 ? 3000 : 0.03) << " " << (i < 100 ? 0 : 1) << " "
+        << 300 - i << " 0 0 " << i << " 0 0 0 0 0 " << 0.5 * i << " " << 300 + 0.5 * i << " " << 300 + 0.5 * i
+        << " 0 " << bodies - retired << " " << retired << "\n";
+    text += row.str();
+  }
+  write(dir / "folder_name/timeseries.txt", text);
+  write(dir / "folder_name/events.csv",
+        "# crush-events v1\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,fines_mass\n"
+        "0.005,500,damage,1,0,0.02,20,200,190,0.05,0,0,0\n"
+        "0.01,1000,breakage,1,0,0.02,200,190,0,0,3,8,0\n"
+        "0.011,1100,damage,2,1,0.01,30,300,280,0.06,0,0,0\n");
+  write(dir / "folder_name/ledger.csv",
+        "# crush-ledger v2 feed_mass=0.01 feed_size=0.02 seed=4 time=0.02 min_size=0.0015 speed=25.2 deck=impact_plate shape=5\n" +
+            kHeader + row("body", 2, 10, 19, 17));
+  const Result r = crush_post("series " + (dir / "folder_name").string() + " --out " + (dir / "figures").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto bodies = data_blocks(dir / "figures/bodies.dat");
+  ASSERT_EQ(bodies.size(), 2u);
+  EXPECT_EQ(bodies[0].back()[1], 3.0);  // simulated at the end: 9 - 6
+  EXPECT_EQ(bodies[0].back()[2], 6.0);  // retired
+  EXPECT_EQ(bodies[1].back()[1], 1.0);  // breakage events of events.csv
+  EXPECT_EQ(bodies[1].back()[2], 2.0);  // damage events
+  const std::string bodies_gp = slurp(dir / "figures/bodies.gp");
+  EXPECT_NE(bodies_gp.find("simulated: 3 at the end"), std::string::npos) << bodies_gp;
+  EXPECT_NE(bodies_gp.find("retired or lost: 6 at the end"), std::string::npos) << bodies_gp;
+  EXPECT_NE(bodies_gp.find("set ylabel 'breakage events'"), std::string::npos) << "breakage on its own axis";
+  const auto force = data_blocks(dir / "figures/contact_force.dat")[0];
+  double peak = 0.0, largest = 0.0, sum = 0.0;
+  for (const auto &row : force) {
+    peak = std::max(peak, row[1]);
+    largest = std::max(largest, row[2]);
+    sum = std::max(sum, row[3]);
+  }
+  EXPECT_EQ(peak, 3000.0);
+  EXPECT_EQ(largest, 2000.0);
+  EXPECT_EQ(sum, 2500.0);
+  const std::string force_gp = slurp(dir / "figures/contact_force.gp");
+  EXPECT_NE(force_gp.find("set logscale y"), std::string::npos) << "forces over 5 decades: a log axis";
+  for (const char *colour : {"#c0392b", "#1f5fa8", "#27ae60"}) EXPECT_NE(force_gp.find(colour), std::string::npos);
+  const auto budget = data_blocks(dir / "figures/energy_budget.dat")[0];
+  EXPECT_NEAR(budget.back()[0], 19.9, 1e-9);          // ms
+  EXPECT_NEAR(budget.back()[2], 300 + 0.5 * 199, 1e-9);  // e_input
+  EXPECT_NEAR(budget.back()[3], 300 - 199, 1e-9);        // e_kinetic
+  const auto power = data_blocks(dir / "figures/rotor_power.dat")[0];
+  EXPECT_NEAR(power.back()[3], 0.5 * 199 / 3600.0, 1e-9);
+  int damage = 0, breakage = 0;
+  const auto cycles = data_blocks(dir / "figures/cycle_energy.dat")[0];
+  for (const auto &c : cycles) {
+    damage += static_cast<int>(c[3]);
+    breakage += static_cast<int>(c[4]);
+  }
+  EXPECT_EQ(damage, 2);
+  EXPECT_EQ(breakage, 1);
+  for (const char *name : {"contact_force", "energy_budget", "bodies", "rotor_power", "cycle_energy"}) {
+    const std::string script = slurp(dir / "figures" / (std::string(name) + ".gp"));
+    EXPECT_NE(script.find("impact plate, 25.2 m/s, shape 5, seed 4"), std::string::npos) << name;
+    EXPECT_EQ(script.find("folder_name"), std::string::npos) << name;
+  }
+}
+
 TEST(PostEvents, CountsPerGenerationAndEnergyAtBreakage) {
   const fs::path dir = fresh_dir("events");
   const std::string head = "# crush-events v1\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,fines_mass\n";

@@ -102,7 +102,7 @@ error)
   for ending in 'crush/error deck: stopped on purpose' 'print "${no_such_variable}"'; do
     rm -f "$work/ledger.csv"
     sed "s|^\${line}$|fix checkpoint all crush/checkpoint restart $work/r.restart ledger $work/ledger.csv|" \
-        tests/reliability/in.bad_line | sed "s|^fix             b all breakage/tavares$|fix b all breakage/tavares out $work|" > "$work/in.error"
+        tests/reliability/in.bad_line | sed "s|^fix             b all breakage/tavares out \${out}$|fix b all breakage/tavares out $work|" > "$work/in.error"
     printf '%s\n' "crush/feed b shape input/shapes/particle5.stl density 2700 position 0 0 0" "run 10" "$ending" > "$work/tail.in"
     sed -i "s|^run             10$|include $work/tail.in|" "$work/in.error"
     "$exe" -in "$work/in.error" -log none -echo none > "$work/error.screen" 2>&1
