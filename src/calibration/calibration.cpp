@@ -41,6 +41,19 @@ std::string number(double value) { return number_text(value, 6); }
 
 using Objective = std::function<double(const std::vector<double> &)>;
 
+// The local optimisers' stops: relative step in x, absolute change of the objective (a log-
+// likelihood: far below what an interval can see). Their first step is a tenth of the search
+// interval, at most 0.3 (a factor 1.35 in the log coordinates) and at least 1e-6.
+constexpr double kXtolRel = 1e-10, kFtolAbs = 1e-11;
+constexpr double kStepFraction = 0.1, kStepMost = 0.3, kStepLeast = 1e-6;
+// What the optimiser sees where the objective is not finite: worse than any finite value.
+constexpr double kNotFinite = 1e300;
+// The strength objective at an energy at or above Emax, where the density is 0: a large penalty
+// that still grows with E/Emax, so that the optimiser can walk back.
+constexpr double kAboveEmaxPenalty = 1e6;
+// ln of a density that underflows to 0 (the smallest double is about e^-744.4).
+constexpr double kLogZeroDensity = -745.0;
+
 // Bounded derivative-free minimisation (NLopt); x is the start and becomes the best point.
 double minimise(nlopt::algorithm algorithm, const Objective &f, std::vector<double> &x,
                 const std::vector<double> &lower, const std::vector<double> &upper, int &evaluations,
@@ -59,15 +72,15 @@ double minimise(nlopt::algorithm algorithm, const Objective &f, std::vector<doub
         auto *c = static_cast<Context *>(data);
         ++*c->evaluations;
         const double value = (*c->f)(std::vector<double>(point, point + dim));
-        return std::isfinite(value) ? value : 1e300;
+        return std::isfinite(value) ? value : kNotFinite;
       },
       &context);
-  opt.set_xtol_rel(1e-10);
-  opt.set_ftol_abs(1e-11);
+  opt.set_xtol_rel(kXtolRel);
+  opt.set_ftol_abs(kFtolAbs);
   opt.set_maxeval(max_evaluations);
   std::vector<double> step(n);
   for (unsigned i = 0; i < n; ++i)
-    step[i] = std::max(1e-6, std::min(0.1 * (upper[i] - lower[i]), 0.3));
+    step[i] = std::max(kStepLeast, std::min(kStepFraction * (upper[i] - lower[i]), kStepMost));
   opt.set_initial_step(step);
   for (unsigned i = 0; i < n; ++i) x[i] = std::clamp(x[i], lower[i], upper[i]);
   double best = f(x);
@@ -128,12 +141,12 @@ double strength_objective(const Parameters &p, const std::vector<StrengthRecord>
     const double e50 = tavares::e50_of_size(p, r.size);
     const double emax = p.emax_ratio * e50;
     if (r.energy >= emax) {
-      sum += 1e6 * (1.0 + r.energy / emax);
+      sum += kAboveEmaxPenalty * (1.0 + r.energy / emax);
       continue;
     }
     const StrengthDistribution s(e50, p.emax_ratio, p.sigma2);
     const double density = s.pdf(r.energy);
-    sum -= density > 0.0 ? std::log(density) : -745.0;
+    sum -= density > 0.0 ? std::log(density) : kLogZeroDensity;
   }
   return sum;
 }
@@ -209,6 +222,8 @@ constexpr double kSigma2Low = 1e-5, kSigma2High = 20.0;
 constexpr double kEmaxExcessLow = 1e-3, kEmaxExcessHigh = 1e4;  // Emax/E50 − 1
 // The starting σ² from the spread of ln E*, kept in a range the optimiser leaves easily.
 constexpr double kSigma2StartLow = 1e-4, kSigma2StartHigh = 10.0;
+// The starting Emax/E50: 1.3 times the largest observed E/E50 (every particle below Emax), at least 3.
+constexpr double kEmaxStartAbove = 1.3, kEmaxStartLeast = 3.0;
 // Step of the central-difference Hessian in θ (log coordinates: 0.1 % of a value).
 constexpr double kHessianStep = 1e-3;
 // An optimum closer than this fraction of the search interval to an end is on the bound.
@@ -300,7 +315,7 @@ std::vector<double> strength_start(const StrengthProblem &problem, double d0, do
   q.e_inf = fixed[kEInf] ? *fixed[kEInf] : median_largest / (1.0 + std::pow(d0 / d_max, phi));
   double ratio_max = 1.0;
   for (const StrengthRecord &r : problem.data) ratio_max = std::max(ratio_max, r.energy / tavares::e50_of_size(q, r.size));
-  q.emax_ratio = fixed[kEmaxRatio] ? *fixed[kEmaxRatio] : std::max(3.0, 1.3 * ratio_max);
+  q.emax_ratio = fixed[kEmaxRatio] ? *fixed[kEmaxRatio] : std::max(kEmaxStartLeast, kEmaxStartAbove * ratio_max);
   if (!fixed[kSigma2]) {
     double ss = 0.0;
     for (const StrengthRecord &r : problem.data) {

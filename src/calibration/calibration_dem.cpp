@@ -508,6 +508,13 @@ std::optional<std::vector<double>> quadratic_minimum(std::vector<std::pair<std::
   return u;
 }
 
+// The local stage's first step in unit coordinates: half the spacing of the design's points
+// (design^(-1/k)), or a quarter of the box without a design.
+constexpr double kStepOfSpacing = 0.5, kStepWithoutDesign = 0.25;
+// NLopt's own limit of evaluations: points met again cost nothing, and the budget counts the new
+// ones, so this only stops a stuck optimiser.
+constexpr int kEvaluationsPerCandidate = 10;
+
 // A free parameter ends on its search bound when it lies within this fraction of the interval
 // from an end.
 constexpr double kNearBound = 0.01;
@@ -709,9 +716,9 @@ class VariantFit {
     opt.set_min_objective(
         [](unsigned n, const double *x, double *, void *data) { return (*static_cast<Evaluate *>(data))(std::vector<double>(x, x + n)); },
         &objective);
-    opt.set_maxeval(10 * options_.budget);  // points met again cost nothing; `limit_` counts the new ones
+    opt.set_maxeval(kEvaluationsPerCandidate * options_.budget);
     opt.set_xtol_abs(options_.xtol);
-    opt.set_initial_step(std::vector<double>(k, design > 1 ? 0.5 / std::pow(design, 1.0 / k) : 0.25));
+    opt.set_initial_step(std::vector<double>(k, design > 1 ? kStepOfSpacing / std::pow(design, 1.0 / k) : kStepWithoutDesign));
     double value = 0.0;
     try {
       return opt.optimize(u, value);

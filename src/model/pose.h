@@ -20,10 +20,6 @@ struct Pose {
     const Eigen::Vector3d r = rotation * relative.centre;
     return {centre + r, rotation * relative.rotation, velocity + omega.cross(r), omega};
   }
-  // The velocity of this body's material point at `offset` (body frame).
-  Eigen::Vector3d velocity_at(const Eigen::Vector3d &offset) const {
-    return velocity + omega.cross(rotation * offset);
-  }
 };
 
 }  // namespace crush
