@@ -276,9 +276,8 @@ std::set<std::string> parameter_keys(const std::vector<BatchGroup> &groups) {
 
 // One row per parameter set: its parameters, the number of runs, mean and ci95 of every measure.
 std::string batch_csv(const std::vector<const BatchGroup *> &rows, const std::set<std::string> &keys,
-                      const std::vector<std::string> &names, const ProductOptions &options) {
-  std::string text = "# size=" + to_string(options.size) + " units=mm eta_bin_mm=" +
-                     format("%.9g", options.bin_mm) + " ci95=Student-t half-width\n";
+                      const std::vector<std::string> &names) {
+  std::string text;
   for (const std::string &k : keys) text += k + ",";
   text += "runs";
   for (const std::string &n : names) text += "," + n + "_mean," + n + "_ci95";
@@ -294,6 +293,20 @@ std::string batch_csv(const std::vector<const BatchGroup *> &rows, const std::se
     text += "\n";
   }
   return text;
+}
+
+// What a batch table was computed from (its JSON beside it).
+nlohmann::json batch_table_metadata(const ProductOptions &options, const std::string &input, bool classes) {
+  nlohmann::json j = {{"input", input},
+                      {"size_definition", to_string(options.size)},
+                      {"units", "mm"},
+                      {"eta_bin_mm", options.bin_mm},
+                      {"ci95", "95 % Student-t half-width over the runs of a parameter set: mean ± ci95"}};
+  if (classes) {
+    j["classes"] = "sqrt(2) classes (lower_mm, upper_mm]";
+    j["mass_percent"] = "fragments and fines, % of the product";
+  }
+  return j;
 }
 
 // The groups with their parameters, runs, seeds, ledgers and statistics.
@@ -318,12 +331,9 @@ nlohmann::json batch_json(const std::vector<BatchGroup> &groups, const ProductOp
 }
 
 // Per parameter set and √2 size class: fragments (number) and mass % with their 95 % intervals.
-std::string classes_csv(const std::vector<BatchGroup> &groups, const std::set<std::string> &keys,
-                        const ProductOptions &options) {
+std::string classes_csv(const std::vector<BatchGroup> &groups, const std::set<std::string> &keys) {
   const std::vector<double> edges = batch_class_edges(groups);
-  std::string text = "# size=" + to_string(options.size) +
-                     " units=mm classes=sqrt(2) (lower, upper] mass_percent=fragments+fines of the product"
-                     " ci95=Student-t half-width over the runs\n";
+  std::string text;
   for (const std::string &k : keys) text += k + ",";
   text += "runs,lower_mm,upper_mm,count_mean,count_ci95,mass_percent_mean,mass_percent_ci95\n";
   auto ci = [](const Statistic &s) { return s.ci95 ? format("%.9g", *s.ci95) : std::string(); };
@@ -416,8 +426,9 @@ void setup_batch(CLI::App &app) {
                                run_count(groups), groups.size(), to_string(options.size).c_str());
     std::string sentences;
     std::vector<OutputFile> outputs;
+    const std::string input = o->table.empty() ? "run folders" : "table " + o->table;
     const nlohmann::json about = {{"written_by", "crush-post batch"},
-                                  {"input", o->table.empty() ? "run folders" : "table " + o->table},
+                                  {"input", input},
                                   {"size_definition", to_string(options.size)}};
     for (const std::string &axis : o->axes) {
       const auto rows = sorted_by(groups, axis);
@@ -430,7 +441,9 @@ void setup_batch(CLI::App &app) {
       j["trends"][axis] = trends.json;
       if (!trends.markdown.empty()) sentences += "\n" + trends.markdown;
       if (o->out.empty()) continue;
-      outputs.push_back({o->out + "/batch_" + axis + ".csv", batch_csv(rows, keys, names, options)});
+      for (OutputFile &f : csv_table(o->out + "/batch_" + axis + ".csv", batch_csv(rows, keys, names),
+                                     batch_table_metadata(options, input, false)))
+        outputs.push_back(std::move(f));
       for (const auto &[stem, text] : {std::pair<std::string, std::string>{"trends_" + axis, trends.csv_trends},
                                        std::pair<std::string, std::string>{"differences_" + axis, trends.csv_differences}}) {
         outputs.push_back({o->out + "/" + stem + ".csv", text});
@@ -440,12 +453,18 @@ void setup_batch(CLI::App &app) {
     if (!j.contains("against")) table += plain_table(groups);
     const std::string json = j.dump(2) + "\n";
     if (!o->json.empty()) outputs.push_back({o->json, json});
-    if (!o->csv.empty()) outputs.push_back({o->csv, batch_csv(all, keys, names, options)});
+    // batch.csv's metadata is batch.json, which holds all of it; other tables get their own JSON
+    if (!o->csv.empty())
+      for (OutputFile &f : csv_table(o->csv, batch_csv(all, keys, names), batch_table_metadata(options, input, false)))
+        if (f.path == o->csv || f.path != o->json) outputs.push_back(std::move(f));
     if (!o->out.empty()) {
       std::filesystem::create_directories(o->out);
       outputs.push_back({o->out + "/batch.json", json});
-      outputs.push_back({o->out + "/batch.csv", batch_csv(all, keys, names, options)});
-      if (o->table.empty()) outputs.push_back({o->out + "/batch_classes.csv", classes_csv(groups, keys, options)});
+      outputs.push_back({o->out + "/batch.csv", batch_csv(all, keys, names)});
+      if (o->table.empty())
+        for (OutputFile &f : csv_table(o->out + "/batch_classes.csv", classes_csv(groups, keys),
+                                       batch_table_metadata(options, input, true)))
+          outputs.push_back(std::move(f));
       outputs.push_back({o->out + "/trends.md", sentences.empty() ? std::string("No axis has two or more cases.\n")
                                                                   : sentences.substr(1)});
     }

@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 #include <stdexcept>
 
 namespace crush::post {
@@ -58,6 +59,18 @@ void add_measure_options(CLI::App &command, MeasureOptions &options) {
 
 void write_outputs(const std::vector<OutputFile> &files) {
   for (const OutputFile &f : files) write_text_atomically(f.path, f.text);
+}
+
+std::vector<OutputFile> csv_table(const std::string &path, const std::string &text, nlohmann::json about) {
+  namespace fs = std::filesystem;
+  fs::path sidecar(path);
+  sidecar.replace_extension(".json");
+  about["table"] = fs::path(path).filename().string();
+  nlohmann::json columns = nlohmann::json::array();
+  std::istringstream names(text.substr(0, text.find('\n')));
+  for (std::string name; std::getline(names, name, ',');) columns.push_back(name);
+  about["columns"] = columns;
+  return {{path, text}, {sidecar.string(), about.dump(2) + "\n"}};
 }
 
 std::string format(const char *fmt, ...) {

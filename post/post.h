@@ -34,6 +34,10 @@ struct OutputFile {
 };
 void write_outputs(const std::vector<OutputFile> &files);
 
+// A CSV table whose first line is its column row, and beside it (FILE.csv -> FILE.json) what it was
+// computed from: `about` plus "table" (the CSV's file name) and "columns" (its column names, in order).
+std::vector<OutputFile> csv_table(const std::string &path, const std::string &text, nlohmann::json about);
+
 std::string format(const char *fmt, ...) __attribute__((format(printf, 1, 2)));
 
 // The program's own command line (for re-running itself under xvfb-run).

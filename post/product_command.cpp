@@ -46,8 +46,7 @@ nlohmann::json product_json(const Product &p, const std::string &ledger_path) {
 }
 
 std::string product_bins_csv(const Product &p) {
-  std::string text = "# size=" + to_string(p.size) + " units=mm bin_mm=" + format("%.9g", p.bin_mm) +
-                     "\nlower_mm,upper_mm,count,mass_kg,fines_mass_kg,mass_percent,passing_percent\n";
+  std::string text = "lower_mm,upper_mm,count,mass_kg,fines_mass_kg,mass_percent,passing_percent\n";
   for (const SizeBin &b : p.bins)
     text += format("%.9g,%.9g,%d,%.9g,%.9g,%.9g,%.9g\n", b.lower_mm, b.upper_mm, b.count, b.mass_kg,
                    b.fines_mass_kg, b.mass_percent, b.passing_percent);
@@ -55,9 +54,19 @@ std::string product_bins_csv(const Product &p) {
 }
 
 std::string product_sieves_csv(const Product &p) {
-  std::string text = "# size=" + to_string(p.size) + " units=mm\nsieve_mm,passing_percent\n";
+  std::string text = "sieve_mm,passing_percent\n";
   for (const SievePassing &s : p.passing) text += format("%.9g,%.9g\n", s.sieve_mm, s.percent);
   return text;
+}
+
+// What the bin and sieve tables were computed from (their JSON beside them).
+nlohmann::json product_table_metadata(const Product &p, const std::string &ledger_path, bool bins) {
+  nlohmann::json j = {{"ledger", ledger_path}, {"size_definition", to_string(p.size)}, {"units", "mm; masses kg, % of the product"}};
+  if (bins) {
+    j["bin_mm"] = p.bin_mm;
+    j["bins"] = "[lower_mm, upper_mm) from 0; fines rows in (lower_mm, upper_mm] (docs/model.md §7.2)";
+  }
+  return j;
 }
 
 std::string product_table(const Product &p, const std::string &ledger_path) {
@@ -109,13 +118,14 @@ void setup_product(CLI::App &app) {
       table += (table.empty() ? "" : "\n") + product_table(p, path);
       const std::string json = product_json(p, path).dump(2) + "\n";
       if (!o->json.empty()) outputs.push_back({o->json, json});
-      if (!o->csv.empty()) outputs.push_back({o->csv, product_bins_csv(p)});
-      if (!o->sieve_csv.empty()) outputs.push_back({o->sieve_csv, product_sieves_csv(p)});
+      auto add = [&](std::vector<OutputFile> files) { outputs.insert(outputs.end(), files.begin(), files.end()); };
+      if (!o->csv.empty()) add(csv_table(o->csv, product_bins_csv(p), product_table_metadata(p, path, true)));
+      if (!o->sieve_csv.empty()) add(csv_table(o->sieve_csv, product_sieves_csv(p), product_table_metadata(p, path, false)));
       if (!o->out.empty()) {
         std::filesystem::create_directories(o->out);
         outputs.push_back({o->out + "/product.json", json});
-        outputs.push_back({o->out + "/bins.csv", product_bins_csv(p)});
-        outputs.push_back({o->out + "/sieves.csv", product_sieves_csv(p)});
+        add(csv_table(o->out + "/bins.csv", product_bins_csv(p), product_table_metadata(p, path, true)));
+        add(csv_table(o->out + "/sieves.csv", product_sieves_csv(p), product_table_metadata(p, path, false)));
       }
     }
     write_outputs(outputs);

@@ -62,8 +62,7 @@ std::string windows_csv(const stream::StreamSummary &s) {
 
 // Mass per size bin of the discharge per kg fed.
 std::string product_per_feed_csv(const Product &p, double mass_fed) {
-  std::string text = "# size=" + to_string(p.size) + " units=mm; kg of discharged product per kg fed (mass fed " +
-                     format("%.9g", mass_fed) + " kg)\nlower_mm,upper_mm,count,kg_per_kg_fed,mass_percent_of_discharge,passing_percent\n";
+  std::string text = "lower_mm,upper_mm,count,kg_per_kg_fed,mass_percent_of_discharge,passing_percent\n";
   for (const SizeBin &b : p.bins)
     text += format("%.9g,%.9g,%d,%.9g,%.9g,%.9g\n", b.lower_mm, b.upper_mm, b.count, mass_fed > 0 ? b.mass_kg / mass_fed : 0.0,
                    b.mass_percent, b.passing_percent);
@@ -169,9 +168,15 @@ void setup_stream(CLI::App &app) {
       throw std::runtime_error("stream: " + o->run + "/ledger.csv: nothing was discharged yet (no retired, lost or fines rows): run longer");
     const Product product = compute_product(discharge, o->measures.product_options());
     std::filesystem::create_directories(o->out);
-    write_outputs({{o->out + "/stream.json", summary_json(summary, product, o->run).dump(2) + "\n"},
-                   {o->out + "/stream_windows.csv", windows_csv(summary)},
-                   {o->out + "/stream_product.csv", product_per_feed_csv(product, summary.mass_fed)}});
+    std::vector<OutputFile> outputs = {{o->out + "/stream.json", summary_json(summary, product, o->run).dump(2) + "\n"}};
+    for (auto files : {csv_table(o->out + "/stream_windows.csv", windows_csv(summary),
+                                 {{"run", o->run}, {"window_s", o->stream.window}, {"tolerance", o->stream.tolerance}}),
+                       csv_table(o->out + "/stream_product.csv", product_per_feed_csv(product, summary.mass_fed),
+                                 {{"run", o->run}, {"size_definition", to_string(product.size)}, {"units", "mm"},
+                                  {"mass_fed_kg", summary.mass_fed},
+                                  {"kg_per_kg_fed", "kg of discharged product per kg fed, per size bin"}})})
+      outputs.insert(outputs.end(), files.begin(), files.end());
+    write_outputs(outputs);
     std::cout << readable(summary, product);
     if (o->plot) draw_all(o->out, {series_figure(summary, o->run)}, o->formats);
   });

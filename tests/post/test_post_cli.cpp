@@ -715,6 +715,40 @@ TEST(PostFigures, SeriesDataFilesAgreeWithTheTimeSeriesAndTheEventLog) {
   }
 }
 
+// crush-post's CSV tables open anywhere (csv readers, pandas, spreadsheets): the column row is the
+// first line, and what the table was computed from is in the JSON file beside it.
+TEST(PostTables, ColumnRowFirstAndTheMetadataBeside) {
+  const fs::path dir = write_batch("tables_first_line");
+  write(dir / "one/ledger.csv", example_ledger());
+  Result r = crush_post("product " + (dir / "one/ledger.csv").string() + " --out " + (dir / "product").string() +
+                            " --csv " + (dir / "own_bins.csv").string(),
+                        dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = crush_post("batch " + (dir / "runs").string() + " --out " + (dir / "batch").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::map<std::string, std::string> first_column = {
+      {"product/bins.csv", "lower_mm"}, {"product/sieves.csv", "sieve_mm"}, {"own_bins.csv", "lower_mm"},
+      {"batch/batch_rpm.csv", "C"},     {"batch/batch_classes.csv", "C"}};
+  for (const auto &[name, column] : first_column) {
+    const std::string text = slurp(dir / name);
+    const std::string line = text.substr(0, text.find('\n'));
+    EXPECT_EQ(line.rfind(column + ",", 0), 0u) << name << ": " << line;
+    EXPECT_EQ(text.find('#'), std::string::npos) << name;
+    fs::path sidecar = dir / name;
+    sidecar.replace_extension(".json");
+    ASSERT_TRUE(fs::exists(sidecar)) << sidecar;
+    const nlohmann::json meta = read_json(sidecar);
+    EXPECT_EQ(meta["table"], fs::path(name).filename().string());
+    EXPECT_EQ(meta["size_definition"], "d_eq") << name;
+    std::string columns;
+    for (const auto &c : meta["columns"]) columns += (columns.empty() ? "" : ",") + c.get<std::string>();
+    EXPECT_EQ(columns, line) << name;
+  }
+  EXPECT_EQ(read_json(dir / "product/bins.json")["bin_mm"].get<double>(), 1.0);
+  EXPECT_EQ(read_json(dir / "batch/batch.json")["size_definition"], "d_eq");  // batch.csv's metadata
+  EXPECT_EQ(slurp(dir / "batch/batch.csv").rfind("C,", 0), 0u);
+}
+
 TEST(PostEvents, CountsPerGenerationAndEnergyAtBreakage) {
   const fs::path dir = fresh_dir("events");
   const std::string head = "# crush-events v1\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,fines_mass\n";
