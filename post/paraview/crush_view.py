@@ -4,37 +4,35 @@
 #
 # In the ParaView GUI: Macros > Import new macro... > this file; then cd to (or set CRUSH_RUN to) the
 # run folder and click the macro. From a shell (also off-screen, for a picture of the last dump):
-#   pvpython post/paraview/crush_view.py RUN_FOLDER [--screenshot FILE.png] [--interact]
-#       [--color body_id|generation|body_size|normal_force]
+#   pvpython post/paraview/crush_view.py [RUN_FOLDER] [--screenshot FILE.png] [--state FILE.pvsm]
+#       [--interact] [--color body_id|generation|body_size|normal_force]
 #   (Debian: python3 with PYTHONPATH at an unpacked python3-paraview, docs/paraview.md)
 #   paraview --script=post/paraview/crush_view.py        (uses $CRUSH_RUN or the current folder)
+# --state writes a ParaView state file of the same view (particles.pvd, rotor.pvd and the tester
+# meshes, coloured by body size): File > Load State opens it in the GUI, without Python.
 # docs/paraview.md says how to install ParaView beside this project's packages.
+import argparse
 import os
 import sys
 
 from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetAnimationScene, GetColorTransferFunction, GetScalarBar,
-                             Glyph, PVDReader, Render, ResetCamera, SaveScreenshot, Show, STLReader)
+                             Glyph, PVDReader, Render, ResetCamera, SaveScreenshot, SaveState, Show, STLReader)
+
+COLORS = ("body_size", "body_id", "generation", "normal_force")
 
 
-def arguments():
-    args = [a for a in sys.argv[1:] if a]
-    run = os.environ.get("CRUSH_RUN", os.getcwd())
-    screenshot, color, interact = None, "body_size", False
-    i = 0
-    while i < len(args):
-        if args[i] == "--screenshot" and i + 1 < len(args):
-            screenshot = args[i + 1]
-            i += 2
-        elif args[i] == "--interact":
-            interact = True
-            i += 1
-        elif args[i] == "--color" and i + 1 < len(args):
-            color = args[i + 1]
-            i += 2
-        else:
-            run = args[i]
-            i += 1
-    return run, screenshot, color, interact
+def arguments(argv=None):
+    parser = argparse.ArgumentParser(
+        prog="crush_view.py", description="Show a liggghts-crush run folder in ParaView: the tester meshes, the "
+        "rotor's pipes and the particle dumps at their simulated times, coloured by the size of their body.")
+    parser.add_argument("run", nargs="?", default=os.environ.get("CRUSH_RUN", os.getcwd()),
+                        help="run folder with particles.pvd (default: $CRUSH_RUN, else the current folder)")
+    parser.add_argument("--screenshot", metavar="FILE.png", help="write a picture of the last dump (off-screen)")
+    parser.add_argument("--state", metavar="FILE.pvsm", help="write a ParaView state file of the view")
+    parser.add_argument("--interact", action="store_true", help="open a window to turn the view and play the dumps")
+    parser.add_argument("--color", choices=COLORS, default="body_size", help="the point data to colour by (default: body_size)")
+    # the GUI's macro and paraview --script pass no arguments (or an empty one)
+    return parser.parse_args([a for a in (sys.argv[1:] if argv is None else argv) if a])
 
 
 def show_run(run, color="body_size"):
@@ -96,15 +94,18 @@ def show_run(run, color="body_size"):
 
 
 if __name__ in ("__main__", "__vtkconsole__"):
-    run, screenshot, color, interact = arguments()
-    view, scene = show_run(run, color)
-    if screenshot:
+    options = arguments()
+    view, scene = show_run(options.run, options.color)
+    if options.screenshot:
         scene.AnimationTime = scene.EndTime
         Render(view)
-        SaveScreenshot(screenshot, view, ImageResolution=[1200, 800])
-        print("crush_view: wrote %s (t = %g s)" % (screenshot, scene.EndTime))
+        SaveScreenshot(options.screenshot, view, ImageResolution=[1200, 800])
+        print("crush_view: wrote %s (t = %g s)" % (options.screenshot, scene.EndTime))
     else:
         Render(view)
-    if interact:
+    if options.state:
+        SaveState(options.state)
+        print("crush_view: wrote %s (File > Load State; its files are those of %s)" % (options.state, options.run))
+    if options.interact:
         from paraview.simple import Interact
         Interact(view)

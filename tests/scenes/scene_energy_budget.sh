@@ -27,9 +27,11 @@ awk -v limit="$limit" -v fracture="$fracture" -v walls="$walls" "$by_name"'
     if (!(r <= limit)) bad_rows++
     if (abs(r - field("energy_residual")) > 1e-6) { if (!deck_differs) deck_differs = field("time") }
     f = field("e_fracture"); if (rows == 1 || f < low) low = f
-    if (abs(f - (lost - created)) > 1e-9 * input) fracture_differs++
-    start = input - w; if (rows == 1) { first = start; scale = input }
-    if (abs(start - first) > 1e-9 * scale) input_moves++
+    # the columns have 10 significant digits: a printed value is within 5e-10 of itself (relative),
+    # so a sum or difference of printed values is exact to 1e-9 of the magnitudes it is made of
+    if (abs(f - (lost - created)) > 1e-9 * input + 1e-9 * (abs(f) + abs(lost) + abs(created))) fracture_differs++
+    start = input - w; if (rows == 1) { first = start; scale = input; first_sum = abs(input) + abs(w) }
+    if (abs(start - first) > 1e-9 * scale + 1e-9 * (abs(input) + abs(w) + first_sum)) input_moves++
     if (abs(w) > 1e-12 * input) wall_work_rows++
     last_walls = w }
   END { if (failed) exit 1
