@@ -353,8 +353,9 @@ foreach(entry ${CRUSH_BAD_BREAKAGE})
 endforeach()
 
 # fix crush/rotor against the every-step fix move/mesh reference: exit speed and wall
-# force within 1 %, every 1 = reference, the lag rule's bound, the hold during a fall and its catch-up.
-foreach(case exit every1 lag drop)
+# force within 1 %, every 1 = reference, the lag rule's bound, the hold during a fall and its catch-up,
+# the hold while a body is inside the pipes' inner ends (the swept profile).
+foreach(case exit every1 lag drop fly)
   add_test(NAME rotor.pipe.${case}
            COMMAND ${SCENES}/rotor/rotor_pipe.sh ${CRUSH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/rotor/${case} ${case})
 endforeach()

@@ -187,8 +187,34 @@ void FixCrushRotor::measure_mesh() {
   axial_hi_ = global[1];
   axial_lo_ = -global[2];
   schedule_ = std::make_unique<crush::RotorSchedule>(global[0]);
+  measure_profile(mesh);
   if (every_ > 0) schedule_->jump_every(every_);
   else schedule_->allowed_lag(0.0);
+}
+
+// The (rho, z) boxes of every owned triangle of every rank, the same profile on all ranks
+// (turning about the axis changes no box, so it is measured once).
+void FixCrushRotor::measure_profile(TriMesh *mesh) {
+  std::vector<double> local;
+  for (int i = 0; i < mesh->sizeLocal(); ++i) {
+    crush::SweptProfile::Point p[3];
+    for (int j = 0; j < 3; ++j) {
+      double node[3];
+      mesh->node(i, j, node);
+      for (int k = 0; k < 3; ++k) p[j][k] = node[k] - origin_[k];
+    }
+    const auto box = crush::SweptProfile::triangle_box(p[0], p[1], p[2], {axis_[0], axis_[1], axis_[2]});
+    local.insert(local.end(), {box.rho_lo, box.rho_hi, box.z_lo, box.z_hi});
+  }
+  int count = static_cast<int>(local.size());
+  std::vector<int> counts(comm->nprocs), offsets(comm->nprocs, 0);
+  MPI_Allgather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, world);
+  for (int r = 1; r < comm->nprocs; ++r) offsets[r] = offsets[r - 1] + counts[r - 1];
+  std::vector<double> all(static_cast<std::size_t>(offsets.back() + counts.back()));
+  MPI_Allgatherv(local.data(), count, MPI_DOUBLE, all.data(), counts.data(), offsets.data(), MPI_DOUBLE, world);
+  std::vector<crush::SweptProfile::Box> boxes;
+  for (std::size_t b = 0; b + 3 < all.size(); b += 4) boxes.push_back({all[b], all[b + 1], all[b + 2], all[b + 3]});
+  profile_ = std::make_unique<crush::SweptProfile>(boxes, schedule_->reach() / 400.0);
 }
 
 double FixCrushRotor::smallest_radius() const {
@@ -220,8 +246,8 @@ bool FixCrushRotor::body_can_reach() const {
       squared += r * r;
     }
     if (along < axial_lo_ - gap || along > axial_hi_ + gap) continue;
-    const double limit = reach + gap;
-    if (squared - along * along < limit * limit) near = 1;
+    const double limit = reach + gap, rho2 = squared - along * along;
+    if (rho2 < limit * limit && profile_->may_touch(std::sqrt(std::max(0.0, rho2)), along, gap)) near = 1;
   }
   int global = 0;
   MPI_Allreduce(&near, &global, 1, MPI_INT, MPI_MAX, world);

@@ -16,9 +16,12 @@
 //            a pipe wall (the wall stands still along its normal between jumps, so the contact
 //            becomes a train of small impacts): tests/scenes/rotor measured exit speeds 3-14 % off
 //            already with every 2 or lag 0.01; use them only to explore.
-// pause yes (default): while no atom of the group is within reach + its radius + margin of the axis
-// and within the mesh's axial extent ± (radius + margin), the mesh does not move at all; it catches
-// up by the whole accumulated angle the first step one is. margin: m, default the neighbour skin.
+// pause yes (default): while no atom of the group can come within its radius + margin of the mesh
+// at any angle, the mesh does not move at all; it catches up by the whole accumulated angle the first
+// step one can. "Can come" is judged in the meridian half-plane (distance from the axis, position
+// along it) against the swept profile of the mesh's triangles (crush::SweptProfile, conservative):
+// a body resting near the axis above the hub, inside the pipes' inner ends, holds the mesh too.
+// margin: m, default the neighbour skin.
 // A jump that takes the mesh more than skin/2 from where it was at the last neighbour build
 // rebuilds the neighbour lists in that same step (move/mesh does it one step late).
 // axisymmetric yes: the nodes never move, only the wall velocity turns (a rotor body of revolution
@@ -38,6 +41,7 @@
 #include "fix.h"
 
 #include "model/rotor_schedule.h"
+#include "model/swept_profile.h"
 
 namespace LAMMPS_NS {
 
@@ -60,6 +64,7 @@ class FixCrushRotor : public Fix {
   class FixMesh *find_mesh() const;
   class TriMesh *tri_mesh() const;
   void measure_mesh();
+  void measure_profile(class TriMesh *mesh);
   double smallest_radius() const;
   bool body_can_reach() const;
   double current_omega();
@@ -81,6 +86,7 @@ class FixCrushRotor : public Fix {
   bool registered_ = false;
 
   std::unique_ptr<crush::RotorSchedule> schedule_;
+  std::unique_ptr<crush::SweptProfile> profile_;  // where the turning mesh can be, in (rho, z)
   double axial_lo_ = 0.0, axial_hi_ = 0.0;  // extent of the mesh along the axis (from origin)
   double angle_at_build_ = 0.0;  // mesh angle at the last neighbour build
   double velocity_omega_ = 0.0;  // omega of the wall velocity now set

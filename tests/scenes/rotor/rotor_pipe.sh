@@ -11,6 +11,10 @@
 #              forces, which amplify round-off in the overlap by the stiffness, 1e-4).
 # CASE lag:    lag 0.05 (jumps): the mesh ends within the largest lag the fix reports of the
 #              reference's mesh, that lag is at most 0.05·skin/2, and the rotor jumped (< 1 in 10 steps).
+# CASE fly:    the sphere flies from the axis, 3 mm above the hub plate, out into a pipe: fast holds
+#              the mesh while the sphere is inside the pipes' inner ends (steps held > 1000; the
+#              swept profile of the mesh, not only its reach), and it leaves the rim at the
+#              reference's speed within 1 %.
 # CASE drop:   the sphere falls onto the hub from above the rotor: fast holds the mesh during the fall
 #              (steps held > 0), catches up with a forced neighbour rebuild, and the sphere leaves the
 #              rim at the reference's speed within 1 % without leaving the pipe bore.
@@ -85,6 +89,19 @@ case $case in
     echo "lag 0.05: largest lag $lag m, $jumps jumps in 20000 steps, mesh nodes within $d m of the reference"
     awk -v l="$lag" -v d="$d" -v j="$jumps" 'BEGIN { exit !(l > 0 && l <= 0.05 * 0.001 * (1 + 1e-9) && d >= 0 && d <= l + 1e-9 && j > 0 && j < 2000) }' \
       || fail "lag rule: the mesh is not within the stated lag of the reference" ;;
+  fly)
+    run reference -var rotor reference -var start fly -var z0 0.003 -var v0 5 -var dt 4e-7 -var tend 0.04
+    run fast -var rotor fast -var start fly -var z0 0.003 -var v0 5 -var dt 4e-7 -var tend 0.04
+    # 4 ms (10000 steps): the sphere stays inside the pipes' inner ends (r = 0.025 m) and within the
+    # rotor's reach all the time; the mesh is held until the sphere comes within its radius 8.7 mm
+    # + the skin 2 mm of them, at r = 0.0143 m after 2.9 ms (about 7100 steps).
+    run inside -var rotor fast -var start fly -var z0 0.003 -var v0 5 -var dt 4e-7 -var tend 0.004
+    held=$(logged inside held)
+    echo "fast: $held of 10000 steps held while the sphere flew inside the pipes' inner ends"
+    awk -v h="$held" 'BEGIN { exit !(h >= 6500 && h <= 7200) }' || fail "the rotor was not held while the sphere flew inside the pipes' inner ends"
+    vr=$(exit_speed reference) vf=$(exit_speed fast)
+    [[ -n $vr && -n $vf ]] || fail "the sphere did not leave the rim (reference '$vr', fast '$vf')"
+    within "exit speed after the flight (m/s)" "$vf" "$vr" 0.01 ;;
   drop)
     run reference -var rotor reference -var start drop -var dt 4e-7 -var tend 0.06
     run fast -var rotor fast -var start drop -var dt 4e-7 -var tend 0.06
