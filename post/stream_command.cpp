@@ -85,8 +85,9 @@ Figure series_figure(const stream::StreamSummary &s, const std::string &run) {
   const std::string steady = s.steady_from ? format("set object 1 rect from %.9g, graph 0 to %.9g, graph 1 fc rgb '#e0f0e0' behind\n",
                                                    1e3 * *s.steady_from, 1e3 * steady_end)
                                            : std::string();
-  const std::string title = "stream: " + std::filesystem::path(run).filename().string() +
-                            (s.steady_from ? " (steady state shaded)" : " (no steady state reached)");
+  std::string scene = run_scene_title(run);
+  if (scene.empty()) scene = "stream";
+  const std::string title = scene + (s.steady_from ? " (steady state shaded)" : " (no steady state reached)");
   return {"stream_series", data,
           "set multiplot layout 3,1 title " + gnuplot_string(title) + " noenhanced\nset grid\nset lmargin 10\nset rmargin 10\nset xrange [0:*]\nset autoscale xfixmax\n" + steady +
               "set ylabel 'kg/s'\nset format x ''\nplot 'stream_series.dat' using 1:2 with steps lw 2 title 'fed', '' using 1:3 with steps lw 2 title 'discharged'\n"
