@@ -6,6 +6,7 @@
 #include "model/ledger.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdarg>
 #include <cstdio>
 #include <filesystem>
@@ -97,14 +98,50 @@ std::optional<std::string> incomplete_reason(const std::string &path, const Ledg
   if (const auto failed = header.find("failed"))
     return "the run failed (failed=" + *failed + " in its header: it ended with an error at time " +
            format("%.6g", header.time) + " s; see its log)";
-  const std::filesystem::path mark = std::filesystem::path(path).parent_path() / "FAILED";
-  if (std::filesystem::exists(mark))
-    return "the run failed: its folder has the mark " + mark.string() + " of scripts/sweep (see the run's log)";
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  if (std::filesystem::exists(folder / "FAILED"))
+    return "the run failed: its folder has the mark " + (folder / "FAILED").string() + " of scripts/sweep (see the run's log)";
+  if (header.status == "running")
+    return "the run has not finished (status=running in its header at time " + format("%.6g", header.time) +
+           " s: it is still running, or it was killed or ended before its final write; see its log)";
+  if (std::filesystem::exists(folder / "RUNNING"))
+    return "the run has not finished: its folder has the mark " + (folder / "RUNNING").string() + " of scripts/sweep";
   return std::nullopt;
 }
 
+namespace {
+// Numbers a ledger reader accepts but a run cannot have written: sizes against the feed size, masses
+// against volumes (the likely unit slip named). A fragment larger than its feed is an error; an
+// implausible density a warning.
+void check_plausible(const std::string &path, const Ledger &ledger) {
+  const LedgerHeader &h = ledger.header;
+  const LedgerRow *largest = nullptr;
+  for (const LedgerRow &r : ledger.rows)
+    if (!largest || r.d_eq > largest->d_eq) largest = &r;
+  if (largest && largest->d_eq > 1.5 * h.feed_size)
+    throw std::runtime_error(path + ": body " + std::to_string(largest->id) + " has d_eq " + format("%.6g", 1e3 * largest->d_eq) +
+                             " mm, " + format("%.3g", largest->d_eq / h.feed_size) + " times the feed size " +
+                             format("%.6g", 1e3 * h.feed_size) + " mm: no fragment outgrows its feed, so the sizes are "
+                             "likely in mm where metres belong; allowed is a ledger whose sizes are in metres");
+  const auto implausible = [](double density) { return !(density >= 500.0 && density <= 20000.0); };
+  const double feed_density = h.feed_mass / (M_PI / 6.0 * h.feed_size * h.feed_size * h.feed_size);
+  if (implausible(feed_density))
+    std::cerr << "crush-post: warning: " << path << ": feed_mass " << format("%.6g", h.feed_mass) << " kg and feed_size "
+              << format("%.6g", h.feed_size) << " m make a density of " << format("%.3g", feed_density)
+              << " kg/m^3 (limestone 2700): likely a mass in g or a size in mm\n";
+  for (const LedgerRow &r : ledger.rows)
+    if (r.kind != LedgerKind::fines && r.volume > 0.0 && implausible(r.mass / r.volume)) {
+      std::cerr << "crush-post: warning: " << path << ": body " << r.id << ": mass " << format("%.6g", r.mass)
+                << " kg and volume " << format("%.6g", r.volume) << " m^3 make a density of "
+                << format("%.3g", r.mass / r.volume) << " kg/m^3 (limestone 2700): likely a unit slip\n";
+      break;
+    }
+}
+}  // namespace
+
 Ledger read_run_ledger(const std::string &path) {
   Ledger ledger = read_ledger(path);
+  check_plausible(path, ledger);
   if (const auto reason = incomplete_reason(path, ledger.header)) {
     if (!allow_incomplete()) throw std::runtime_error(path + ": " + *reason + "; --allow-incomplete reads it anyway");
     std::cerr << "crush-post: warning: " << path << ": " << *reason << "; read anyway (--allow-incomplete)\n";

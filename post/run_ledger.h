@@ -1,8 +1,9 @@
-// crush-post: the ledgers of runs that ended as planned. A run that was interrupted (its ledger
-// header has interrupted=SIGNAL, written by liggghts-crush on SIGTERM/SIGINT) or failed (failed=error
-// in its header, or its folder has the FAILED mark of scripts/sweep) left a product that is not the
-// run's: reading one is an
-// error unless the command line says --allow-incomplete (then a warning names it).
+// crush-post: the ledgers of runs that ended as planned (docs/runs.md). A run that was interrupted
+// (its ledger header has interrupted=SIGNAL, written by liggghts-crush on a stop signal), failed
+// (failed=error in its header, or its folder has the FAILED mark of scripts/sweep), or has not
+// finished (status=running: still running, killed, disk full; or the RUNNING mark of scripts/sweep)
+// left a product that is not the run's: reading one is an error unless the command line says
+// --allow-incomplete (then a warning names it).
 #ifndef CRUSH_POST_RUN_LEDGER_H
 #define CRUSH_POST_RUN_LEDGER_H
 

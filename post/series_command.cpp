@@ -288,6 +288,8 @@ void setup_series(CLI::App &app) {
   cmd->callback([o] {
     if (o->run.empty() && o->timeseries.empty())
       throw std::runtime_error("series: give a run folder or --timeseries FILE");
+    // A run folder's ledger says whether its run finished (post/run_ledger.h): no figures of half a run.
+    if (!o->run.empty() && std::filesystem::exists(o->run + "/ledger.csv")) read_run_ledger(o->run + "/ledger.csv");
     const std::string series_path = !o->timeseries.empty() ? o->timeseries : o->run + "/timeseries.txt";
     std::string events_path = o->events;
     if (events_path.empty() && !o->run.empty() && std::filesystem::exists(o->run + "/events.csv"))

@@ -9,6 +9,7 @@
 #include "lammps.h"
 
 #include "liggghts/deck_root.h"
+#include "liggghts/deck_variables.h"
 #include "liggghts/interruption.h"
 #include "liggghts/partitions.h"
 #include "liggghts/style_registry.h"
@@ -32,8 +33,9 @@ void print_project_styles() {
 
 }  // namespace
 
-// Exit status: 0, 1 after an error (LIGGGHTS's), 128 + N after signal N (SIGTERM, SIGINT: the run
-// stops at the end of its step and writes what it has, see liggghts/interruption.h).
+// Exit status: 0, 1 after an error (LIGGGHTS's, or a ledger that could not be marked complete), 128 + N
+// after signal N (SIGTERM, SIGINT: the run stops at the end of its step and writes what it has, see
+// liggghts/interruption.h).
 int main(int argc, char **argv) {
   // Line by line also into a pipe or file (scripts/sweep's screen.txt, `tail -f`), so that what a
   // run printed is there when it is stopped or aborts.
@@ -50,12 +52,16 @@ int main(int argc, char **argv) {
   crush::glue::keep_vtk_in_partition(lmp);  // -partition: VTK dumps within each partition
   crush::glue::register_styles(lmp);
   crush::glue::define_deck_root(lmp);  // ${crush_root}: where the decks find their includes
+  crush::glue::watch_deck_variables(argc, argv);  // every -var read by the deck, checked at its first run
   lmp->input->file();
   const int signal = crush::glue::interruption_signal();
   if (signal) crush::glue::finish_interrupted(lmp, signal);
-  crush::glue::finished();  // the input ran to its end: no failed mark on the ledger
+  // The input ran to its end: the ledgers' final write says status=complete (not after a signal).
+  const bool complete = signal || crush::glue::complete_run(lmp);
+  crush::glue::finished();  // no failed mark on the ledger
   delete lmp;
+  crush::glue::release_locks();
 
   MPI_Finalize();
-  return signal ? 128 + signal : 0;
+  return signal ? 128 + signal : complete ? 0 : 1;
 }

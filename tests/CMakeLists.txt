@@ -367,12 +367,17 @@ set(CRUSH_BAD_ROTOR
     "lag_range|omega 1 lag 2|keyword lag: 2 is not allowed. allowed is 0 to 1"
     "margin_text|omega 1 margin 1mm|keyword margin: '1mm' is not a number. allowed is a number >= 0 m"
     "pause|omega 1 pause maybe|keyword pause: 'maybe' is not allowed. allowed are yes, no"
-    "origin_short|omega 1 origin 0 0|keyword origin needs 3 values")
+    "origin_short|omega 1 origin 0 0|keyword origin needs 3 values"
+    "axis_twice|omega 1 axis 0 0 1|keyword axis given twice. give it once")
 foreach(entry ${CRUSH_BAD_ROTOR})
   crush_bad_input_entry("${entry}" name extra pattern)
   set(deck ${CMAKE_CURRENT_BINARY_DIR}/rotor_bad/in.${name})
   file(READ ${SCENES}/rotor/in.bad_input template)
-  string(REPLACE "\${fix_line}" "fix r all crush/rotor mesh m origin 0 0 0 axis 0 0 1 ${extra}" template "${template}")
+  set(origin "origin 0 0 0 ")
+  if(extra MATCHES "origin")  # the case's own origin, not given twice
+    set(origin "")
+  endif()
+  string(REPLACE "\${fix_line}" "fix r all crush/rotor mesh m ${origin}axis 0 0 1 ${extra}" template "${template}")
   file(WRITE ${deck} "${template}")
   add_test(NAME rotor.input.${name}
            COMMAND ${SCENES}/expect_output.sh ${CRUSH_EXE} ${deck} "ERROR: fix crush/rotor: ${pattern}" 1 1)

@@ -664,6 +664,16 @@ T10Fit fit_t10(const std::vector<T10Record> &data, T10Normalisation norm, const 
   fit.A = {"A", A, kNaN, kNaN, false, A >= kAMax - 1e-9 || A <= 1e-8};
   fit.b_prime = {"b_prime", b, kNaN, kNaN, false, v[1] <= problem.lnb_lo + 1e-9 || v[1] >= problem.lnb_hi - 1e-9};
   t10_intervals(problem, fit);
+  // One normalised energy: the data fix one point of the curve, not A and b' apart.
+  double x_min = std::numeric_limits<double>::infinity(), x_max = -x_min;
+  for (const T10Terms &t : problem.terms)
+    for (double x : t.x) x_min = std::min(x_min, x), x_max = std::max(x_max, x);
+  if (x_max - x_min <= 1e-9 * x_max) {
+    fit.A.low = fit.A.high = fit.b_prime.low = fit.b_prime.high = kNaN;
+    fit.notes.push_back("A and b' are not determined by the data: every record has the same normalised energy (" +
+                        number(x_min) + "), so every (A, b') whose curve passes through its t10 fits as well; "
+                        "measure at two or more energies");
+  }
   if (fit.A.at_bound)
     fit.notes.push_back("A is at its bound (" + number(A) + " %); A is limited to (0, 100]");
   if (fit.b_prime.at_bound)

@@ -78,6 +78,27 @@ void read_shape(const RowReader &r, const std::string &text, Experiment &e) {
   e.stl = text;
 }
 
+// Numbers that fit their columns' ranges but not the test: the likely unit slip named.
+void check_plausible(const std::string &path, const Experiment &e) {
+  const std::string at = path + ":" + std::to_string(e.line) + ": experiment " + e.name + ": ";
+  const double mass = e.mass_kg > 0.0 ? e.mass_kg : e.shape > 0 ? shape_mass(e.shape) : 0.0;
+  const double size_mm = 1e3 * std::cbrt(6.0 * mass / (M_PI * kLimestoneDensity));
+  if (size_mm > 100.0)
+    throw std::invalid_argument(at + "field mass_kg: " + number(mass) + " kg is a limestone particle of " + number(size_mm) +
+                                " mm (volume-equivalent), too large for the impact plate deck; likely a mass in g given "
+                                "as kg; allowed is the particle's mass in kg (e.g. 0.009 for 9 g)");
+  double largest_sieve = 0.0;
+  for (const Sieve &s : e.sieves) largest_sieve = std::max(largest_sieve, s.size_mm);
+  if (largest_sieve < 0.1)
+    throw std::invalid_argument(at + "field sieve_mm: every sieve is below 0.1 mm (the largest " + number(largest_sieve) +
+                                " mm) for a particle of " + number(size_mm) + " mm; likely sieves in metres; allowed is "
+                                "the apertures in mm (e.g. 0.85, 2.36, 4.75)");
+  if (e.largest_mm && *e.largest_mm > 1.5 * size_mm)
+    throw std::invalid_argument(at + "field largest_mm: " + number(*e.largest_mm) + " mm is above the particle's own size " +
+                                number(size_mm) + " mm (volume-equivalent); the largest fragment cannot outgrow its "
+                                "particle, so it is likely in another unit");
+}
+
 }  // namespace
 
 double shape_mass(int shape) {
@@ -210,6 +231,7 @@ class ExperimentsReader {
     if (e.shape == 0 && e.mass_kg == 0.0)
       throw std::invalid_argument(csv::where(path_, e.line) + "field mass_kg: missing for the STL particle of experiment " + e.name +
                                   "; allowed is a mass_kg or size_m column with a value on one of its rows");
+    check_plausible(path_, e);
   }
 
   const std::string &path_;

@@ -195,7 +195,11 @@ RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
     }
     write_text_atomically(dir + "/done", k);
   }
-  return run_result(read_ledger(dir + "/ledger.csv"), e.sieves, deck_.size);
+  const Ledger ledger = read_ledger(dir + "/ledger.csv");
+  if (ledger.header.status == "running" || ledger.header.find("interrupted") || ledger.header.find("failed"))
+    throw std::runtime_error("the plate run in " + dir + " did not finish: its ledger " + dir +
+                             "/ledger.csv says status=running (see " + dir + "/log.liggghts); remove the folder to run it again");
+  return run_result(ledger, e.sieves, deck_.size);
 }
 
 }  // namespace crush::calibration::dem

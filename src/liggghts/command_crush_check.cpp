@@ -9,9 +9,15 @@
 //     RULE  real [min X | above X] [max X | below X] [unit U]   a number, ends closed or open
 //           integer [min A] [max B]                           a decimal integer
 //           choice WORD...                                    one of the words
-//           restart                                           none, or a readable restart file;
+//           restart                                           none, or a restart file written by
+//                                                             liggghts-crush, intact (its seal,
+//                                                             src/model/restart_seal.h);
 //                                                             defines NAME_given = 0 or 1
 //           folder                                            a folder this process can write into
+//           output                                            the run's output folder: created with
+//                                                             its vtk/, written by this run only
+//                                                             (OUT/run.lock), an earlier run's
+//                                                             ledger.csv removed (docs/runs.md)
 //
 //   crush/check impact_plate speed real above 0 max 200 unit m/s
 //   -> ERROR: impact_plate: variable speed: -25.2 is not allowed; allowed is in (0, 200] m/s
@@ -22,6 +28,8 @@
 //     if "${a} > ${b}" then "crush/error deck: variable a: ${a} is not allowed; allowed is <= ${b}"
 #include "liggghts/command_crush_check.h"
 
+#include <dlfcn.h>
+#include <mpi.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,16 +37,22 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "comm.h"
 #include "error.h"
 #include "input.h"
 #include "lammps.h"
 #include "variable.h"
+#include "write_restart.h"
 
+#include "liggghts/interruption.h"
 #include "model/arguments.h"
+#include "model/restart_seal.h"
 #include "model/text.h"
 
 namespace crush::glue {
@@ -50,7 +64,7 @@ using crush::args::Range;
 
 const char *const kUsage =
     "use crush/check WHO NAME real [min X|above X] [max X|below X] [unit U] | integer [min A] [max B] | "
-    "choice WORD... | restart | folder";
+    "choice WORD... | restart | folder | output";
 
 void check_real(const std::string &name, const std::string &value, const std::vector<std::string> &words) {
   Range range = Range::any();
@@ -80,16 +94,25 @@ void check_integer(const std::string &name, const std::string &value, const std:
   args::integer(name, value, lo, hi);
 }
 
-// none, or a file that can be opened; NAME_given says which.
-void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::string &value) {
+std::string g_restart_deck;
+
+// none, or an intact restart file of liggghts-crush written by the deck `who`; NAME_given says which.
+void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &name, const std::string &value) {
   const bool given = value != "none";
   if (given) {
-    FILE *f = std::fopen(value.c_str(), "rb");
-    if (!f)
-      throw std::invalid_argument("keyword " + name + ": cannot read '" + value +
-                                  "'; allowed is none or a restart file written by a run (e.g. an interrupted "
+    std::string identity;
+    try {
+      identity = crush::check_restart_seal(value);
+    } catch (const std::invalid_argument &e) {
+      throw std::invalid_argument("keyword " + name + ": " + e.what() +
+                                  "; allowed is none or a restart file written by a run (e.g. an interrupted "
                                   "run's OUT/restart.interrupted)");
-    std::fclose(f);
+    }
+    const std::string deck = crush::identity_value(identity, "deck");
+    if (deck != who)
+      throw std::invalid_argument("keyword " + name + ": '" + value + "' was written by deck " +
+                                  (deck.empty() ? std::string("(none named)") : deck) + ", not " + who +
+                                  "; allowed is none or a restart file of this deck");
   }
   std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
   char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
@@ -104,6 +127,40 @@ void check_folder(const std::string &name, const std::string &value) {
                                 "'; allowed is a folder that can be created and written");
 }
 
+// The run's output folder (rank 0 creates and locks it; every rank learns the outcome). The ledger
+// OUT/ledger.csv is this run's: an earlier run's is removed now, so that a run that ends before its
+// first write leaves none, and the one this run writes becomes status=complete at its end.
+void check_output(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::string &value) {
+  const auto say = [lmp](const std::string &line) {
+    if (lmp->screen) std::fprintf(lmp->screen, "liggghts-crush: %s\n", line.c_str());
+    if (lmp->logfile) std::fprintf(lmp->logfile, "liggghts-crush: %s\n", line.c_str());
+  };
+  if (value.find_first_of(" \t") != std::string::npos)
+    throw std::invalid_argument("keyword " + name + ": '" + value + "' has a space: LIGGGHTS splits a deck's lines into "
+                                "words at spaces, so the deck's files would go elsewhere; allowed is a path without "
+                                "spaces (run in the folder with a relative out, as scripts/sweep does, or link it)");
+  std::string message;
+  if (lmp->comm->me == 0) {
+    try {
+      std::error_code error;
+      std::filesystem::create_directories(std::filesystem::path(value) / "vtk", error);
+      check_folder(name, value);
+      const std::string note = lock_output_folder(value);
+      if (!note.empty()) say(note);
+      const std::string ledger = value + "/ledger.csv";
+      if (std::filesystem::remove(ledger, error))
+        say("removed the ledger " + ledger + " of an earlier run (this run writes its own)");
+      add_run_ledger(ledger);
+    } catch (const std::exception &e) {
+      message = e.what();
+      if (message.rfind("keyword ", 0) != 0) message = "keyword " + name + ": " + message;
+    }
+  }
+  int failed = !message.empty();
+  MPI_Bcast(&failed, 1, MPI_INT, 0, lmp->world);
+  if (failed) throw std::invalid_argument(message);
+}
+
 void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   if (narg < 3) throw std::logic_error(kUsage);
   const std::string who = arg[0], name = arg[1], rule = arg[2];
@@ -115,8 +172,9 @@ void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
     if (rule == "real") check_real(name, value, words);
     else if (rule == "integer") check_integer(name, value, words);
     else if (rule == "choice") args::choice(name, value, words);
-    else if (rule == "restart") check_restart(lmp, name, value);
+    else if (rule == "restart") check_restart(lmp, who, name, value);
     else if (rule == "folder") check_folder(name, value);
+    else if (rule == "output") check_output(lmp, name, value);
     else throw std::logic_error("unknown rule " + rule + "; " + kUsage);
   } catch (const std::invalid_argument &e) {
     // The refusal names "keyword NAME"; here NAME is a deck variable (-var NAME VALUE).
@@ -127,6 +185,8 @@ void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 }
 
 }  // namespace
+
+void set_restart_deck(const std::string &deck) { g_restart_deck = deck; }
 
 void crush_check_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   try {
@@ -160,3 +220,19 @@ void crush_error_command(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
 }
 
 }  // namespace crush::glue
+
+// Interposes on the library's WriteRestart::write (which write_restart and the interrupted run's
+// restart go through; this executable exports its symbols, see src/liggghts/style_registry.cpp): the
+// file written, rank 0 seals it (src/model/restart_seal.h) for the restart rule above. Files of one
+// per process ('%' in the name) are left as they are.
+void LAMMPS_NS::WriteRestart::write(char *file) {
+  using Write = void (*)(WriteRestart *, char *);
+  static const auto library_write = reinterpret_cast<Write>(dlsym(RTLD_NEXT, "_ZN9LAMMPS_NS12WriteRestart5writeEPc"));
+  library_write(this, file);
+  if (me != 0 || std::strchr(file, '%')) return;
+  try {
+    crush::seal_restart_file(file, "deck=" + crush::glue::g_restart_deck + "\n");
+  } catch (const std::exception &e) {
+    error->one(FLERR, e.what());
+  }
+}

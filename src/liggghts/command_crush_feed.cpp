@@ -54,12 +54,18 @@ using crush::args::KeywordArgs;
 using crush::args::Range;
 
 // The three numbers after the keyword.
-Eigen::Vector3d read_vector(const KeywordArgs &a, const std::string &unit) {
+Eigen::Vector3d read_vector(const KeywordArgs &a, const std::string &unit, const Range &allowed = Range::any()) {
   a.need(3);
   Eigen::Vector3d v;
-  for (int k = 0; k < 3; ++k) v[k] = args::real(a.keyword(), a.value(k), Range::any(), unit);
+  for (int k = 0; k < 3; ++k) v[k] = args::real(a.keyword(), a.value(k), allowed, unit);
   return v;
 }
+
+// What a feed can physically have: 1000 m/s is 4 times the fastest rotor tip of the decks' range
+// (5000 rev/min at 0.2 m) and well below limestone's sound speed; 1e5 rad/s spins a 20 mm body's
+// surface at 1000 m/s.
+const Range kFeedSpeed = Range::between(-1000.0, 1000.0);
+const Range kFeedSpin = Range::between(-1e5, 1e5);
 
 // Particles fed since the last run (they become atoms at its first step), per fix and instance.
 struct Queued {
@@ -179,10 +185,10 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
       have_position = true;
       nvalues = 3;
     } else if (key == "velocity") {
-      particle.pose.velocity = read_vector(a, "m/s");
+      particle.pose.velocity = read_vector(a, "m/s", kFeedSpeed);
       nvalues = 3;
     } else if (key == "omega") {
-      particle.pose.omega = read_vector(a, "rad/s");
+      particle.pose.omega = read_vector(a, "rad/s", kFeedSpin);
       nvalues = 3;
     } else if (key == "orientation") {
       nvalues = 4;
@@ -210,6 +216,9 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
     a.next(nvalues);
   }
   if (shape_file.empty()) throw std::invalid_argument("keyword shape is required");
+  if (mass > 0.0 && scale != 1.0)
+    throw std::invalid_argument("keywords mass and scale given together: mass sets the size, so scale would be "
+                                "dropped; allowed is one of them");
   if (!have_density) throw std::invalid_argument("keyword density is required");
   if (!have_position) throw std::invalid_argument("keyword position is required");
 

@@ -31,6 +31,7 @@
 
 #include "liggghts/body_builder.h"
 #include "liggghts/fix_crush_contact.h"
+#include "liggghts/interruption.h"
 #include "liggghts/restart_record.h"
 #include "model/arguments.h"
 #include "model/overlap.h"
@@ -187,7 +188,7 @@ void FixBreakageTavares::parse(int narg, char **arg) {
       "impact_concentration", "min_sphere_ratio", "fines_cells", "fragment_fill", "fragment_clump", "inherited", "seed", "out",
       "ledger_every", "breakage", "label", "retire_below", "retire_rest", "retire_every",
       "clock_offset"};
-  args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg));
+  args::KeywordArgs list(std::vector<std::string>(arg + 3, arg + narg), {"label"});
   while (!list.done()) {
     const std::string key = list.keyword();
     if (const auto real = reals.find(key); real != reals.end()) {
@@ -256,6 +257,7 @@ void FixBreakageTavares::init() {
   if (comm->me == 0) {
     std::error_code ignored;
     std::filesystem::create_directories(out_dir_, ignored);
+    crush::glue::add_run_ledger(out_dir_ + "/ledger.csv");  // status=complete once the input ended
   }
   refresh_tag_map();
 }

@@ -1,6 +1,15 @@
 // fix crush/checkpoint: what an interrupted run leaves behind, and how a restarted one goes on.
 //
-//   fix ID all crush/checkpoint restart FILE [ledger FILE] [tend T] [keep NAME]...
+//   fix ID all crush/checkpoint restart FILE [ledger FILE] [tend T] [keep NAME]... [deck NAME]
+//       [fixed NAME]... [resume yes|no] [clock_offset T] [progress_wall S]
+//
+// It also says what the run costs: the steps to tend at its first step (a warning above 1e8), the
+// measured rate and wall time after 5 s, and a progress line at least every progress_wall seconds
+// of wall time (default 30; tend on the deck's clock, LIGGGHTS's time + clock_offset).
+// The record also carries the run's identity: the deck's name, tend and the values of the `fixed`
+// variables (those that cannot change on a resume). Defined again after read_restart, the fix
+// refuses a record of another deck, other fixed values or a tend not after the restart's time,
+// listing every difference; with `resume yes` a restart file without its record is refused too.
 //
 // When SIGTERM or SIGINT stops the run (liggghts-crush stops at the end of the current step, see
 // src/liggghts/interruption.h), liggghts-crush writes the restart file FILE, adds
@@ -29,6 +38,7 @@ class FixCrushCheckpoint : public Fix, public crush::glue::Checkpoint {
   FixCrushCheckpoint(LAMMPS *lmp, int narg, char **arg);
   ~FixCrushCheckpoint() override;
   int setmask() override;
+  void init() override;
   void end_of_step() override;
   void write_restart(FILE *fp) override;
   void restart(char *buf) override;
@@ -42,6 +52,20 @@ class FixCrushCheckpoint : public Fix, public crush::glue::Checkpoint {
   std::string restart_file_, ledger_file_;
   std::string tend_;
   std::vector<std::string> kept_;
+  std::string deck_;                 // the deck's name, recorded and compared on a resume
+  std::vector<std::string> fixed_;   // variables that cannot change on a resume
+  bool resume_ = false;              // this run resumes: the restart file must hold this fix's record
+  bool restored_ = false;            // restart() found it
+  double clock_offset_ = 0.0;        // the deck's clock minus LIGGGHTS's time (s)
+  double progress_wall_ = 30.0;      // a progress line at least this often (s of wall time)
+  double wall_start_ = -1.0, last_report_ = 0.0;
+  long long step_start_ = 0;
+  bool rate_reported_ = false;
+
+  void report_cost();
+
+  std::string variable_text(const std::string &name) const;
+  void check_identity(const std::string &record) const;
 };
 
 }  // namespace LAMMPS_NS

@@ -125,6 +125,13 @@ void FixCrushContact::post_integrate() {
 }
 
 void FixCrushContact::init() {
+  // One contact tally and timestep control per run: a second one would count every contact twice.
+  for (int i = 0; i < modify->nfix; ++i)
+    if (modify->fix[i] != this && !std::strcmp(modify->fix[i]->style, "crush/contact"))
+      error->all(FLERR, (std::string("fix crush/contact: fixes ") + id + " and " + modify->fix[i]->id +
+                         " are both crush/contact; allowed is one per run (fix breakage/tavares defined before "
+                         "any crush/contact creates crush_contact: define yours before it, or with ID crush_contact)")
+                            .c_str());
   if (!atom->rmass_flag || !atom->density_flag)
     error->all(FLERR, "fix crush/contact needs per-atom mass and density (atom_style sphere or granular)");
   if (update->dt != adapted_dt_) deck_dt_ = update->dt;  // a timestep command since we last set it

@@ -81,7 +81,7 @@ FixCrushOutput::~FixCrushOutput() {
 void FixCrushOutput::read_arguments(const std::vector<std::string> &words) {
   using namespace crush::args;
   bool interval_given = false;
-  for (KeywordArgs a(words); !a.done();) {
+  for (KeywordArgs a(words, {"dump"}); !a.done();) {
     const std::string key = a.keyword();
     int nvalues = 1;
     if (key == "interval") {

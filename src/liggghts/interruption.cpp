@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -21,6 +23,7 @@
 #include "update.h"
 
 #include "model/ledger.h"
+#include "model/run_lock.h"
 #include "model/text.h"
 
 namespace crush::glue {
@@ -36,6 +39,10 @@ struct WatchedLedger {
   bool finished = false;
 };
 WatchedLedger g_watched;
+
+// The output folders this process locked, and the ledgers of its run (rank 0).
+std::vector<std::string> g_locked_folders;
+std::set<std::string> g_run_ledgers;
 
 // Adds key=value to the ledger's header if the file is there and readable; what happened, in words.
 std::string mark_header(const std::string &path, const std::vector<std::pair<std::string, std::string>> &keys) {
@@ -54,6 +61,7 @@ std::string mark_header(const std::string &path, const std::vector<std::pair<std
 // In a process that ends before main() said finished() (error->all: MPI_Finalize and exit;
 // error->one: MPI_Abort): the watched ledger marked failed.
 void mark_failed() {
+  release_locks();
   if (g_watched.finished || g_watched.path.empty() || g_watched.rank != 0 || g_signal) return;
   g_watched.finished = true;
   const std::string what = mark_header(g_watched.path, {{"failed", "error"}});
@@ -76,6 +84,9 @@ constexpr StopSignal kStopSignals[] = {
     {SIGINT, "SIGINT", "\nliggghts-crush: SIGINT: stopping at the end of this step\n"},
     {SIGTERM, "SIGTERM", "\nliggghts-crush: SIGTERM: stopping at the end of this step\n"},
     {SIGUSR2, "SIGUSR2", "\nliggghts-crush: SIGUSR2: stopping at the end of this step\n"},
+    {SIGHUP, "SIGHUP", "\nliggghts-crush: SIGHUP: stopping at the end of this step\n"},
+    {SIGQUIT, "SIGQUIT", "\nliggghts-crush: SIGQUIT: stopping at the end of this step\n"},
+    {SIGUSR1, "SIGUSR1", "\nliggghts-crush: SIGUSR1: stopping at the end of this step\n"},
 };
 const StopSignal *stop_signal(int number) {
   for (const StopSignal &s : kStopSignals)
@@ -115,15 +126,15 @@ std::string mark_ledger(const Checkpoint &fix, int signal) {
 }  // namespace
 
 void install_signal_handlers() {
-  struct sigaction stop = {}, usr1 = {};
+  struct sigaction stop = {};
   stop.sa_handler = stop_handler;
-  usr1.sa_handler = LAMMPS_NS::SignalHandler::usr1_handler;
-  // SIGINT, SIGTERM and SIGUSR2 (kStopSignals). mpirun (Open MPI) answers SIGTERM and SIGINT by
-  // ending the job itself: it stops forwarding the ranks' output at once and kills them a second
-  // later. It forwards SIGUSR2 to every rank as it is: under mpirun, SIGUSR2 is the stop request
-  // (scripts/mpirun turns SIGTERM and SIGINT into it).
+  // SIGINT, SIGTERM, SIGUSR2, SIGHUP, SIGQUIT and SIGUSR1 (kStopSignals) all stop the run the same
+  // way. mpirun (Open MPI) answers SIGTERM and SIGINT by ending the job itself: it stops forwarding
+  // the ranks' output at once and kills them a second later. It forwards SIGUSR2 to every rank as
+  // it is: under mpirun, SIGUSR2 is the stop request (scripts/mpirun turns SIGTERM and SIGINT into
+  // it). SIGUSR1 is not LIGGGHTS's forced restart (a file in the working folder): the stop's
+  // restart file goes under out.
   for (const StopSignal &s : kStopSignals) sigaction(s.number, &stop, nullptr);
-  sigaction(SIGUSR1, &usr1, nullptr);
   // A screen that went away must not kill the run before it wrote its files: under mpirun, SIGTERM
   // ends the forwarding of the ranks' output, and the next line a rank prints would raise SIGPIPE.
   std::signal(SIGPIPE, SIG_IGN);
@@ -175,6 +186,39 @@ void watch_ledger(const std::string &path, int rank) {
 }
 
 void finished() { g_watched.finished = true; }
+
+void add_run_ledger(const std::string &path) {
+  g_run_ledgers.insert(std::filesystem::path(path).lexically_normal().string());
+}
+
+std::string lock_output_folder(const std::string &folder) {
+  const std::string note = crush::take_run_lock(folder);
+  g_locked_folders.push_back(folder);
+  return note;
+}
+
+void release_locks() {
+  for (const std::string &folder : g_locked_folders) crush::release_run_lock(folder);
+  g_locked_folders.clear();
+}
+
+bool complete_run(LAMMPS_NS::LAMMPS *lmp) {
+  bool ok = true;
+  for (const std::string &path : g_run_ledgers) {
+    if (!std::filesystem::exists(path)) continue;
+    try {
+      crush::Ledger ledger = crush::read_ledger(path);
+      ledger.header.status = "complete";
+      crush::write_ledger(path, ledger);
+    } catch (const std::exception &e) {
+      say(lmp, std::string("ERROR: liggghts-crush: the run's input ended, but its ledger could not be marked "
+                           "complete (it stays status=running): ") + e.what());
+      ok = false;
+    }
+  }
+  g_run_ledgers.clear();
+  return ok;
+}
 
 void unwatch_ledger(const std::string &path) {
   if (g_watched.path == path) g_watched = WatchedLedger{};

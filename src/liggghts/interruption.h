@@ -15,8 +15,8 @@ class LAMMPS;
 
 namespace crush::glue {
 
-// SIGINT, SIGTERM, SIGUSR2 (what mpirun forwards): stop request (above); SIGUSR1: LIGGGHTS's forced
-// restart file.
+// SIGINT, SIGTERM, SIGUSR2 (what mpirun forwards), SIGHUP, SIGQUIT, SIGUSR1: the stop request
+// (above), each the same way (exit 128 + N).
 void install_signal_handlers();
 
 // The signal that asked the run to stop, 0 if none.
@@ -58,6 +58,21 @@ void watch_ledger(const std::string &path, int rank);
 void finished();
 // The fix that named the ledger is gone (`clear`, `unfix`): a later error is not that run's.
 void unwatch_ledger(const std::string &path);
+
+// The run's ledgers (rank 0 names them: fix breakage/tavares its OUT/ledger.csv, crush/check's
+// output rule OUT/ledger.csv). Every write of a ledger says status=running; when the input ended
+// as planned, main() calls complete_run(), which rewrites each one that exists with
+// status=complete (the final write, atomic). Any other ending leaves status=running. Returns false,
+// after an ERROR line, when a ledger could not be rewritten.
+void add_run_ledger(const std::string &path);
+bool complete_run(LAMMPS_NS::LAMMPS *lmp);
+
+// One run per output folder (src/model/run_lock.h): takes folder's lock (throws when another live
+// run holds it); returns "" or a note about a stale lock taken over. The locks are released when
+// the process ends (main(), and the MPI_Finalize/MPI_Abort of an error), not after SIGKILL: that
+// lock is stale and the next run takes it over.
+std::string lock_output_folder(const std::string &folder);
+void release_locks();
 
 // (Its MPI_Abort also flushes every stdio stream first, so the message of LIGGGHTS's error->one,
 // still in the buffer of a piped stdout or of the log file, is not lost when the process ends.)

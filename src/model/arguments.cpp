@@ -1,5 +1,7 @@
 #include "model/arguments.h"
 
+#include <algorithm>
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -117,7 +119,8 @@ std::string unknown_keyword(const std::string &keyword, const std::vector<std::s
   return "unknown keyword " + keyword + "; allowed are " + list_text(allowed);
 }
 
-KeywordArgs::KeywordArgs(std::vector<std::string> words) : words_(std::move(words)) {}
+KeywordArgs::KeywordArgs(std::vector<std::string> words, std::vector<std::string> repeatable)
+    : words_(std::move(words)), repeatable_(std::move(repeatable)) {}
 
 bool KeywordArgs::done() const { return at_ >= words_.size(); }
 
@@ -139,7 +142,14 @@ const std::string &KeywordArgs::value(int k) const {
 
 void KeywordArgs::next(int nvalues) {
   need(nvalues);
+  seen_.push_back(words_[at_]);
   at_ += 1 + nvalues;
+  if (done()) return;
+  const auto has = [](const std::vector<std::string> &list, const std::string &word) {
+    return std::find(list.begin(), list.end(), word) != list.end();
+  };
+  if (has(seen_, words_[at_]) && !has(repeatable_, words_[at_]))
+    throw std::invalid_argument("keyword " + words_[at_] + " given twice; give it once");
 }
 
 }  // namespace crush::args

@@ -61,9 +61,11 @@ std::string unknown_keyword(const std::string &keyword, const std::vector<std::s
 //   for (KeywordArgs a(words); !a.done();) {
 //     if (a.keyword() == "dt_fraction") { x = real(a.keyword(), a.value(), ...); a.next(1); } ...
 //   }
+// A keyword given twice is refused ("keyword K given twice; give it once") unless it is one of
+// `repeatable` (e.g. crush/output's dump).
 class KeywordArgs {
  public:
-  explicit KeywordArgs(std::vector<std::string> words);
+  explicit KeywordArgs(std::vector<std::string> words, std::vector<std::string> repeatable = {});
 
   bool done() const;
   // The keyword at the current position.
@@ -76,7 +78,7 @@ class KeywordArgs {
   void next(int nvalues);
 
  private:
-  std::vector<std::string> words_;
+  std::vector<std::string> words_, repeatable_, seen_;
   std::size_t at_ = 0;
 };
 

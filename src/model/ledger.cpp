@@ -193,10 +193,12 @@ const std::vector<std::string> &ledger_columns() {
 
 void write_ledger(const std::string &path, const Ledger &ledger) {
   const LedgerHeader &h = ledger.header;
-  static const std::set<std::string> reserved = {"feed_mass", "feed_size", "seed", "time", "min_size"};
+  static const std::set<std::string> reserved = {"status", "feed_mass", "feed_size", "seed", "time", "min_size"};
   if (!h.min_size || !std::isfinite(*h.min_size) || !(*h.min_size > 0.0))
     throw std::runtime_error("ledger " + path + ": the header needs min_size > 0 (m); nothing written");
-  std::string text = "# crush-ledger v" + std::to_string(kLedgerVersion) +
+  if (h.status != "running" && h.status != "complete")
+    throw std::runtime_error("ledger " + path + ": status '" + h.status + "', allowed: running, complete");
+  std::string text = "# crush-ledger v" + std::to_string(kLedgerVersion) + " status=" + h.status +
                      " feed_mass=" + format_double(h.feed_mass) +
                      " feed_size=" + format_double(h.feed_size) + " seed=" + std::to_string(h.seed) +
                      " time=" + format_double(h.time) + " min_size=" + format_double(*h.min_size);
@@ -235,6 +237,7 @@ Ledger read_ledger(const std::string &path) {
   const Place first{path, 1};
   std::set<std::string> seen;
   const auto [version, pairs] = read_version_line(in, path, "ledger", kLedgerVersion, kOldestLedgerVersion);
+  h.status.clear();
   for (const std::string &pair : pairs) {
     const auto eq = pair.find('=');
     if (eq == std::string::npos || eq == 0)
@@ -246,11 +249,15 @@ Ledger read_ledger(const std::string &path) {
     else if (key == "seed") h.seed = parse_integer(value, first, "seed");
     else if (key == "time") h.time = parse_double(value, first, "time");
     else if (key == "min_size") h.min_size = parse_double(value, first, "min_size");
+    else if (key == "status" && version >= 3) h.status = value;
     else h.extra.emplace_back(key, value);
   }
   for (const char *key : {"feed_mass", "feed_size", "seed", "time"})
     if (!seen.count(key)) fail(first, std::string("header lacks the required key ") + key);
   if (version >= 2 && !seen.count("min_size")) fail(first, "header lacks the required key min_size (ledger v2)");
+  if (version >= 3 && h.status != "running" && h.status != "complete")
+    fail(first, seen.count("status") ? "status = '" + h.status + "', allowed: running, complete"
+                                     : std::string("header lacks the required key status (ledger v3)"));
   if (h.min_size && !(*h.min_size > 0.0)) fail(first, "min_size = " + format_double(*h.min_size) + " m must be > 0");
   if (!(h.feed_mass > 0.0)) fail(first, "feed_mass must be > 0 kg");
   if (!(h.feed_size > 0.0)) fail(first, "feed_size must be > 0 m");

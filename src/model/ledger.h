@@ -16,15 +16,18 @@
 
 namespace crush {
 
-constexpr int kLedgerVersion = 2;        // written; v2 = v1 + the required header key min_size
+constexpr int kLedgerVersion = 3;        // written; v2 = v1 + min_size, v3 = v2 + status (both required)
 constexpr int kOldestLedgerVersion = 1;  // read: v1 files have no min_size
 constexpr int kShapesVersion = 1;
 constexpr int kEventsVersion = 1;
 constexpr double kLedgerMassTolerance = 1e-9;  // allowed relative mismatch of sum(mass) and feed_mass
 
-// Header line: "# crush-ledger v2 feed_mass=<kg> feed_size=<m> seed=<n> time=<s> min_size=<m>
-// [key=value ...]".
+// Header line: "# crush-ledger v3 status=<running|complete> feed_mass=<kg> feed_size=<m> seed=<n>
+// time=<s> min_size=<m> [key=value ...]".
 struct LedgerHeader {
+  // running in every write of a run but its last one, made when the run's input ended as planned
+  // (docs/runs.md); "" when read from a v1 or v2 file (written before there was a status).
+  std::string status = "running";
   double feed_mass = 0.0;  // kg
   double feed_size = 0.0;  // m
   long long seed = 0;

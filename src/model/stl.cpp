@@ -9,7 +9,12 @@
 #include <vtkPolyData.h>
 #include <vtkSTLReader.h>
 
+#include <algorithm>
+#include <array>
 #include <cctype>
+#include <cmath>
+#include <map>
+#include <utility>
 #include <cstdint>
 #include <cstdio>
 #include <fstream>
@@ -57,11 +62,15 @@ TriangleMesh read_ascii_stl(const std::string &path) {
   std::vector<Eigen::Vector3d> corners;
   std::string line;
   int line_number = 0;
+  bool ended = false;
   while (std::getline(in, line)) {
     ++line_number;
     std::istringstream words(line);
     std::string keyword;
-    if (!(words >> keyword) || keyword != "vertex") continue;
+    if (!(words >> keyword)) continue;
+    if (keyword == "endsolid") ended = true;
+    if (keyword != "vertex") continue;
+    ended = false;
     Eigen::Vector3d v;
     if (!(words >> v.x() >> v.y() >> v.z()))
       throw std::runtime_error(path + ":" + std::to_string(line_number) +
@@ -74,6 +83,9 @@ TriangleMesh read_ascii_stl(const std::string &path) {
   }
   if (!corners.empty())
     throw std::runtime_error(path + ": the number of vertices is not a multiple of three");
+  if (!mesh.empty() && !ended)
+    throw std::runtime_error("STL file " + path + " is cut short: no 'endsolid' after its last facet (line " +
+                             std::to_string(line_number) + ")");
   return mesh;
 }
 
@@ -130,9 +142,68 @@ TriangleMesh read_stl(const std::string &path) {
     in.seekg(80);
     in.read(reinterpret_cast<char *>(&count), 4);
   }
+  char start[5] = {};
+  in.seekg(0);
+  in.read(start, 5);
+  const bool says_solid = std::string(start, 5) == "solid";
+  if (size >= 84 && count > 0 && size < 84 + 50ull * count && !says_solid)
+    throw std::runtime_error("STL file " + path + " is cut short: binary STL of " + std::to_string(count) +
+                             " triangles needs " + std::to_string(84 + 50ull * count) + " bytes, it has " +
+                             std::to_string(size));
   TriangleMesh mesh = size >= 84 && size == 84 + 50ull * count ? read_binary_stl(path) : read_ascii_stl(path);
   if (mesh.empty()) throw std::runtime_error("STL file " + path + " has no triangles (neither ASCII nor binary STL)");
   return mesh;
+}
+
+}  // namespace crush
+
+namespace crush {
+
+MeshSolid inspect_mesh(const TriangleMesh &mesh) {
+  MeshSolid solid;
+  double reach = 0.0;
+  for (const Triangle &t : mesh)
+    for (const Eigen::Vector3d *v : {&t.a, &t.b, &t.c}) reach = std::max(reach, v->cwiseAbs().maxCoeff());
+  const double grid = reach > 0.0 ? 1e-9 * reach : 1.0;
+  // Vertices shared by triangles: equal to within 1e-9 of the mesh's extent.
+  std::map<std::array<long long, 3>, int> index;
+  const auto id = [&](const Eigen::Vector3d &v) {
+    const std::array<long long, 3> key = {std::llround(v.x() / grid), std::llround(v.y() / grid), std::llround(v.z() / grid)};
+    return index.emplace(key, static_cast<int>(index.size())).first->second;
+  };
+  std::map<std::pair<int, int>, int> directed;
+  for (const Triangle &t : mesh) {
+    const int k[3] = {id(t.a), id(t.b), id(t.c)};
+    if (k[0] == k[1] || k[1] == k[2] || k[0] == k[2]) continue;  // degenerate: no surface
+    for (int e = 0; e < 3; ++e) ++directed[{k[e], k[(e + 1) % 3]}];
+    solid.volume += t.a.dot(t.b.cross(t.c)) / 6.0;
+  }
+  for (const auto &[edge, uses] : directed) {
+    const auto back = directed.find({edge.second, edge.first});
+    const int opposite = back == directed.end() ? 0 : back->second;
+    if (uses + opposite != 2) ++solid.open_edges;
+    else if (uses == 2) ++solid.misoriented_edges;
+  }
+  // Faces: triangles on one plane are one face, whatever the precision the file stored (32-bit
+  // floats in binary STL): planes come from the largest triangles first, and a triangle whose
+  // corners lie within 1e-6 of the extent from a plane facing its way belongs to it.
+  std::vector<const Triangle *> by_area;
+  for (const Triangle &t : mesh)
+    if (!t.normal().isZero()) by_area.push_back(&t);
+  std::stable_sort(by_area.begin(), by_area.end(), [](const Triangle *a, const Triangle *b) { return a->area() > b->area(); });
+  std::vector<std::pair<Eigen::Vector3d, double>> planes;
+  const double near = 1e-6 * std::max(reach, 1e-300);
+  for (const Triangle *t : by_area) {
+    const Eigen::Vector3d n = t->normal();
+    bool known = false;
+    for (const auto &[m, d] : planes)
+      if (n.dot(m) > 0.99 && std::abs(m.dot(t->a) - d) < near && std::abs(m.dot(t->b) - d) < near &&
+          std::abs(m.dot(t->c) - d) < near)
+        known = true;
+    if (!known) planes.emplace_back(n, n.dot(t->a));
+  }
+  solid.faces = static_cast<int>(planes.size());
+  return solid;
 }
 
 }  // namespace crush

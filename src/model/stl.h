@@ -30,6 +30,19 @@ void write_stl(const std::string &path, const TriangleMesh &mesh, const std::str
 // std::runtime_error naming the path (and line, for ASCII) when it cannot be read or is malformed.
 TriangleMesh read_stl(const std::string &path);
 
+// A triangle mesh as the surface of a solid (vertices within 1e-9 of the mesh's extent are one):
+// closed when every edge belongs to exactly two triangles, consistently oriented when those two run
+// along it in opposite directions; its volume (divergence theorem: > 0 facing outwards, < 0 inside
+// out) and its faces (triangles on one plane counted once, so 32-bit binary and 12-digit ASCII
+// copies of a shape give the same count).
+struct MeshSolid {
+  int open_edges = 0;          // edges not shared by exactly two triangles (of a hole: each once)
+  int misoriented_edges = 0;   // edges whose two triangles run along them the same way
+  double volume = 0.0;         // m^3
+  int faces = 0;
+};
+MeshSolid inspect_mesh(const TriangleMesh &mesh);
+
 }  // namespace crush
 
 #endif

@@ -175,5 +175,17 @@ TEST(KeywordArgs, EmptyListIsDone) {
   EXPECT_TRUE(a.done());
 }
 
+// "seed 1 seed 2" would otherwise run with seed 2 and say nothing about the 1.
+TEST(KeywordArgs, AKeywordGivenTwiceIsRefusedUnlessRepeatable) {
+  KeywordArgs a({"seed", "1", "min_size", "0.001", "seed", "2"});
+  a.next(1);
+  EXPECT_EQ(message_of([&] { a.next(1); }), "keyword seed given twice; give it once");
+  KeywordArgs b({"label", "rpm", "1000", "label", "shape", "7"}, {"label"});
+  b.next(2);
+  EXPECT_EQ(b.keyword(), "label");
+  b.next(2);
+  EXPECT_TRUE(b.done());
+}
+
 }  // namespace
 }  // namespace crush::args

@@ -89,7 +89,7 @@ TEST(Ledger, WriteThenReadGivesTheSameNumbersExactly) {
   const std::string path = temp_path("roundtrip.csv");
   write_ledger(path, l);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
-  EXPECT_EQ(slurp(path).rfind("# crush-ledger v2 feed_mass=0.009 feed_size=0.02 seed=42 time=0.125 "
+  EXPECT_EQ(slurp(path).rfind("# crush-ledger v3 status=running feed_mass=0.009 feed_size=0.02 seed=42 time=0.125 "
                               "min_size=0.0015 rpm=1300 shape=5 e_dissipated=123.5\nkind,id,parent,",
                               0),
             0u);
@@ -135,17 +135,17 @@ TEST(Ledger, MassBalanceToleranceIsOnePartInTenToTheNine) {
   std::ostringstream small, large;
   small.precision(17);
   large.precision(17);
-  small << "# crush-ledger v2 feed_mass=" << 0.009 + 2e-12 << " feed_size=0.02 seed=1 time=0 min_size=0.0015";
-  large << "# crush-ledger v2 feed_mass=" << 0.009 + 2e-11 << " feed_size=0.02 seed=1 time=0 min_size=0.0015";
+  small << "# crush-ledger v3 status=complete feed_mass=" << 0.009 + 2e-12 << " feed_size=0.02 seed=1 time=0 min_size=0.0015";
+  large << "# crush-ledger v3 status=complete feed_mass=" << 0.009 + 2e-11 << " feed_size=0.02 seed=1 time=0 min_size=0.0015";
   EXPECT_NO_THROW(read_ledger(ledger_with_line("tolerance_ok", 1, small.str())));
   expect_error(ledger_with_line("tolerance_bad", 1, large.str()), "tolerance_bad.csv:1:",
                "rows' masses add up to");
 }
 
 TEST(Ledger, UnknownVersionNamesFileLineAndVersion) {
-  expect_error(ledger_with_line("v3", 1, "# crush-ledger v3 feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0.0015"),
-               "v3.csv:1:", "unknown ledger format version 'v3' (this build reads v1 and v2)");
-  expect_error(ledger_with_line("noheader", 1, "kind,id"), "noheader.csv:1:", "# crush-ledger v2");
+  expect_error(ledger_with_line("v4", 1, "# crush-ledger v4 status=complete feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0.0015"),
+               "v4.csv:1:", "unknown ledger format version 'v4' (this build reads v1, v2 and v3)");
+  expect_error(ledger_with_line("noheader", 1, "kind,id"), "noheader.csv:1:", "# crush-ledger v3");
 }
 
 // v1 files (written before min_size was in the header) are still read, without a min_size; a v2
@@ -167,10 +167,33 @@ TEST(Ledger, VersionOneIsReadWithoutMinSizeAndVersionTwoNeedsIt) {
   EXPECT_FALSE(std::filesystem::exists(path));
 }
 
+// v3: every write says status=running unless the writer says complete (the final write of a run);
+// the reader needs one of the two. v1 and v2 ledgers (before there was a status) read with status "".
+TEST(Ledger, StatusIsRunningUnlessCompleteAndOlderVersionsHaveNone) {
+  Ledger l = sample_ledger();
+  const std::string path = temp_path("status.csv");
+  write_ledger(path, l);
+  EXPECT_EQ(read_ledger(path).header.status, "running");
+  l.header.status = "complete";
+  write_ledger(path, l);
+  EXPECT_EQ(read_ledger(path).header.status, "complete");
+  EXPECT_FALSE(read_ledger(path).header.find("status").has_value());
+  l.header.status = "done";
+  EXPECT_THROW(write_ledger(path, l), std::runtime_error);
+  expect_error(ledger_with_line("nostatus", 1, "# crush-ledger v3 feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0.0015"),
+               "nostatus.csv:1:", "header lacks the required key status (ledger v3)");
+  expect_error(ledger_with_line("badstatus", 1,
+                                "# crush-ledger v3 status=finished feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0.0015"),
+               "badstatus.csv:1:", "status = 'finished', allowed: running, complete");
+  const Ledger v2 = read_ledger(ledger_with_line("v2", 1, "# crush-ledger v2 feed_mass=0.009 feed_size=0.02 seed=1 time=0 min_size=0.0015"));
+  EXPECT_EQ(v2.header.status, "");
+  std::remove(path.c_str());
+}
+
 TEST(Ledger, HeaderNeedsTheRequiredKeys) {
-  expect_error(ledger_with_line("noseed", 1, "# crush-ledger v2 feed_mass=0.009 feed_size=0.02 time=0 min_size=0.0015"),
+  expect_error(ledger_with_line("noseed", 1, "# crush-ledger v3 status=complete feed_mass=0.009 feed_size=0.02 time=0 min_size=0.0015"),
                "noseed.csv:1:", "required key seed");
-  expect_error(ledger_with_line("badmass", 1, "# crush-ledger v2 feed_mass=heavy feed_size=0.02 seed=1 time=0 min_size=0.0015"),
+  expect_error(ledger_with_line("badmass", 1, "# crush-ledger v3 status=complete feed_mass=heavy feed_size=0.02 seed=1 time=0 min_size=0.0015"),
                "badmass.csv:1:", "feed_mass = 'heavy'");
 }
 

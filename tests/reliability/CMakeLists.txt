@@ -18,6 +18,15 @@ function(crush_bad_deck_table prefix deck)
   endforeach()
 endfunction()
 
+set(RESTARTS ${CMAKE_CURRENT_BINARY_DIR}/restarts)  # restart files that are not one of ours
+file(WRITE ${RESTARTS}/empty.restart "")
+file(WRITE ${RESTARTS}/foreign.restart "LAMMPS (restart of another program)\n")
+set(BAD_STL ${CMAKE_CURRENT_BINARY_DIR}/stl)
+# Particle STL files that are no solid's surface (tests/reliability/CMakeLists.txt, particle_stl rows).
+file(WRITE ${BAD_STL}/open.stl "solid open\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nendsolid open\n")
+file(WRITE ${BAD_STL}/flipped.stl "solid flipped\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nendsolid flipped\n")
+file(WRITE ${BAD_STL}/dented.stl "solid dented\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0.02 0\n  vertex 0.0033333333333333335 0.0033333333333333335 0.0033333333333333335\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0.02 0\n  vertex 0 0 0.02\n  vertex 0.0033333333333333335 0.0033333333333333335 0.0033333333333333335\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0.02\n  vertex 0.02 0 0\n  vertex 0.0033333333333333335 0.0033333333333333335 0.0033333333333333335\n endloop\nendfacet\nendsolid dented\n")
+file(WRITE ${BAD_STL}/cut.stl "solid cut\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0.02 0\n  vertex 0 0 0.02\n endloop\nendfacet\n")
 crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "speed_text|-var speed abc|impact_plate: variable speed: 'abc' is not a number. allowed is a number in (0, 200? m/s"
   "speed_negative|-var speed -25.2|impact_plate: variable speed: -25.2 is not allowed. allowed is in (0, 200? m/s"
@@ -49,7 +58,32 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "feed_spheres|-var feed_spheres 1.5|feed.in: variable feed_spheres: '1.5' is not an integer. allowed is an integer from 1 to 1000"
   "min_size|-var min_size -1|fix breakage/tavares: tavares: min_size = -1 is not allowed. min_size must be finite and > 0"
   "restart_missing|-var restart nowhere.restart|impact_plate: variable restart: cannot read 'nowhere.restart'. allowed is none or a restart file"
-  "out_unwritable|-var out /proc/nowhere|impact_plate: variable out: cannot write into '/proc/nowhere'. allowed is a folder that can be created and written")
+  "out_unwritable|-var out /proc/nowhere|impact_plate: variable out: cannot write into '/proc/nowhere'. allowed is a folder that can be created and written"
+  "restart_empty|-var restart ${RESTARTS}/empty.restart|impact_plate: variable restart: '${RESTARTS}/empty.restart' is empty (0 bytes). allowed is none or a restart file written by a run"
+  "restart_foreign|-var restart ${RESTARTS}/foreign.restart|impact_plate: variable restart: '${RESTARTS}/foreign.restart' is cut short or not a restart file of liggghts-crush (no seal at its end). allowed is none or a restart file"
+  "stl_open|-var particle_stl ${BAD_STL}/open.stl|crush/stl: STL file ${BAD_STL}/open.stl is not closed: 3 edges do not belong to exactly two triangles. allowed is the closed surface of a solid"
+  "stl_flipped|-var particle_stl ${BAD_STL}/flipped.stl|crush/stl: STL file ${BAD_STL}/flipped.stl is not consistently oriented: 3 edges are run along the same way by both their triangles. allowed is a surface whose triangles all face outwards"
+  "stl_dented|-var particle_stl ${BAD_STL}/dented.stl|crush/stl: STL file ${BAD_STL}/dented.stl is not convex: the mesh holds 6.667e-07 m^3, its convex hull 1.333e-06 m^3 (the particle, the hull, is 100 % heavier). allowed is a convex shape, or -var hull yes to run its convex hull"
+  "stl_cut|-var particle_stl ${BAD_STL}/cut.stl|crush/stl: STL file ${BAD_STL}/cut.stl is cut short: no 'endsolid' after its last facet"
+  "hull_word|-var hull maybe|particle.in: variable hull: 'maybe' is not allowed. allowed are yes, no"
+  "unknown_var|-var spead 30|variable 'spead' is not used by this deck. its variables are . the nearest is 'speed'. a driver that passes more variables than a deck reads gives -var unused_vars warn"
+  "unknown_vars|-var rpm 1000 -var sede 2|variable 'rpm' is not used by this deck. its variables are . not used either: 'sede'"
+  "unused_vars_mode|-var unused_vars maybe -var rpm 1000|variable unused_vars: 'maybe' is not allowed. allowed are error, warn")
+
+# hull yes: the dented particle runs as its convex hull, with a warning naming both volumes.
+add_test(NAME reliability.plate.stl_hull_yes
+         COMMAND ${REFUSE} 0 "WARNING: crush/stl: STL file ${BAD_STL}/dented.stl is not convex: the mesh holds 6.667e-07 m^3, its convex hull 1.333e-06 m^3 (the particle, the hull, is 100 % heavier). its convex hull is run (hull yes)"
+                 ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -log none -echo none -var particle_stl ${BAD_STL}/dented.stl
+                 -var hull yes -var tend 0.0005 -var out ${BAD_OUT}/plate.stl_hull_yes
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(reliability.plate.stl_hull_yes PROPERTIES TIMEOUT 120 LABELS bad_input)
+
+# An out folder with a space: refused before anything is created (the decks' words split at spaces).
+add_test(NAME reliability.plate.out_space
+         COMMAND ${REFUSE} 1 "ERROR: impact_plate: variable out: '${BAD_OUT}/with space' has a space: LIGGGHTS splits a deck's lines into words at spaces"
+                 ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -log none -echo none -var out "${BAD_OUT}/with space"
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(reliability.plate.out_space PROPERTIES TIMEOUT 120 LABELS bad_input)
 
 crush_bad_deck_table(rotary input/rotary_impact/in.rotary_impact
   "rpm_zero|-var rpm 0|rotary_impact: variable rpm: 0 is not allowed. allowed is in (0, 5000? rev/min"
@@ -95,6 +129,14 @@ set(CRUSH_BAD_LINES
     "feed_in_plane|fix p all wall/gran ${WALL} primitive type 2 zplane 0.0\n${P5} 0 0 0|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0 m) overlaps the primitive wall of fix p"
     "feed_in_mesh|fix plate all mesh/surface file meshes/impact_plate.stl type 2\nfix w all wall/gran ${WALL} mesh n_meshes 1 meshes plate\n${P5} 0 0 0.005|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0.005 m) overlaps the mesh of fix plate"
     "feed_on_feed|${P5} 0 0 0\n${P5} 0.01 0 0|crush/feed: particle 2 fed to fix b (input/shapes/particle5.stl at 0.01 0 0 m) overlaps particle 1 fed to fix b before it"
+    "keyword_twice_checkpoint|fix c all crush/checkpoint restart r.restart tend 1 tend 2|fix crush/checkpoint: keyword tend given twice. give it once"
+    "keyword_twice_breakage|fix b all breakage/tavares seed 1 seed 2|fix breakage/tavares: keyword seed given twice. give it once"
+    "keyword_twice_contact|fix crush_contact all crush/contact dt_fraction 0.1 dt_fraction 0.9|fix crush/contact: keyword dt_fraction given twice. give it once"
+    "keyword_twice_feed|${P5} 0 0 0 spheres 2 spheres 4|crush/feed: keyword spheres given twice. give it once"
+    "second_contact|fix other all crush/contact|fix crush/contact: fixes crush_contact and other are both crush/contact. allowed is one per run"
+    "feed_mass_scale|${P5} 0 0 0 mass 0.009 scale 2|crush/feed: keywords mass and scale given together: mass sets the size, so scale would be dropped. allowed is one of them"
+    "feed_velocity_huge|${P5} 0 0 0 velocity 0 0 1e308|crush/feed: keyword velocity: 1e308 is not allowed. allowed is -1000 to 1000 m/s"
+    "feed_omega_huge|${P5} 0 0 0 omega 1e9 0 0|crush/feed: keyword omega: 1e9 is not allowed. allowed is -100000 to 100000 rad/s"
     "feed_on_body|${P5} 0 0 0\n${P5} 0.05 0 0\nrun 1\n${P5} 0.051 0 0|crush/feed: particle 3 fed to fix b (input/shapes/particle5.stl at 0.051 0 0 m) overlaps atom")
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/in.bad_line bad_line_template)
 foreach(entry ${CRUSH_BAD_LINES})
@@ -120,6 +162,17 @@ file(WRITE ${POST_FILES}/interrupted/ledger.csv
      "${HEADER} time=0.0012 speed=25.2 interrupted=SIGTERM tend=0.004\n${COLUMNS}\n${ROW}\n")
 file(WRITE ${POST_FILES}/failed/ledger.csv "${HEADER} time=0.004 speed=25.2\n${COLUMNS}\n${ROW}\n")
 file(WRITE ${POST_FILES}/failed/FAILED "exit 1: ERROR: ...\n")
+set(HEADER2 "# crush-ledger v3 status=complete feed_mass=0.009 feed_size=0.0185 seed=1 min_size=0.0015")
+file(WRITE ${POST_FILES}/complete/ledger.csv "${HEADER2} time=0.004 speed=25.2\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/running/ledger.csv
+     "# crush-ledger v3 status=running feed_mass=0.009 feed_size=0.0185 seed=1 time=0.002 min_size=0.0015 speed=25.2\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/running/timeseries.txt "# time(s) step\n0 0\n")
+file(WRITE ${POST_FILES}/marked/ledger.csv "${HEADER2} time=0.004 speed=25.2\n${COLUMNS}\n${ROW}\n")
+file(WRITE ${POST_FILES}/marked/RUNNING "")
+file(WRITE ${POST_FILES}/slip/ledger.csv
+     "${HEADER2} time=0.004\n${COLUMNS}\nbody,1,0,0,0.009,3.3333333333333333e-06,18.5,18.5,20,18,15,0,0,0,0,0,0,1,0,0,0\n")
+file(WRITE ${POST_FILES}/heavy/ledger.csv
+     "# crush-ledger v3 status=complete feed_mass=9 feed_size=0.0185 seed=1 time=0.004 min_size=0.0015\n${COLUMNS}\nbody,1,0,0,9,3.3333333333333333e-06,0.0185,0.0185,0.02,0.018,0.015,0,0,0,0,0,0,1,0,0,0\n")
 file(WRITE ${POST_FILES}/version/ledger.csv "# crush-ledger v9 feed_mass=0.009 feed_size=0.0185 seed=1 time=0.004\n${COLUMNS}\n${ROW}\n")
 file(WRITE ${POST_FILES}/mass/ledger.csv "# crush-ledger v1 feed_mass=0.01 feed_size=0.0185 seed=1 time=0.004\n${COLUMNS}\n${ROW}\n")
 string(REPLACE "0.009,3.33" "heavy,3.33" bad_row "${ROW}")
@@ -150,6 +203,13 @@ crush_bad_post_table(1
   "interrupted_batch|batch interrupted good|interrupted/ledger.csv: the run was interrupted by SIGTERM. --allow-incomplete reads it anyway"
   "failed_folder|batch failed|failed/ledger.csv: the run failed: its folder has the mark failed/FAILED of scripts/sweep"
   "failed_shapes|shapes failed/ledger.csv --vtp x.vtp|the run failed: its folder has the mark"
+  "running|product running/ledger.csv|running/ledger.csv: the run has not finished (status=running in its header at time 0.002 s: it is still running, or it was killed or ended before its final write. see its log). --allow-incomplete reads it anyway"
+  "running_batch|batch complete running|running/ledger.csv: the run has not finished (status=running"
+  "running_plot|plot running/ledger.csv --out plot|running/ledger.csv: the run has not finished (status=running"
+  "running_series|series running --out series|running/ledger.csv: the run has not finished (status=running"
+  "running_shapes|shapes running/ledger.csv --vtp x.vtp|running/ledger.csv: the run has not finished (status=running"
+  "running_mark|batch marked|marked/ledger.csv: the run has not finished: its folder has the mark marked/RUNNING of scripts/sweep"
+  "size_slip|product slip/ledger.csv|slip/ledger.csv: body 1 has d_eq 18500 mm, 1e+03 times the feed size 18.5 mm: no fragment outgrows its feed, so the sizes are likely in mm where metres belong. allowed is a ledger whose sizes are in metres"
   "version|product version/ledger.csv|version/ledger.csv:1: unknown ledger format version 'v9'"
   "mass_balance|product mass/ledger.csv|mass/ledger.csv:1: feed_mass = 0.01 kg but the rows' masses add up to 0.009 kg (relative difference 0.1, allowed 1e-9)"
   "number|product number/ledger.csv|number/ledger.csv:3: mass = 'heavy' is not a finite number"
@@ -160,15 +220,48 @@ add_test(NAME reliability.post.allow_incomplete
          COMMAND ${REFUSE} 0 "warning: interrupted/ledger.csv: the run was interrupted by SIGTERM"
                  ${POST} product interrupted/ledger.csv --allow-incomplete
          WORKING_DIRECTORY ${POST_FILES})
+add_test(NAME reliability.post.mass_slip
+         COMMAND ${REFUSE} 0 "crush-post: warning: heavy/ledger.csv: feed_mass 9 kg and feed_size 0.0185 m make a density of 2.71e+06 kg/m^3 (limestone 2700): likely a mass in g or a size in mm"
+                 ${POST} product heavy/ledger.csv
+         WORKING_DIRECTORY ${POST_FILES})
+set_tests_properties(reliability.post.mass_slip PROPERTIES LABELS bad_input)
+add_test(NAME reliability.post.complete
+         COMMAND ${REFUSE} 0 "complete/ledger.csv" ${POST} product complete/ledger.csv
+         WORKING_DIRECTORY ${POST_FILES})
+set_tests_properties(reliability.post.complete PROPERTIES LABELS bad_input)
 add_test(NAME reliability.post.allow_incomplete_batch
          COMMAND ${REFUSE} 0 "2 runs in 1 parameter sets"
                  ${POST} --allow-incomplete batch interrupted good
          WORKING_DIRECTORY ${POST_FILES})
 
+# crush-calibrate: numbers inside their columns' ranges that no test can have (the unit slip named),
+# refused before any run; a t10 fit from one energy says A and b' are not determined.
+set(CAL_FILES ${CMAKE_CURRENT_BINARY_DIR}/calibrate_files)
+file(WRITE ${CAL_FILES}/heavy.csv "experiment,shape,mass_kg,speed_m_per_s,sieve_mm,passing_percent\nA,5,9,25,4.75,50\n")
+file(WRITE ${CAL_FILES}/metres.csv "experiment,shape,speed_m_per_s,sieve_mm,passing_percent\nA,5,25,0.00236,20\nA,5,25,0.00475,50\n")
+file(WRITE ${CAL_FILES}/largest.csv "experiment,shape,speed_m_per_s,sieve_mm,passing_percent,largest_mm\nA,5,25,4.75,50,45\n")
+file(WRITE ${CAL_FILES}/t10_one_energy.csv "e_J_per_kg,t10_percent,size_m\n300,3.5,0.002\n300,3.6,0.002\n300,3.4,0.002\n")
+set(CALIBRATE $<TARGET_FILE:crush-calibrate>)
+foreach(entry
+    "mass_kg|heavy.csv|heavy.csv:2: experiment A: field mass_kg: 9 kg is a limestone particle of 185.336 mm (volume-equivalent), too large for the impact plate deck. likely a mass in g given as kg. allowed is the particle's mass in kg"
+    "sieve_metres|metres.csv|metres.csv:2: experiment A: field sieve_mm: every sieve is below 0.1 mm (the largest 0.00475 mm) for a particle of 18.5336 mm. likely sieves in metres. allowed is the apertures in mm"
+    "largest_above_feed|largest.csv|largest.csv:2: experiment A: field largest_mm: 45 mm is above the particle's own size 18.5336 mm (volume-equivalent). the largest fragment cannot outgrow its particle, so it is likely in another unit")
+  crush_bad_input_entry("${entry}" name file pattern)
+  add_test(NAME reliability.calibrate.${name}
+           COMMAND ${REFUSE} 1 "${pattern}" ${CALIBRATE} dem --experiments ${file} --out ${name}.out --no-plots
+           WORKING_DIRECTORY ${CAL_FILES})
+  set_tests_properties(reliability.calibrate.${name} PROPERTIES TIMEOUT 60 LABELS bad_input)
+endforeach()
+add_test(NAME reliability.calibrate.t10_one_energy
+         COMMAND ${REFUSE} 0 "note: A and b' are not determined by the data: every record has the same normalised energy"
+                 ${CALIBRATE} lab --t10 t10_one_energy.csv --out t10.out --no-plots
+         WORKING_DIRECTORY ${CAL_FILES})
+set_tests_properties(reliability.calibrate.t10_one_energy PROPERTIES TIMEOUT 60 LABELS bad_input)
+
 # Interruption: SIGTERM/SIGINT mid-run and in set-up, the marked ledger refused by crush-post, and
 # the run resumed with -var restart to the uninterrupted run's ledger; a run ending with an error
 # marks its ledger failed (interrupt.sh says more).
-foreach(case resume sigint setup mpi error)
+foreach(case resume sigint setup mpi error running diskfull)
   add_test(NAME reliability.interrupt.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
                    ${CMAKE_CURRENT_BINARY_DIR}/interrupt.${case} ${CMAKE_SOURCE_DIR}/scripts/mpirun
@@ -176,6 +269,7 @@ foreach(case resume sigint setup mpi error)
   set_tests_properties(reliability.interrupt.${case} PROPERTIES TIMEOUT 300 LABELS interrupt)
 endforeach()
 set_tests_properties(reliability.interrupt.mpi PROPERTIES PROCESSORS 2)
+set_tests_properties(reliability.interrupt.diskfull PROPERTIES SKIP_RETURN_CODE 77)
 
 # scripts/sweep with one run refused (rpm 99999): the other run completes and enters the batch, the
 # failed one is listed with its reason and the sweep exits 1.
@@ -186,3 +280,10 @@ add_test(NAME reliability.sweep_failed_run
 set_tests_properties(reliability.sweep_failed_run PROPERTIES PROCESSORS 2 TIMEOUT 600
                      ENVIRONMENT CRUSH_BUILD=${CMAKE_BINARY_DIR}
                      PASS_REGULAR_EXPRESSION "failed run .*rpm99999_shape7_seed1: exit 1: ERROR: rotary_impact: variable rpm: 99999 is not allowed.*batch tables and plots in .* \\(1 failed runs\\)")
+
+# scripts/sweep in a folder with spaces, stopped by SIGTERM: its runs stop, are waited for and marked.
+add_test(NAME reliability.interrupt.sweep_stop
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/sweep_stop.sh ${CMAKE_CURRENT_BINARY_DIR}/sweep_stop
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(reliability.interrupt.sweep_stop PROPERTIES PROCESSORS 2 TIMEOUT 300 LABELS interrupt
+                     ENVIRONMENT CRUSH_BUILD=${CMAKE_BINARY_DIR})
