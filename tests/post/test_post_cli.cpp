@@ -159,7 +159,7 @@ TEST(PostProduct, BadLedgersGiveFileLineErrorsAndWriteNothing) {
   std::string text = example_ledger();
   expect_rejected("mass", text.replace(text.find("feed_mass=0.01"), 14, "feed_mass=0.011"), "1:", "add up to");
   text = example_ledger();
-  expect_rejected("version", text.replace(text.find("v2"), 2, "v7"), "1:", "unknown ledger format version 'v7'");
+  expect_rejected("version", text.replace(text.find("v1"), 2, "v7"), "1:", "unknown ledger format version 'v7'");
   text = example_ledger();
   expect_rejected("row", text.replace(text.find("body,3,1,1,"), 11, "body,3,1,x,"), "4:", "generation = 'x'");
   text = example_ledger();
