@@ -261,7 +261,7 @@ set_tests_properties(reliability.calibrate.t10_one_energy PROPERTIES TIMEOUT 60 
 # Interruption: SIGTERM/SIGINT mid-run and in set-up, the marked ledger refused by crush-post, and
 # the run resumed with -var restart to the uninterrupted run's ledger; a run ending with an error
 # marks its ledger failed (interrupt.sh says more).
-foreach(case resume sigint setup mpi error running diskfull)
+foreach(case resume sigint setup mpi error running diskfull cost)
   add_test(NAME reliability.interrupt.${case}
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.sh ${CRUSH_EXE} $<TARGET_FILE:crush-post> ${case}
                    ${CMAKE_CURRENT_BINARY_DIR}/interrupt.${case} ${CMAKE_SOURCE_DIR}/scripts/mpirun

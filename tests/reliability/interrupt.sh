@@ -19,6 +19,8 @@
 #            folder takes the stale lock over, removes the old ledger and ends status=complete
 #   diskfull out on a small tmpfs that fills up: exit 1 naming the write that failed, the ledger
 #            never says complete, crush-post refuses it
+#   cost     dt_fraction 1e-6: the steps to tend said before the run with a warning above 1e8,
+#            and progress lines every progress_wall s of wall time with no progress_dt chunk done
 #   interrupt.sh EXE CRUSH_POST CASE WORK [MPIRUN]
 set -uo pipefail
 exe=$1 post=$2 case=$3 work=$4 mpirun=${5:-}
@@ -199,6 +201,28 @@ diskfull)
     fail "crush-post does not say why: $(cat "$work/post.txt")"
   [[ -e $out/run.lock ]] && fail "the failed run left its lock"
   echo "disk full: exit 1, $(grep -a -m1 ERROR "$work/full.screen"); the ledger says status=running, crush-post refuses it"
+  ;;
+cost)
+  # dt_fraction 1e-6: billions of steps, said before the run, and a progress line every
+  # progress_wall second of wall time although no progress_dt chunk ends.
+  "$exe" -in $deck "${args[@]}" -var dt_fraction 1e-6 -var dt_action adapt -var progress_wall 1 -var out "$work/cost" \
+      > "$work/cost.screen" 2>&1 &
+  pid=$!
+  for _ in $(seq 1 600); do
+    (($(grep -ac "^liggghts-crush: progress (wall clock): t = " "$work/cost.screen") >= 2)) && break
+    kill -0 $pid 2> /dev/null || fail "the run ended early: $(tail -3 "$work/cost.screen")"
+    sleep 0.05
+  done
+  kill -TERM $pid
+  wait $pid
+  grep -aq "^liggghts-crush: cost: about .* steps to tend 0.004 s at the timestep .* s (it changes as fragments appear)" "$work/cost.screen" ||
+    fail "no cost line"
+  grep -aq "WARNING: liggghts-crush: about .* steps to tend, more than 1e8: hours of wall time; a larger dt_fraction or a shorter tend costs less" \
+      "$work/cost.screen" || fail "no warning above 1e8 steps"
+  (($(grep -ac "^liggghts-crush: progress (wall clock): t = .* s of tend 0.004 s (.* %), step .*, .* steps/s, about .* left" "$work/cost.screen") >= 2)) ||
+    fail "no progress lines on the wall clock"
+  grep -a "^progress: t" "$work/cost.screen" && fail "a progress_dt chunk ended: the test shows nothing"
+  echo "cost: $(grep -a -m1 "liggghts-crush: cost" "$work/cost.screen"); 2 wall-clock progress lines"
   ;;
 *) fail "unknown case $case" ;;
 esac
