@@ -66,6 +66,8 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "stl_dented|-var particle_stl ${BAD_STL}/dented.stl|crush/stl: STL file ${BAD_STL}/dented.stl is not convex: the mesh holds 6.667e-07 m^3, its convex hull 1.333e-06 m^3 (the particle, the hull, is 100 % heavier). allowed is a convex shape, or -var hull yes to run its convex hull"
   "stl_cut|-var particle_stl ${BAD_STL}/cut.stl|crush/stl: STL file ${BAD_STL}/cut.stl is cut short: no 'endsolid' after its last facet"
   "hull_word|-var hull maybe|particle.in: variable hull: 'maybe' is not allowed. allowed are yes, no"
+  "single_sphere_size_metres|-var single_sphere_size 4|feed.in: variable single_sphere_size: 4 is not allowed. allowed is < 0.185336 m"
+  "min_size_metres|-var min_size 2|feed.in: variable min_size: 2 is not allowed. allowed is < 0.185336 m"
   "unknown_var|-var spead 30|variable 'spead' is not used by this deck. its variables are . the nearest is 'speed'. a driver that passes more variables than a deck reads gives -var unused_vars warn"
   "unknown_vars|-var rpm 1000 -var sede 2|variable 'rpm' is not used by this deck. its variables are . not used either: 'sede'"
   "unused_vars_mode|-var unused_vars maybe -var rpm 1000|variable unused_vars: 'maybe' is not allowed. allowed are error, warn")
