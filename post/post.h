@@ -58,6 +58,18 @@ std::string product_bins_csv(const Product &p);
 std::string product_sieves_csv(const Product &p);
 std::string product_table(const Product &p, const std::string &ledger_path);
 
+// events: where the breakage events' energy came from. Events (damage and breakage) whose e_c
+// jumped by more than the factor times the fracture energy in one step (crush::jumped), and the
+// partners of the breakage events' contacts.
+struct Provenance {
+  int breakage = 0, jumps = 0, breakage_jumps = 0;
+  int walls_only = 0, bodies_only = 0, both = 0, none = 0;
+  double loaded_over_e_c = 0.0;   // mean over breakage events of e_loaded / e_c
+  double inherited_mean = 0.0;    // mean e_inherited of breakage events, J/kg
+};
+Provenance provenance(const std::vector<BreakageEvent> &events, double jump_factor);
+std::string provenance_text(const Provenance &p, double jump_factor);
+
 // batch: runs grouped by parameter set (all header keys but seed, time, feed_mass, feed_size,
 // e_dissipated and ignored ones), each measure as mean and 95 % confidence interval.
 struct Statistic {

@@ -96,6 +96,7 @@ void setup_product(CLI::App &app) {
     std::vector<std::string> ledgers;
     MeasureOptions measure;
     std::string json, csv, sieve_csv, out;
+    double jump_factor = kJumpFactor;
   };
   auto o = std::make_shared<Options>();
   CLI::App *cmd = app.add_subcommand("product", "product measures of one or more ledgers (tables on stdout)");
@@ -105,6 +106,10 @@ void setup_product(CLI::App &app) {
   cmd->add_option("--csv", o->csv, "write the bin table (count, mass %, passing % per bin) to FILE");
   cmd->add_option("--sieve-csv", o->sieve_csv, "write the sieve table (passing % per sieve) to FILE");
   cmd->add_option("--out", o->out, "write product.json, bins.csv and sieves.csv into folder DIR");
+  cmd->add_option("--jump-factor", o->jump_factor,
+                  "with events.csv beside the ledger: count the events whose e_c rose by more than "
+                  "K x the fracture energy in one step (default 2)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([o] {
     const bool files = !o->json.empty() || !o->csv.empty() || !o->sieve_csv.empty() || !o->out.empty();
     if (files && o->ledgers.size() != 1)
@@ -116,7 +121,16 @@ void setup_product(CLI::App &app) {
     for (const std::string &path : o->ledgers) {
       const Product p = compute_product(read_run_ledger(path), options);
       table += (table.empty() ? "" : "\n") + product_table(p, path);
-      const std::string json = product_json(p, path).dump(2) + "\n";
+      nlohmann::json product = product_json(p, path);
+      const std::filesystem::path events = std::filesystem::path(path).parent_path() / "events.csv";
+      if (std::filesystem::exists(events)) {
+        const Provenance from = provenance(read_events(events.string()), o->jump_factor);
+        table += provenance_text(from, o->jump_factor);
+        product["breakage_events"] = from.breakage;
+        product["jump_events"] = from.jumps;
+        product["jump_factor"] = o->jump_factor;
+      }
+      const std::string json = product.dump(2) + "\n";
       if (!o->json.empty()) outputs.push_back({o->json, json});
       auto add = [&](std::vector<OutputFile> files) { outputs.insert(outputs.end(), files.begin(), files.end()); };
       if (!o->csv.empty()) add(csv_table(o->csv, product_bins_csv(p), product_table_metadata(p, path, true)));

@@ -307,13 +307,13 @@ set_tests_properties(scene.rotary_bad_rotor PROPERTIES PASS_REGULAR_EXPRESSION
 # Stability on hard cases (label hard; tests/scenes/hard/hard_case.sh says what each asserts): no
 # NaN/inf, no body through a mesh or lost, mass exact, energy budget within 1 %, and the hard
 # condition itself happened.
-foreach(case rpm3000 stiff_unloading light_fragments glancing same_step_ranks pile cross_rank)
+foreach(case rpm3000 stiff_unloading light_fragments glancing same_step_ranks pile cross_rank stowaway)
   add_test(NAME scene.hard.${case}
            COMMAND ${SCENES}/hard/hard_case.sh ${case} ${CRUSH_EXE} $<TARGET_FILE:crush-post>
                    ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/hard.${case})
   set_tests_properties(scene.hard.${case} PROPERTIES LABELS hard)
 endforeach()
-set_tests_properties(scene.hard.same_step_ranks scene.hard.cross_rank PROPERTIES PROCESSORS 2)
+set_tests_properties(scene.hard.same_step_ranks scene.hard.cross_rank scene.hard.stowaway PROPERTIES PROCESSORS 2)
 # (end of the scene checks)
 
 # fix breakage/tavares + crush/feed (docs/model.md §3): damage, repeated damage until breakage,

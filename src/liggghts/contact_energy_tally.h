@@ -70,11 +70,11 @@ class ContactEnergyTally {
     // the overlap itself while loading, less while unloading.
     const double loaded = sidata.kn > 0.0 ? std::min(sidata.deltan, sidata.Fn / sidata.kn) : sidata.deltan;
     fix_->tally(sidata.i, crush::contact::contact_energy_share(fn, ft, hand_over_.spring_i(history)),
-                fn, toward_j, sidata.deltan, loaded);
+                fn, toward_j, sidata.deltan, loaded, sidata.is_wall);
     if (j_owned)
       fix_->tally(sidata.j,
                   crush::contact::contact_energy_share(fn, ft, hand_over_.spring_j(history, sidata.kn)),
-                  fn, sidata.en, sidata.deltan, loaded);
+                  fn, sidata.en, sidata.deltan, loaded, false);
 
     // Energy budget. Approach speed v_n > 0 while the surfaces close; the tangential force on i
     // works against the relative slip v_t (v_i − v_j at the contact). This step's force takes
@@ -92,6 +92,8 @@ class ContactEnergyTally {
                          sidata.deltan > 2.0 * std::max(approach, 0.0) * dt;
     const double weight = sidata.is_wall || j_owned ? 1.0 : 0.5;
     fix_->add_budget(weight, elastic_n, elastic_t, step ? half_n : 0.0, step ? half_t : 0.0, created);
+    if (created && hand_over_.birth_overlap(history) > 0.0)
+      fix_->add_birth(weight, hand_over_.birth_overlap(history) / sidata.radi);
 
     const double *en = sidata.en;
     const double normal_i[3] = {fn * en[0], fn * en[1], fn * en[2]};

@@ -81,12 +81,20 @@ struct ContactMessage {
 struct HeldMessage {
   long long id;
   double point[3], normal[3], overlap, loaded_overlap, radius, force;
+  int wall;
 };
 
 // A wall plane near a breaking body, from a mesh triangle one rank holds.
 struct WallMessage {
   long long id;
   double normal[3], offset;
+};
+
+// A sphere of another body within reach of a breaking body, grown by the distance it may close
+// on it before the fragments exist.
+struct NeighbourMessage {
+  long long id;  // of the breaking body
+  double centre[3], radius;
 };
 
 // A body as its owner rank has it.
@@ -239,17 +247,34 @@ void FixBreakageTavares::post_create() {
                            "yes", "no", "no", "0."};
     modify->add_fix_property_atom(9, const_cast<char **>(args), style);
   }
+  // The step a fragment sphere was born, for the contact model's birth overlaps (docs/model.md
+  // §3.6); -1 for every other sphere. Ghosts get it by forward communication (pre_force).
+  if (!modify->find_fix_property("crushBirthStep", "property/atom", "scalar", 0, 0, style, false)) {
+    const char *args[9] = {"crushBirthStep", "all", "property/atom", "crushBirthStep", "scalar",
+                           "yes", "yes", "no", "-1."};
+    modify->add_fix_property_atom(9, const_cast<char **>(args), style);
+  }
   if (!modify->find_fix_style_strict("crush/contact", 0)) {
     const char *args[3] = {"crush_contact", "all", "crush/contact"};
     modify->add_fix(3, const_cast<char **>(args));
   }
 }
 
-int FixBreakageTavares::setmask() { return FixConst::PRE_EXCHANGE | FixConst::END_OF_STEP; }
+int FixBreakageTavares::setmask() {
+  return FixConst::PRE_EXCHANGE | FixConst::PRE_FORCE | FixConst::END_OF_STEP;
+}
+
+// The fragments born in this step exist on their ranks now, ghosts included: their birth step
+// reaches the ghosts before the forces (the contact model reads it for both spheres of a pair).
+void FixBreakageTavares::pre_force(int) {
+  if (born_at_ == update->ntimestep) birth_step_->do_forward_comm();
+}
 
 void FixBreakageTavares::init() {
   body_id_ = static_cast<FixPropertyAtom *>(
       modify->find_fix_property("crushBodyId", "property/atom", "scalar", 0, 0, style));
+  birth_step_ = static_cast<FixPropertyAtom *>(
+      modify->find_fix_property("crushBirthStep", "property/atom", "scalar", 0, 0, style));
   contact_ = static_cast<FixCrushContact *>(modify->find_fix_style_strict("crush/contact", 0));
   if (modify->n_fixes_style_strict("multisphere") != 1)
     fail("needs exactly one fix multisphere (fragments are multisphere bodies)");
@@ -346,7 +371,8 @@ void FixBreakageTavares::gather_held_contacts(
       const double *c = contact_->contact_slot(i, k);
       if (c[FixCrushContact::kForce] <= 0.0) continue;
       HeldMessage h{std::llround(body_ids[i]), {}, {}, c[FixCrushContact::kOverlap],
-                    c[FixCrushContact::kLoaded], atom->radius[i], c[FixCrushContact::kForce]};
+                    c[FixCrushContact::kLoaded], atom->radius[i], c[FixCrushContact::kForce],
+                    c[FixCrushContact::kWall] != 0.0};
       for (int d = 0; d < 3; ++d) {
         h.normal[d] = c[d];
         h.point[d] = atom->x[i][d] + atom->radius[i] * c[d];
@@ -362,6 +388,7 @@ void FixBreakageTavares::gather_held_contacts(
     c.loaded_overlap = h.loaded_overlap;
     c.radius = h.radius;
     c.force = h.force;
+    c.wall = h.wall != 0;
     contacts[h.id].held.push_back(c);
   }
 }
@@ -610,9 +637,16 @@ void FixBreakageTavares::replace_bodies() {
     if (!mine) continue;
     if (b.parent && !domain->is_in_subdomain(const_cast<double *>(b.pose.centre.data()))) ++handed_over;
     const int first = crush::glue::create_body(lmp, spec);
-    double *ids = body_id_->vector_atom;
-    for (size_t k = 0; k < b.spheres.size(); ++k) ids[first + k] = static_cast<double>(b.id);
+    double *ids = body_id_->vector_atom, *born = birth_step_->vector_atom;
+    // A fragment's last held_spheres spheres carry on its parent's contacts: they are loaded.
+    const size_t fresh = b.spheres.size() - static_cast<size_t>(b.held_spheres);
+    for (size_t k = 0; k < b.spheres.size(); ++k) {
+      ids[first + k] = static_cast<double>(b.id);
+      born[first + k] = b.parent && k < fresh ? static_cast<double>(update->ntimestep) : -1.0;
+    }
   }
+  for (const crush::tavares::NewBody &b : plan.create)
+    if (b.parent) born_at_ = update->ntimestep;
   crush::glue::finalize_new_bodies(lmp, multisphere_);
   refresh_tag_map();
   report_handed_over(handed_over);
@@ -680,24 +714,63 @@ std::map<long long, std::vector<crush::Plane>> FixBreakageTavares::walls_near(
   return walls;
 }
 
+// The spheres of other bodies (tracked or not) within reach of each breaking body: its farthest
+// vertex from its centre of mass plus the sphere's radius and a clearance. The fragments appear
+// at the next step, so each neighbour sphere is grown by how far it may close on the body in two
+// steps, 2·dt·(|v − v_body| + |ω_body|·reach). Spheres of the bodies that break in this step are
+// left out (their fragments take their place, break_bodies). Every rank gets all.
+std::map<long long, std::vector<crush::Sphere>> FixBreakageTavares::neighbours_near(
+    const std::map<long long, OwnedBody> &owners) {
+  std::vector<NeighbourMessage> local;
+  const double *body_ids = body_id_->vector_atom;
+  for (const auto &[id, owner] : owners) {
+    const crush::tavares::Body &body = population_.bodies().at(id);
+    double reach = 0.0;
+    for (const Eigen::Vector3d &v : body.shape.vertices()) reach = std::max(reach, v.norm());
+    const Eigen::Vector3d &centre = owner.pose.centre;
+    for (int i = 0; i < atom->nlocal; ++i) {
+      if (body_ids[i] > 0.0 && owners.count(std::llround(body_ids[i]))) continue;
+      const Eigen::Vector3d x(atom->x[i]), v(atom->v[i]);
+      const double closing =
+          2.0 * update->dt * ((v - owner.pose.velocity).norm() + owner.pose.omega.norm() * reach);
+      const double radius = atom->radius[i] + closing;
+      if ((x - centre).norm() > reach + radius) continue;
+      NeighbourMessage m{id, {}, radius};
+      copy3(x, m.centre);
+      local.push_back(m);
+    }
+  }
+  std::map<long long, std::vector<crush::Sphere>> neighbours;
+  for (const NeighbourMessage &m : gather_everywhere(local, world))
+    neighbours[m.id].push_back({Eigen::Vector3d(m.centre), m.radius});
+  return neighbours;
+}
+
 void FixBreakageTavares::break_bodies(
     const std::vector<long long> &ids,
     const std::map<long long, crush::tavares::BodyContact> &contacts) {
   const auto owners = gather_bodies(ids);
   auto walls = walls_near(owners);
+  auto neighbours = neighbours_near(owners);
+  std::vector<crush::Sphere> born;  // spheres of the fragments of the bodies broken so far, space
   for (const long long id : ids) {
     const OwnedBody &owner = owners.at(id);
     crush::tavares::BodyContact contact = contacts.at(id);
     contact.walls = std::move(walls[id]);
+    contact.neighbours = std::move(neighbours[id]);
+    contact.neighbours.insert(contact.neighbours.end(), born.begin(), born.end());
     crush::tavares::BreakageReport report;
     try {
       report = population_.break_body(id, owner.pose, contact, update->ntimestep, clock_);
     } catch (const std::exception &e) {
       fail("body " + std::to_string(id) + " cannot break: " + e.what());
     }
-    if (contact_)
-      for (const crush::tavares::NewBody &b : population_.pending())
-        if (b.parent == id) contact_->expect_body(b.mass, b.density, owner.type);
+    for (const crush::tavares::NewBody &b : population_.pending()) {
+      if (b.parent != id) continue;
+      if (contact_) contact_->expect_body(b.mass, b.density, owner.type);
+      for (const crush::Sphere &s : b.spheres)
+        born.push_back({b.in_space.centre + b.in_space.rotation * s.centre, s.radius});
+    }
     if (comm->me != 0) continue;
     char line[256];
     std::snprintf(line, sizeof line,

@@ -65,6 +65,7 @@ class FixBreakageTavares : public Fix {
   void setup(int vflag) override;
   void setup_pre_exchange() override;
   void pre_exchange() override;
+  void pre_force(int vflag) override;
   void end_of_step() override;
   void grow_arrays(int nmax) override;
   double memory_usage() override;
@@ -116,6 +117,7 @@ class FixBreakageTavares : public Fix {
                     const std::map<long long, crush::tavares::BodyContact> &contacts);
   void replace_bodies();
   std::map<long long, std::vector<crush::Plane>> walls_near(const std::map<long long, OwnedBody> &owners);
+  std::map<long long, std::vector<crush::Sphere>> neighbours_near(const std::map<long long, OwnedBody> &owners);
   void report_handed_over(int local);
   std::vector<long long> bodies_outside_box();
   void take_out(const std::vector<long long> &ids, crush::tavares::Fate fate);
@@ -142,6 +144,8 @@ class FixBreakageTavares : public Fix {
   double busy_seconds_ = 0.0;       // wall time in end_of_step and pre_exchange, this rank
 
   class FixPropertyAtom *body_id_ = nullptr;  // per-atom id of the tracked body (0: none)
+  class FixPropertyAtom *birth_step_ = nullptr;  // per-atom step a fragment sphere was born (-1: none)
+  long long born_at_ = -1;  // last step fragments were created
   class FixCrushContact *contact_ = nullptr;
   class FixMultisphere *multisphere_ = nullptr;
   static constexpr int kPerAtom = 5;

@@ -57,7 +57,7 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg)
   size_peratom_cols = 2;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = 12;
+  size_vector = 14;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
@@ -280,6 +280,12 @@ void FixCrushContact::apply_timestep(double dt) {
 double FixCrushContact::compute_vector(int n) {
   if (n == 2) return critical_time_;
   if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;
+  if (n == 12 || n == 13) {
+    const double local = n == 12 ? birth_contacts_ : largest_birth_overlap_;
+    double total = 0.0;
+    MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, n == 12 ? MPI_SUM : MPI_MAX, world);
+    return total;
+  }
   if (n == 11) {
     double total = 0.0;
     MPI_Allreduce(&wall_trapezoid_, &total, 1, MPI_DOUBLE, MPI_SUM, world);

@@ -29,7 +29,11 @@
 //      step's first half update (with the wall velocity of the force's step); f_ID[5] is the plain
 //      sum Σ dt·F·v_wall, ahead of it by the half step still to come
 // so that W + C − L = E + D_n + D_t at every step; the net energy breakage took out of the contacts
-// is L − C. Cumulative terms are kept in restart files with the wall work, and so are the deck's
+// is L − C.
+// Birth overlaps (docs/model.md §3.6), f_ID[13..14]: contacts that a fragment sphere had at its
+// birth without carrying on a contact of its parent, counted in this run so far (they carry no
+// force at their birth overlap, so they create no energy), and the largest birth overlap relative
+// to the sphere's radius. Cumulative terms are kept in restart files with the wall work, and so are the deck's
 // timestep and the last one the fix set (a resumed run adapts below the same ceiling).
 // t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
 // (or stops).
@@ -77,7 +81,7 @@ class FixCrushContact : public Fix {
   // overlap and the loaded overlap (at which a fresh contact carries this force; m). The geometry
   // of its kContactSlots contacts with the largest forces is kept.
   void tally(int i, double energy, double normal_force, const double toward_partner[3],
-             double overlap, double loaded_overlap) {
+             double overlap, double loaded_overlap, bool wall) {
     contact_[i][0] += energy;
     contact_[i][1] = std::max(contact_[i][1], normal_force);
     double *slots = contacts_[i];
@@ -95,6 +99,7 @@ class FixCrushContact : public Fix {
     s[kOverlap] = overlap;
     s[kLoaded] = loaded_overlap;
     s[kForce] = normal_force;
+    s[kWall] = wall ? 1.0 : 0.0;
   }
   // Called by crush::glue::ContactEnergyTally for a wall contact of a time step (not at setup):
   // F·v_wall·dt.
@@ -116,6 +121,13 @@ class FixCrushContact : public Fix {
       budget_[2] += weight * elastic_n;
       budget_[3] += weight * elastic_t;
     }
+  }
+  // Called by crush::glue::ContactEnergyTally for a contact created overlapping by a fragment's
+  // birth (docs/model.md §3.6; its force starts from zero there): its birth overlap / the radius
+  // of sphere i. Counted (weight as in add_budget) and the largest kept.
+  void add_birth(double weight, double relative_overlap) {
+    birth_contacts_ += weight;
+    largest_birth_overlap_ = std::max(largest_birth_overlap_, relative_overlap);
   }
   // Called by crush::glue::ContactEnergyTally for an owned atom in contact: the whole stored
   // energy of the contact (normal, tangential), the contact's normal and tangential force and its
@@ -150,8 +162,10 @@ class FixCrushContact : public Fix {
   double energy(int i) const { return contact_[i][0]; }
   double largest_normal_force(int i) const { return contact_[i][1]; }
   // The contacts of atom i in this step (at most kContactSlots, those with the largest forces):
-  // each the unit normal toward the partner (0..2), overlap, loaded overlap and normal force.
-  static constexpr int kContactSlots = 4, kOverlap = 3, kLoaded = 4, kForce = 5, kSlotSize = 6;
+  // each the unit normal toward the partner (0..2), overlap, loaded overlap, normal force and
+  // whether the partner is a wall (1) or a sphere (0).
+  static constexpr int kContactSlots = 4, kOverlap = 3, kLoaded = 4, kForce = 5, kWall = 6,
+                       kSlotSize = 7;
   int contact_count(int i) const { return static_cast<int>(contacts_[i][0]); }
   const double *contact_slot(int i, int k) const { return contacts_[i] + 1 + kSlotSize * k; }
 
@@ -178,6 +192,8 @@ class FixCrushContact : public Fix {
   double wall_work_ = 0.0;  // this rank's share
   double elastic_[2] = {0.0, 0.0};  // this rank's share of the stored energy now: n, t
   double wall_trapezoid_ = 0.0;     // this rank's share of the trapezoidal wall work
+  double birth_contacts_ = 0.0;        // this rank's share of the contacts born overlapping
+  double largest_birth_overlap_ = 0.0;  // this rank's largest birth overlap / sphere radius
   // This rank's share, cumulative: work n, t; created n, t; lost n, t.
   double budget_[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
   void clear_step();

@@ -21,7 +21,7 @@ ContactHandOver ContactHandOver::add(LIGGGHTS::IContactHistorySetup *hsetup,
                                      LIGGGHTS::ContactModels::ContactModelBase *owner) {
   const int offset = hsetup->add_history_value("hystSpringI", "0");
   hsetup->add_history_value("hystUnloadingK", "0");
-  hsetup->add_history_value("hystForceBefore", "0");
+  hsetup->add_history_value("hystBirthOverlap", "0");
   owner->add_history_offset(kHandOverName, offset);
   return ContactHandOver(offset);
 }

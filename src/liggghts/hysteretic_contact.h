@@ -28,16 +28,18 @@ namespace crush::glue {
 // What the normal model hands on about the contact it has just evaluated, to the tangential model
 // and the energy tally that LIGGGHTS calls right after it for the same contact: the stiffness
 // K_i' = E_i·L_i·softening of body i, whether the contact has no history to continue (first
-// touch), the unloading stiffness K_nu = K_nl/e² of the contact and its normal force of the
-// previous step (0 at first touch; the energy budget, docs/model.md §8). K_j' of a partner body
-// follows from K_nl = sidata.kn: 1/K_j' = 1/K_nl − 1/K_i'.
+// touch), the unloading stiffness K_nu = K_nl/e² of the contact, and its birth overlap (the
+// overlap a contact of a newborn fragment sphere had when it was first seen, which carries no
+// force: docs/model.md §3.6; 0 for every other contact). K_j' of a partner body follows from
+// K_nl = sidata.kn: 1/K_j' = 1/K_nl − 1/K_i'.
 // The values live in the contact's own history, LIGGGHTS's per-contact data, at an offset the
 // normal model registers by name with the contact model both sub-models belong to
 // (ContactModelBase::add_history_offset, as LIGGGHTS's own normal models hand values to the other
-// sub-models). The normal model rewrites them at every evaluation of the contact, so nothing in them
-// carries over from one step to the next. Three values only (first touch is the sign of K_i'): a
-// mesh wall's contact history must fit `neigh_modify one` × its number of values into `page`
-// (the rotary deck's one 500 page 5000 holds 10 values per contact, all the two models have).
+// sub-models). The normal model rewrites the first two at every evaluation of the contact and the
+// birth overlap at its first touch. Three values only (first touch is the sign of K_i'): a mesh
+// wall's contact history must fit `neigh_modify one` × its number of values into `page` (the
+// rotary deck's one 500 page 5000 holds 10 values per contact, all the two models have: 3 of the
+// normal model, these 3, 4 of the tangential model).
 class ContactHandOver {
  public:
   ContactHandOver() = default;  // none yet
@@ -49,24 +51,31 @@ class ContactHandOver {
                               const char *caller);
 
   void write(double *contact_history, double spring_i, bool first_touch,
-             double unloading_stiffness, double previous_force) const {
+             double unloading_stiffness) const {
     double *const values = contact_history + offset_;
-    values[0] = first_touch ? -spring_i : spring_i;
-    values[1] = unloading_stiffness;
-    values[2] = previous_force;
+    values[kSpringI] = first_touch ? -spring_i : spring_i;
+    values[kUnloading] = unloading_stiffness;
   }
-  double spring_i(const double *contact_history) const { return std::fabs(contact_history[offset_]); }
+  void set_birth_overlap(double *contact_history, double overlap) const {
+    contact_history[offset_ + kBirth] = overlap;
+  }
+  double spring_i(const double *contact_history) const {
+    return std::fabs(contact_history[offset_ + kSpringI]);
+  }
   // K_j' of a partner body from the contact's loading stiffness K_nl (pairs only).
   double spring_j(const double *contact_history, double loading_stiffness) const {
     const double ki = spring_i(contact_history);
     return ki * loading_stiffness / (ki - loading_stiffness);
   }
-  bool first_touch(const double *contact_history) const { return contact_history[offset_] < 0.0; }
-  double unloading_stiffness(const double *contact_history) const { return contact_history[offset_ + 1]; }
-  double previous_normal_force(const double *contact_history) const { return contact_history[offset_ + 2]; }
+  bool first_touch(const double *contact_history) const { return contact_history[offset_ + kSpringI] < 0.0; }
+  double unloading_stiffness(const double *contact_history) const {
+    return contact_history[offset_ + kUnloading];
+  }
+  double birth_overlap(const double *contact_history) const { return contact_history[offset_ + kBirth]; }
 
  private:
   explicit ContactHandOver(int offset) : offset_(offset) {}
+  static constexpr int kSpringI = 0, kUnloading = 1, kBirth = 2;
   int offset_ = -1;
 };
 

@@ -11,13 +11,22 @@
 // History per contact: overlap and force of the previous step and the step they belong to (a
 // contact whose history is not from the previous step starts afresh: first touch); then what it
 // hands on to the tangential model and the energy tally (crush::glue::ContactHandOver).
+// Birth overlap (docs/model.md §3.6): a contact first seen within kBirthSteps of the birth of a
+// fragment sphere (per-atom property crushBirthStep, set by fix breakage/tavares for every
+// fragment sphere that does not carry on a contact of its parent) and deeper than two steps of
+// approach explain was created overlapping, not loaded: its force starts from zero at that
+// overlap, F(s − s_birth).
 #ifndef CRUSH_LIGGGHTS_NORMAL_MODEL_HYSTERETIC_LINEAR_H
 #define CRUSH_LIGGGHTS_NORMAL_MODEL_HYSTERETIC_LINEAR_H
 
 #include <string>
 
+#include <algorithm>
+
 #include "atom.h"
 #include "contact_models.h"
+#include "fix_property_atom.h"
+#include "modify.h"
 #include "global_properties.h"
 #include "normal_model_base.h"
 #include "update.h"
@@ -68,6 +77,9 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
         crush::glue::optional_scalar_property(lmp, "residualForceFactor", 0.0, {0.0, 1.0, false, true}, caller);
     softening_ =
         crush::glue::optional_scalar_property(lmp, "stiffnessSoftening", 1.0, {0.0, 1.0, true, false}, caller);
+    // Made by fix breakage/tavares (post_create, before any init); none without breakage.
+    birth_step_ = static_cast<LAMMPS_NS::FixPropertyAtom *>(
+        modify->find_fix_property("crushBirthStep", "property/atom", "scalar", 0, 0, caller, false));
   }
 
   double stressStrainExponent() override { return 1.0; }
@@ -96,9 +108,10 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
 
     const NormalLaw law = NormalLaw::from_restitution(
         loading, restitution_[sidata.itype][sidata.jtype], residual_factor_);
-    hand_over_.write(sidata.contact_history, spring_i, first_touch, law.unloading_stiffness,
-                     previous_force);
-    const double overlap = sidata.deltan;
+    hand_over_.write(sidata.contact_history, spring_i, first_touch, law.unloading_stiffness);
+    if (first_touch && sidata.computeflag && sidata.shearupdate)
+      hand_over_.set_birth_overlap(sidata.contact_history, born_overlapping(sidata, step) ? sidata.deltan : 0.0);
+    const double overlap = sidata.deltan - hand_over_.birth_overlap(sidata.contact_history);
     const double force =
         hysteretic_normal_force(law, overlap, overlap - previous_overlap, previous_force);
     if (sidata.computeflag && sidata.shearupdate) {
@@ -133,7 +146,21 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
 
  private:
+  // A contact at first touch of a sphere born at most kBirthSteps ago (either sphere of a pair),
+  // deeper than two steps of approach explain (a contact that closed got there in one step). A
+  // pair is in the neighbour lists at once; a mesh wall's contacts of new spheres may come a few
+  // steps late (three seen).
+  static constexpr double kBirthSteps = 10.0;
+  bool born_overlapping(const SurfacesIntersectData &sidata, double step) const {
+    if (!birth_step_) return false;
+    const double *born = birth_step_->vector_atom;
+    const auto recent = [&](int atom) { return born[atom] >= 0.0 && step - born[atom] <= kBirthSteps; };
+    if (!recent(sidata.i) && (sidata.is_wall || !recent(sidata.j))) return false;
+    return sidata.deltan > 2.0 * std::max(-sidata.vn, 0.0) * update->dt;
+  }
+
   int history_offset_ = 0;
+  LAMMPS_NS::FixPropertyAtom *birth_step_ = nullptr;
   crush::glue::ContactHandOver hand_over_;
   double *youngs_modulus_ = nullptr;
   double **restitution_ = nullptr;

@@ -50,12 +50,13 @@ double room_in_clump(const std::vector<Sphere> &clump, const Eigen::Vector3d &x)
 
 // Largest radius of a sphere centred at x (parent frame) that stays clear of the partner of every
 // held contact: the partner is the half-space beyond the plane through q − δ·n normal to n, so the
-// sphere may touch it but not overlap it (only the contact's holder keeps the overlap); and clear
-// of every wall near the parent.
+// sphere may touch it but not overlap it (only the contact's holder keeps the overlap); clear of
+// every wall near the parent and of every neighbouring body's spheres.
 double room_before_partners(const BreakingBody &parent, const Eigen::Vector3d &x) {
   double room = std::numeric_limits<double>::infinity();
   for (const HeldContact &c : parent.contacts) room = std::min(room, c.normal.dot(c.point - x) - c.overlap);
   for (const Plane &wall : parent.walls) room = std::min(room, wall.signed_distance(x));
+  for (const Sphere &s : parent.neighbours) room = std::min(room, (x - s.centre).norm() - s.radius);
   return room;
 }
 
@@ -85,7 +86,7 @@ FragmentBody describe_cell(const ConvexPolyhedron &cell, double density,
     f.spheres = fill_by(options.clump, f.shape, n, [&](const Eigen::Vector3d &x) {
       return std::min(room_in_clump(parent.clump, in_parent(x)), room_before_partners(parent, in_parent(x)));
     });
-  } else if (!parent.contacts.empty() || !parent.walls.empty()) {
+  } else if (!parent.contacts.empty() || !parent.walls.empty() || !parent.neighbours.empty()) {
     f.spheres = fill_by(options.clump, f.shape, n, [&](const Eigen::Vector3d &x) {
       return room_before_partners(parent, in_parent(x));
     });
@@ -110,6 +111,16 @@ double reaching_radius(const ConvexPolyhedron &shape, const Eigen::Vector3d &q,
     if (slope > 1e-12) r = std::min(r, gap / slope);
   }
   return r;
+}
+
+// Largest radius r ≤ rmax of the sphere whose deepest point along n is q (centre q − r·n) that
+// stays clear of the neighbour sphere s: |q − r·n − c|² ≥ (r + ρ)² gives
+// r ≤ (|p|² − ρ²) / (2(p·n + ρ)) with p = q − c, when p·n + ρ > 0 (otherwise it never reaches s).
+double radius_clear_of(const Sphere &s, const Eigen::Vector3d &q, const Eigen::Vector3d &n, double rmax) {
+  const Eigen::Vector3d p = q - s.centre;
+  const double approach = p.dot(n) + s.radius;
+  if (approach <= 0.0) return rmax;
+  return std::min(rmax, (p.squaredNorm() - s.radius * s.radius) / (2.0 * approach));
 }
 
 // The overlap a contact's holder starts with: the loaded overlap, at which its fresh contact
@@ -137,17 +148,23 @@ std::vector<Eigen::Vector3d> contact_disc(const HeldContact &c) {
 // least twice that overlap so that its centre stays clear of the partner's surface). One holder
 // per contact, starting at the loaded overlap: its fresh contact carries at most the parent's
 // force with a smaller stiffness (K grows with the size), so it stores no more than the parent's
-// contact did. Contacts without a holder are dropped.
-void carry_contacts(const std::vector<HeldContact> &contacts, std::vector<FragmentBody> &cells,
-                    BreakageOutcome &out) {
-  for (const HeldContact &c : contacts) {
+// contact did. The holder stays clear of every neighbour sphere but the partner's (those that
+// hold the contact's deepest point). Contacts without a holder are dropped.
+void carry_contacts(const BreakingBody &parent, std::vector<FragmentBody> &cells, BreakageOutcome &out) {
+  for (const HeldContact &c : parent.contacts) {
+    std::vector<const Sphere *> others;
+    const double inside = 1e-9 * c.radius;
+    for (const Sphere &s : parent.neighbours)
+      if ((c.point - s.centre).norm() > s.radius + inside) others.push_back(&s);
     FragmentBody *holder = nullptr;
     Sphere best{Eigen::Vector3d::Zero(), 2.0 * holder_overlap(c)};
     for (const Eigen::Vector3d &p : contact_disc(c)) {
+      double clear = c.radius;
+      for (const Sphere *s : others) clear = radius_clear_of(*s, p, c.normal, clear);
       for (FragmentBody &f : cells) {
         const Eigen::Vector3d q = f.axes.transpose() * (p - f.offset);
         const Eigen::Vector3d n = f.axes.transpose() * c.normal;
-        const double r = reaching_radius(f.shape, q, n, c.radius);
+        const double r = reaching_radius(f.shape, q, n, clear);
         if (r >= best.radius && r > 0.0) {
           holder = &f;
           best = {q - r * n, r};
@@ -215,7 +232,7 @@ BreakageOutcome break_body(const Parameters &parameters, const FragmentOptions &
       cells.push_back(describe_cell(split.cells[i], density, options, body));
     fines_cells_of_split.assign(split.cells.begin() + resolved, split.cells.end());
   }
-  carry_contacts(body.contacts, cells, out);
+  carry_contacts(body, cells, out);
   // A cell is simulated when it is larger than min_size (cells carry exact volumes, not the
   // sampled ones: the size that decides is the breakage model's own) and has a sphere of at least
   // min_sphere_ratio of its size.

@@ -59,6 +59,7 @@ struct HeldContact {
   double loaded_overlap = 0.0;
   double radius = 0.0;   // of the sphere that carries it, m
   double force = 0.0;    // normal force, N
+  bool wall = false;     // the partner is a wall (else another body)
 };
 
 // A parent body at the moment it breaks. The shape is in the body frame: centroid at the origin.
@@ -81,6 +82,12 @@ struct BreakingBody {
   // touch them or not: its polyhedron may reach into a wall where its clump does not, and no
   // fragment sphere may be placed beyond one. signed_distance ≥ 0 on the body's side.
   std::vector<Plane> walls;
+  // The spheres of every other body within its reach (body frame), each grown by the distance it
+  // may close on the body before the fragments exist (docs/model.md §3.6): no fragment sphere may
+  // overlap one, except that a contact's holder goes on overlapping the partner it inherits (the
+  // spheres that hold the contact's deepest point). The parent's polyhedron may reach into a
+  // neighbour where its clump does not; its fragments do not.
+  std::vector<Sphere> neighbours;
   double size = 0.0;  // L, m; 0: the volume-equivalent diameter of the shape
 };
 

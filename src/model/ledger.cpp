@@ -340,7 +340,8 @@ BodyShapes read_shapes(const std::string &path) {
 const std::vector<std::string> &event_columns() {
   static const std::vector<std::string> columns = {
       "time", "step",          "kind",         "id",     "generation", "size",      "e_c",
-      "energy_before", "energy_after", "damage", "t10",        "fragments", "fines_mass"};
+      "energy_before", "energy_after", "damage", "t10",        "fragments", "fines_mass",
+      "e_loaded", "e_jump", "e_inherited", "wall_contacts", "body_contacts"};
   return columns;
 }
 
@@ -352,15 +353,24 @@ void write_events(const std::string &path, const std::vector<BreakageEvent> &eve
                   std::to_string(e.id), std::to_string(e.generation), format_double(e.size),
                   format_double(e.e_c), format_double(e.energy_before),
                   format_double(e.energy_after), format_double(e.damage), format_double(e.t10),
-                  std::to_string(e.fragments), format_double(e.fines_mass)}) +
+                  std::to_string(e.fragments), format_double(e.fines_mass),
+                  format_double(e.e_loaded), format_double(e.e_jump), format_double(e.e_inherited),
+                  std::to_string(e.wall_contacts), std::to_string(e.body_contacts)}) +
             "\n";
   write_text_atomically(path, text);
 }
 
 std::vector<BreakageEvent> read_events(const std::string &path) {
   std::ifstream in = open_for_reading(path, "event log");
-  read_version_line(in, path, "events", kEventsVersion);
-  const std::vector<std::string> &columns = event_columns();
+  // Version 1 logs have the first 13 columns only.
+  const std::streampos start = in.tellg();
+  std::string first;
+  const bool version_1 = std::getline(in, first) && first.rfind("# crush-events v1", 0) == 0 &&
+                         (first.size() == 17 || first[17] == ' ' || first[17] == '\r');
+  in.seekg(start);
+  read_version_line(in, path, "events", version_1 ? 1 : kEventsVersion);
+  std::vector<std::string> columns = event_columns();
+  if (version_1) columns.resize(13);
   expect_columns(in, Place{path, 2}, columns);
   std::vector<BreakageEvent> events;
   for_each_row(in, path, columns, [&](const Place &at, const std::vector<std::string> &f) {
@@ -384,6 +394,17 @@ std::vector<BreakageEvent> read_events(const std::string &path) {
     if (fragments < 0 || fragments > 1000000000) fail(at, "fragments = " + f[11] + " must be >= 0");
     e.fragments = static_cast<int>(fragments);
     e.fines_mass = parse_double(f[12], at, "fines_mass");
+    if (!version_1) {
+      e.e_loaded = parse_double(f[13], at, "e_loaded");
+      e.e_jump = parse_double(f[14], at, "e_jump");
+      e.e_inherited = parse_double(f[15], at, "e_inherited");
+      const long long walls = parse_integer(f[16], at, "wall_contacts");
+      const long long bodies = parse_integer(f[17], at, "body_contacts");
+      if (walls < 0 || walls > 1000000) fail(at, "wall_contacts = " + f[16] + " must be >= 0");
+      if (bodies < 0 || bodies > 1000000) fail(at, "body_contacts = " + f[17] + " must be >= 0");
+      e.wall_contacts = static_cast<int>(walls);
+      e.body_contacts = static_cast<int>(bodies);
+    }
     if (e.size <= 0.0) fail(at, "size = " + f[5] + " must be > 0");
     if (e.fines_mass < 0.0) fail(at, "fines_mass = " + f[12] + " must be >= 0");
     if (e.damage < 0.0 || e.damage >= 1.0) fail(at, "damage = " + f[9] + " must be in [0, 1)");

@@ -19,7 +19,7 @@ namespace crush {
 constexpr int kLedgerVersion = 3;        // written; v2 = v1 + min_size, v3 = v2 + status (both required)
 constexpr int kOldestLedgerVersion = 1;  // read: v1 files have no min_size
 constexpr int kShapesVersion = 1;
-constexpr int kEventsVersion = 1;
+constexpr int kEventsVersion = 2;  // v1 (without the cycle's provenance) is read too
 constexpr double kLedgerMassTolerance = 1e-9;  // allowed relative mismatch of sum(mass) and feed_mass
 
 // Header line: "# crush-ledger v3 status=<running|complete> feed_mass=<kg> feed_size=<m> seed=<n>
@@ -107,7 +107,25 @@ struct BreakageEvent {
   double t10 = 0.0;             // % of a breakage event, 0 for damage
   int fragments = 0;            // resolved fragments of a breakage event
   double fines_mass = 0.0;      // kg of unresolved fines of a breakage event
+  // Where the cycle's energy came from (docs/model.md §3.2): the energy loaded into the body's
+  // contacts since the cycle began (sum of the rises of e_c, J/kg), the largest rise in one step
+  // (J/kg), the parent's stored energy the fragment inherited and that does not count (J/kg), and
+  // the partners of its contacts at the event: walls and other bodies.
+  double e_loaded = 0.0;
+  double e_jump = 0.0;
+  double e_inherited = 0.0;
+  int wall_contacts = 0;
+  int body_contacts = 0;
 };
+
+// An event whose e_c rose by more than `factor` times the body's fracture energy in one step
+// (BreakageEvent::e_jump): a body checked every step breaks as soon as e_c crosses its strength,
+// and an impact loads it over many steps, so such a jump is not impact loading (a contact created
+// overlapping, docs/model.md §3.6). kJumpFactor is the default factor of the reports.
+constexpr double kJumpFactor = 2.0;
+inline bool jumped(const BreakageEvent &e, double factor = kJumpFactor) {
+  return e.e_jump > factor * e.energy_before;
+}
 
 const std::vector<std::string> &event_columns();
 void write_events(const std::string &path, const std::vector<BreakageEvent> &events);

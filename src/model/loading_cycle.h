@@ -26,7 +26,12 @@ class LoadingCycle {
   // This step's specific contact energy (J/kg, 0 without contacts) against the fracture energy.
   Verdict update(double specific_energy, double fracture_energy, double e_min, bool breakable) {
     inherited_ = std::min(inherited_, std::max(specific_energy, 0.0));
+    const double rise = specific_energy - inherited_ - energy_;
     energy_ = specific_energy - inherited_;
+    if (rise > 0.0) {
+      loaded_ += rise;
+      largest_rise_ = std::max(largest_rise_, rise);
+    }
     if (breakable && energy_ > fracture_energy) return Verdict::breaks;
     if (energy_ >= e_min) {
       loading_ = true;
@@ -36,21 +41,35 @@ class LoadingCycle {
     return loading_ ? Verdict::ended : Verdict::none;
   }
 
+  // A cycle ended: the next one starts. The inherited offset stays while the inherited contact
+  // lasts (it is the contact's energy, not the cycle's; clearing it would count that contact in
+  // full at the next step, a jump of e_c by all of it).
   void reset() {
     loading_ = false;
     peak_ = 0.0;
-    inherited_ = 0.0;
+    loaded_ = 0.0;
+    largest_rise_ = 0.0;
   }
 
   bool loading() const { return loading_; }
   double peak() const { return peak_; }
   double energy() const { return energy_; }  // e_c of the last update, inherited part removed
   double inherited() const { return inherited_; }
+  // Since the cycle began (the last reset): the energy loaded into the body's contacts, the sum
+  // of every step's rise of e_c (J/kg; e_c itself for a smooth loading, more where the contacts
+  // unload and reload), and the largest rise in one step (J/kg). An impact loads a body over many
+  // steps; a rise of several times the fracture energy in one step has another cause.
+  double loaded() const { return loaded_; }
+  double largest_rise() const { return largest_rise_; }
   // For restart records.
-  void restore(bool loading, double peak, double inherited) {
+  void restore(bool loading, double peak, double inherited, double energy, double loaded,
+               double largest_rise) {
     loading_ = loading;
     peak_ = peak;
     inherited_ = inherited;
+    energy_ = energy;
+    loaded_ = loaded;
+    largest_rise_ = largest_rise;
   }
 
  private:
@@ -58,6 +77,8 @@ class LoadingCycle {
   double peak_ = 0.0;
   double inherited_ = 0.0;
   double energy_ = 0.0;
+  double loaded_ = 0.0;
+  double largest_rise_ = 0.0;
 };
 
 }  // namespace crush::tavares

@@ -91,9 +91,12 @@ std::vector<long long> Population::follow_cycles(const std::map<long long, BodyC
     const bool touching = contact != contacts.end();
     if (!touching && !body.cycle.loading()) continue;
     const double e_c = touching ? contact->second.energy / body.mass : 0.0;
-    if (body.newborn) {  // fragments: see LoadingCycle::inherit
-      if (touching && body.birth_step == step && parameters_.inherited == InheritedEnergy::discount)
-        body.cycle.inherit(e_c);
+    // Fragments: see LoadingCycle::inherit. The energy of a fragment's first step in contact is
+    // inherited: a contact it carries on from its parent may be seen a few steps after its birth
+    // (a mesh wall's neighbour list of new spheres), and a contact that it makes itself starts at
+    // an overlap of one step of approach, with next to no energy.
+    if (body.newborn && touching) {
+      if (parameters_.inherited == InheritedEnergy::discount) body.cycle.inherit(e_c);
       body.newborn = false;
     }
     switch (body.cycle.update(e_c, body.fracture_energy, parameters_.e_min, breakable)) {
@@ -116,15 +119,18 @@ BreakageEvent Population::new_event(EventKind kind, long long id, const Body &bo
   event.size = body.size;
   event.e_c = e_c;
   event.energy_before = body.fracture_energy;
+  event.e_loaded = body.cycle.loaded();
+  event.e_jump = body.cycle.largest_rise();
+  event.e_inherited = body.cycle.inherited();
   return event;
 }
 
 // End of a sub-critical loading cycle: E_n = E_{n-1}(1 − D*) (docs/model.md §3.3).
 void Population::damage(long long id, Body &body, long long step, double time) {
   const double peak = body.cycle.peak();
+  BreakageEvent event = new_event(EventKind::damage, id, body, peak, step, time);
   body.cycle.reset();
   if (peak < parameters_.e_min || peak >= body.fracture_energy) return;
-  BreakageEvent event = new_event(EventKind::damage, id, body, peak, step, time);
   event.damage = solve_damage(peak / body.fracture_energy, parameters_.gamma);
   body.fracture_energy =
       next_fracture_energy(body.fracture_energy, peak, parameters_.gamma, parameters_.e_min);
@@ -186,6 +192,7 @@ BreakageReport Population::break_body(long long id, const Pose &pose, const Body
   }
   for (const Plane &wall : contact.walls)  // n·x = d with x = c + R·x_b
     breaking.walls.push_back({pose.rotation.transpose() * wall.normal, wall.offset - wall.normal.dot(pose.centre)});
+  for (const Sphere &s : contact.neighbours) breaking.neighbours.push_back({to_body(s.centre), s.radius});
   const BreakageOutcome outcome = tavares::break_body(parameters_, options_, breaking, seed_);
 
   for (const FragmentBody &f : outcome.fragments) {
@@ -193,6 +200,7 @@ BreakageReport Population::break_body(long long id, const Pose &pose, const Body
     fragment.parent = id;
     fragment.id = add_body(id, body.generation + 1, f.shape, f.mass, f.spheres);
     fragment.spheres = f.spheres;
+    fragment.held_spheres = f.held_contacts;
     fragment.mass = f.mass;
     fragment.density = f.density;
     fragment.moments = f.moments;
@@ -208,6 +216,7 @@ BreakageReport Population::break_body(long long id, const Pose &pose, const Body
 
   BreakageEvent event = new_event(EventKind::breakage, id, body, breaking.breakage_energy, step, time);
   event.t10 = outcome.t10;
+  for (const HeldContact &c : breaking.contacts) ++(c.wall ? event.wall_contacts : event.body_contacts);
   event.fragments = static_cast<int>(outcome.fragments.size());
   event.fines_mass = outcome.fines.mass;
   for (const FragmentBody &f : outcome.unsimulated) event.fines_mass += f.mass;

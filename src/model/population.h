@@ -60,6 +60,7 @@ struct NewBody {
   long long id = 0;
   long long parent = 0;           // 0 for a fed body
   std::vector<Sphere> spheres;    // principal frame
+  int held_spheres = 0;           // the last ones carry on contacts of the parent (fragments)
   double mass = 0.0;
   double density = 0.0;
   Eigen::Vector3d moments = Eigen::Vector3d::Zero();  // principal moments of inertia
@@ -75,6 +76,7 @@ struct BodyContact {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();  // where the largest force acts, space
   std::vector<HeldContact> held;  // per sphere in contact, its largest contact (space frame)
   std::vector<Plane> walls;       // walls within its reach (space frame, BreakingBody::walls)
+  std::vector<Sphere> neighbours; // other bodies' spheres within reach (space frame, grown)
 };
 
 // Mass, linear momentum and kinetic energy (translation + rotation) of a set of bodies, as the

@@ -9,7 +9,7 @@ namespace crush::tavares {
 
 namespace {
 
-constexpr double kStateVersion = 4.0;
+constexpr double kStateVersion = 5.0;
 
 struct Writer {
   std::vector<double> data;
@@ -57,7 +57,8 @@ struct Writer {
                      e.kind == EventKind::breakage ? 1.0 : 0.0, static_cast<double>(e.id),
                      static_cast<double>(e.generation), e.size, e.e_c, e.energy_before,
                      e.energy_after, e.damage, e.t10, static_cast<double>(e.fragments),
-                     e.fines_mass})
+                     e.fines_mass, e.e_loaded, e.e_jump, e.e_inherited,
+                     static_cast<double>(e.wall_contacts), static_cast<double>(e.body_contacts)})
       put(x);
   }
 };
@@ -140,6 +141,9 @@ struct Reader {
       *x = get();
     e.fragments = static_cast<int>(integer());
     e.fines_mass = get();
+    for (double *x : {&e.e_loaded, &e.e_jump, &e.e_inherited}) *x = get();
+    e.wall_contacts = static_cast<int>(integer());
+    e.body_contacts = static_cast<int>(integer());
     return e;
   }
 };
@@ -161,6 +165,7 @@ std::vector<double> Population::serialise() const {
                      static_cast<double>(b.generation), b.fracture_energy,
                      b.initial_fracture_energy, b.mass, b.size,
                      b.cycle.loading() ? 1.0 : 0.0, b.cycle.peak(), b.cycle.inherited(),
+                     b.cycle.energy(), b.cycle.loaded(), b.cycle.largest_rise(),
                      b.newborn ? 1.0 : 0.0, static_cast<double>(b.birth_step),
                      static_cast<double>(b.fate), b.slow ? 1.0 : 0.0})
       w.put(x);
@@ -177,6 +182,7 @@ std::vector<double> Population::serialise() const {
     w.put(static_cast<double>(b.id));
     w.put(static_cast<double>(b.parent));
     w.put(b.spheres);
+    w.put(static_cast<double>(b.held_spheres));
     w.put(b.mass);
     w.put(b.density);
     w.put(b.moments);
@@ -224,8 +230,8 @@ void Population::restore(const std::vector<double> &state) {
     b.mass = r.get();
     b.size = r.get();
     const bool loading = r.get() != 0.0;
-    const double peak = r.get();
-    b.cycle.restore(loading, peak, r.get());
+    const double peak = r.get(), inherited = r.get(), energy = r.get(), loaded = r.get();
+    b.cycle.restore(loading, peak, inherited, energy, loaded, r.get());
     b.newborn = r.get() != 0.0;
     b.birth_step = r.integer();
     const long long fate = r.integer();
@@ -248,6 +254,7 @@ void Population::restore(const std::vector<double> &state) {
     b.id = r.integer();
     b.parent = r.integer();
     b.spheres = r.spheres();
+    b.held_spheres = static_cast<int>(r.integer());
     b.mass = r.get();
     b.density = r.get();
     b.moments = r.vector();

@@ -413,5 +413,95 @@ TEST(Breakage, FragmentSpheresStayClearOfNearbyWalls) {
   EXPECT_NEAR(outcome_mass(out), body.mass, 1e-12 * body.mass);
 }
 
+// A neighbouring body that overlaps the parent's polyhedron but not its clump (a sibling of an
+// earlier split, turned since, sits in a corner the parent's spheres do not reach): no fragment
+// sphere overlaps the neighbour's spheres, which a cell fill up to the faces would at once.
+TEST(Breakage, FragmentSpheresStayClearOfNeighbourSpheres) {
+  Parameters p;
+  p.min_size = 1e-3;
+  for (long long id = 1; id <= 10; ++id) {
+    BreakingBody body = box_body(id, 600.0 + 40.0 * id);
+    body.clump = fill_within(body.shape, 8, nullptr);
+    // A neighbour sphere in each corner of the box, clear of the parent's own clump.
+    std::vector<Sphere> neighbours;
+    for (const double sx : {-1.0, 1.0})
+      for (const double sy : {-1.0, 1.0})
+        for (const double sz : {-1.0, 1.0}) {
+          Sphere s{{sx * 0.012, sy * 0.009, sz * 0.006}, 0.003};
+          for (const Sphere &c : body.clump)
+            s.radius = std::min(s.radius, (s.centre - c.centre).norm() - c.radius);
+          ASSERT_GT(s.radius, 1e-3);
+          neighbours.push_back(s);
+        }
+    const auto worst_overlap = [&](const BreakageOutcome &o) {
+      double worst = -1.0;
+      for (const FragmentBody &f : o.fragments)
+        for (const Sphere &s : f.spheres)
+          for (const Sphere &n : neighbours)
+            worst = std::max(worst, s.radius + n.radius - (f.offset + f.axes * s.centre - n.centre).norm());
+      return worst;
+    };
+    ASSERT_GT(worst_overlap(break_body(p, FragmentOptions{}, body, 5)), 1e-4);  // the case occurs
+    body.neighbours = neighbours;
+    const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 5);
+    EXPECT_LE(worst_overlap(out), 1e-12);
+    EXPECT_NEAR(outcome_mass(out), body.mass, 1e-12 * body.mass);
+  }
+}
+
+// The fragment that carries a contact on may overlap its partner (the neighbour sphere holding the
+// contact's deepest point), no deeper than the parent did, and no other neighbour sphere; the
+// other fragments overlap neither.
+TEST(Breakage, HolderOverlapsOnlyItsPartner) {
+  Parameters p;
+  p.min_size = 1e-3;
+  int carried = 0;
+  for (long long id = 1; id <= 10; ++id) {
+    BreakingBody body = box_body(id, 500.0 + 30.0 * id);
+    body.clump = fill_within(body.shape, 8, nullptr);
+    const Eigen::Vector3d n(1.0, 0.0, 0.0);
+    const Sphere *outer = &body.clump[0];
+    for (const Sphere &s : body.clump)
+      if (s.centre.dot(n) + s.radius > outer->centre.dot(n) + outer->radius) outer = &s;
+    HeldContact held;
+    held.point = outer->centre + outer->radius * n;
+    held.normal = n;
+    held.overlap = held.loaded_overlap = 1e-4;
+    held.radius = outer->radius;
+    held.force = 1e4;
+    body.contacts = {held};
+    body.impact = held.point;
+    const double rp = 0.004;  // the partner: a sphere beyond the face, overlapping by the overlap
+    const Sphere partner{held.point + (rp - held.overlap) * n, rp};
+    // Another body touching the partner and reaching to just outside the parent's spheres.
+    // (beside the contact, reaching into the face where the parent's spheres leave room).
+    Sphere other{held.point + Eigen::Vector3d(0.0005, 0.0, 0.0), 0.0};
+    for (const double lateral : {0.6, 0.8, 1.0, 1.2}) {
+      Sphere s{held.point + Eigen::Vector3d(0.0005, lateral * outer->radius, 0.0), 0.002};
+      for (const Sphere &c : body.clump) s.radius = std::min(s.radius, (s.centre - c.centre).norm() - c.radius);
+      if (s.radius > other.radius) other = s;
+    }
+    ASSERT_GT(other.radius, 6e-4);
+    body.neighbours = {partner, other};
+    const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 9);
+    if (out.dropped_contacts) continue;
+    ++carried;
+    for (const FragmentBody &f : out.fragments)
+      for (size_t k = 0; k < f.spheres.size(); ++k) {
+        const Sphere &s = f.spheres[k];
+        const Eigen::Vector3d centre = f.offset + f.axes * s.centre;
+        const bool holder = k + static_cast<size_t>(f.held_contacts) >= f.spheres.size();
+        EXPECT_GE((centre - other.centre).norm(), s.radius + other.radius - 1e-12);
+        const double into_partner = s.radius + partner.radius - (centre - partner.centre).norm();
+        if (holder) {  // no deeper than the parent was (the plane of the contact)
+          EXPECT_LE(into_partner, held.overlap * (1.0 + 1e-9));
+        } else {
+          EXPECT_LE(into_partner, 1e-12);
+        }
+      }
+  }
+  EXPECT_GE(carried, 5);
+}
+
 }  // namespace
 }  // namespace crush::tavares

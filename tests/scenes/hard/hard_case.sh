@@ -23,6 +23,10 @@
 #   pile            27 weak bodies thrown onto the chamber floor break as they land (in.pile): at
 #                   the end a dense pile of fragments settling (slower than 0.2 m/s), in several
 #                   layers (bodies resting on others, not on the floor)
+#   stowaway        a body riding in the corner of another's polyhedron, clear of its spheres, when
+#                   that one breaks (tests/scenes/breakage/in.stowaway): no event with a one-step
+#                   jump of e_c above 2 x the fracture energy, no contact born overlapping, the
+#                   budget within 1e-4, and the same events and ledger on 2 ranks
 #   cross_rank      40 m/s plate impact on 2 ranks split at x = 0, the particle at x = 0: fragments are
 #                   created on their parent's rank with their centre in the other rank's sub-domain
 #                   (the breakage fix says so) and none is lost
@@ -184,6 +188,39 @@ cross_rank)
   grep -q "step [0-9]*: [1-9][0-9]* fragments created across a rank boundary" "$out/log.liggghts" ||
     fail "no fragment was created across the rank boundary"
   ;;
-*) fail "case $case: allowed are rpm3000, stiff_unloading, light_fragments, glancing, same_step_ranks, pile, cross_rank" ;;
+stowaway)
+  # tests/scenes/breakage/in.stowaway, serially and on 2 ranks split at x = 0.
+  run_deck "$exe" tests/scenes/breakage/in.stowaway "$out"
+  feed=$(awk '/^stowaway: cube/ { print $3 + 2700 * 216e-9; exit }' "$out/log.liggghts")
+  check_run "$out" "$feed" plate
+  # Cube A (body 1) broke; no event jumped by more than 2 x its fracture energy in one step (the
+  # birth overlap of A's fragments with B would: B broke one step after a sibling's split at 131
+  # times its strength before the fragments kept clear of neighbours' spheres).
+  awk -F, 'NR > 2 && $3 == "breakage" && $4 == 1 { a = 1 } END { exit !a }' "$out/events.csv" || fail "cube A did not break"
+  "$post" events "$out/events.csv" > "$out/events.txt"
+  grep -q "above 2 x the fracture energy: 0 " "$out/events.txt" || { cat "$out/events.txt"; fail "events with a one-step jump of e_c"; }
+  awk -F, 'NR > 2 && $4 == 2 { printf "body B: %s at e_c %.4g J/kg (fracture energy %.4g), largest one-step rise %.4g J/kg\n", $3, $7, $8, $15
+      if ($15 > 2 * $8) bad = 1 } END { exit bad }' "$out/events.csv" || fail "B's e_c jumped"
+  grep -q "contacts born overlapping .*: 0," "$out/log.liggghts" || fail "contacts born overlapping"
+  # Energy budget within 1e-4 at every row.
+  awk "$by_name"' /^#/ { header(); next } { r = field("energy_residual") + 0; if (r > worst) worst = r }
+    END { if (failed) exit 1; printf "largest energy_residual %.3g\n", worst; exit !(worst <= 1e-4) }' \
+      "$out/timeseries.txt" || fail "energy budget above 1e-4"
+  # The same run on 2 ranks: the same events and ledger rows (words and integers equal, numbers
+  # within 1e-6 relative: the sums over the ranks round differently, and the rounding grows in
+  # the cascade; steps, ids and counts exactly).
+  run_deck "$mpirun_cmd -np 2 $exe" tests/scenes/breakage/in.stowaway "$out/np2" -var px 2
+  for f in events.csv ledger.csv; do
+    paste -d'\n' <(tail -n +3 "$out/$f") <(tail -n +3 "$out/np2/$f") | awk -F, -v file=$f '
+      NR % 2 { n = split($0, a, ","); next }
+      { rows++; if (NF != n) { print "FAIL: " file " row " rows ": " n " and " NF " fields"; exit 1 }
+        for (i = 1; i <= NF; i++) { x = a[i]; y = $i; if (x == y) continue
+          d = x - y; s = (x < 0 ? -x : x) + (y < 0 ? -y : y); if (d < 0) d = -d
+          if (x !~ /^[-+0-9.]/ || (d > 1e-6 * s && d > 1e-9)) { print "FAIL: " file " row " rows " field " i ": " x " and " y; exit 1 } } }
+      END { print file ": " rows " rows agree on 1 and 2 ranks" }' || fail "$f differs between 1 and 2 ranks"
+    (($(wc -l < "$out/$f") == $(wc -l < "$out/np2/$f"))) || fail "$f has other rows on 2 ranks"
+  done
+  ;;
+*) fail "case $case: allowed are rpm3000, stiff_unloading, light_fragments, glancing, same_step_ranks, pile, cross_rank, stowaway" ;;
 esac
 echo "scene.hard.$case: pass"
