@@ -9,14 +9,16 @@
 #
 #   bench/birth_overlap.sh --label NAME [--build DIR] [--scene plate|rotary] [--preset P]
 #                          [--seeds "1 2 ..."] [--runs DIR] [--results DIR] [--jobs N]
+#                          [--extra "-var NAME VALUE ..."]
 #   bench/birth_overlap.sh --compare [--results DIR]
 #
 # Defaults: build/, plate, recommended, seeds 1..20 (plate) or 1..10 (rotary), runs under
-# out/birth_overlap, results in bench/results/birth_overlap, jobs 1. A run whose folder holds
+# out/birth_overlap, results in bench/results/birth_overlap, jobs 1; --extra adds deck variables
+# (e.g. "-var settle 0.1": stop 0.1 s after the last breakage, for the rotary deck's full preset). A run whose folder holds
 # cpu.txt is not run again. CPU time is user + system (the machine may be shared).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=$root/build scene=plate preset=recommended seeds="" label="" compare=0 jobs=1
+build=$root/build scene=plate preset=recommended seeds="" label="" compare=0 jobs=1 extra=""
 runs=$root/out/birth_overlap results=$root/bench/results/birth_overlap
 while (($#)); do
   case $1 in
@@ -28,8 +30,9 @@ while (($#)); do
     --runs) runs=$2; shift 2 ;;
     --results) results=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
+    --extra) extra=$2; shift 2 ;;
     --compare) compare=1; shift ;;
-    *) echo "birth_overlap: unknown option '$1'; allowed: --label, --build, --scene, --preset, --seeds, --runs, --results, --jobs, --compare" >&2; exit 2 ;;
+    *) echo "birth_overlap: unknown option '$1'; allowed: --label, --build, --scene, --preset, --seeds, --runs, --results, --jobs, --extra, --compare" >&2; exit 2 ;;
   esac
 done
 sieves="0.85 2.36 3.35 4.75 9.5 10"
@@ -66,7 +69,7 @@ run_one() {
   [[ -f $dir/cpu.txt ]] && return 0
   rm -rf "$dir" && mkdir -p "$dir"
   if (cd "$root" && /usr/bin/time -f "%e %U %S" -o "$dir/time.tmp" "$build/liggghts-crush" -in "$deck" \
-        -var seed "$seed" -var out "$dir" -var preset "$preset" -log none > "$dir/screen.txt" 2>&1); then
+        -var seed "$seed" -var out "$dir" -var preset "$preset" $extra -log none > "$dir/screen.txt" 2>&1); then
     read -r wall user system < "$dir/time.tmp"
     awk -v u="$user" -v s="$system" 'BEGIN { print u + s }' > "$dir/cpu.txt"
     echo "birth_overlap: $label $scene $preset seed $seed: $(cat "$dir/cpu.txt") s CPU, $wall s wall"
@@ -75,7 +78,7 @@ run_one() {
   fi
 }
 export -f run_one
-export runs label scene preset deck build root
+export runs label scene preset deck build root extra
 printf "%s\n" $seeds | xargs -r -P "$jobs" -I{} bash -c 'run_one {}'
 
 # A JSON number of product.json by key (top level), empty when null.

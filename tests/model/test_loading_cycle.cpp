@@ -38,8 +38,29 @@ TEST(LoadingCycle, InheritedEnergyDoesNotCountInTheFirstCycle) {
   EXPECT_DOUBLE_EQ(c.peak(), 150.0);
   EXPECT_EQ(c.update(5250.0, 200.0, 0.1, true), Verdict::breaks);  // gained 250 > 200
   EXPECT_DOUBLE_EQ(c.energy(), 250.0);
+  // A cycle that ends while the inherited contact still holds its energy: the offset stays, so the
+  // next step does not count that contact in full (a jump of e_c by all of it).
+  c.reset();
+  EXPECT_EQ(c.update(5100.0, 200.0, 0.1, true), Verdict::none);
+  EXPECT_DOUBLE_EQ(c.energy(), 100.0);
+  EXPECT_DOUBLE_EQ(c.largest_rise(), 0.0);  // from 250 at the last step: no rise
+  EXPECT_EQ(c.update(0.0, 200.0, 0.1, true), Verdict::ended);  // free: the offset is gone
   c.reset();
   EXPECT_EQ(c.update(300.0, 200.0, 0.1, true), Verdict::breaks);  // later cycles count in full
+}
+
+// The cycle's provenance: the energy loaded (sum of the rises of e_c) and the largest rise in one
+// step, from the cycle's start.
+TEST(LoadingCycle, RecordsLoadedEnergyAndLargestOneStepRise) {
+  LoadingCycle c;
+  for (const double e : {10.0, 40.0, 30.0, 90.0}) EXPECT_EQ(c.update(e, 200.0, 0.1, true), Verdict::none);
+  EXPECT_DOUBLE_EQ(c.loaded(), 10.0 + 30.0 + 60.0);
+  EXPECT_DOUBLE_EQ(c.largest_rise(), 60.0);
+  EXPECT_EQ(c.update(450.0, 200.0, 0.1, true), Verdict::breaks);  // a jump of 360 in one step
+  EXPECT_DOUBLE_EQ(c.largest_rise(), 360.0);
+  c.reset();
+  EXPECT_DOUBLE_EQ(c.loaded(), 0.0);
+  EXPECT_DOUBLE_EQ(c.largest_rise(), 0.0);
 }
 
 // A fragment whose inherited contact unloads before any cycle starts keeps no offset: its next
