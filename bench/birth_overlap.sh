@@ -9,16 +9,17 @@
 #
 #   bench/birth_overlap.sh --label NAME [--build DIR] [--scene plate|rotary] [--preset P]
 #                          [--seeds "1 2 ..."] [--runs DIR] [--results DIR] [--jobs N]
-#                          [--extra "-var NAME VALUE ..."]
+#                          [--extra "-var NAME VALUE ..."] [--collect]
 #   bench/birth_overlap.sh --compare [--results DIR]
 #
 # Defaults: build/, plate, recommended, seeds 1..20 (plate) or 1..10 (rotary), runs under
 # out/birth_overlap, results in bench/results/birth_overlap, jobs 1; --extra adds deck variables
-# (e.g. "-var settle 0.1": stop 0.1 s after the last breakage, for the rotary deck's full preset). A run whose folder holds
+# (e.g. "-var settle 0.1": stop 0.1 s after the last breakage, for the rotary deck's full preset);
+# --collect only gathers the finished runs. A run whose folder holds
 # cpu.txt is not run again. CPU time is user + system (the machine may be shared).
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
-build=$root/build scene=plate preset=recommended seeds="" label="" compare=0 jobs=1 extra=""
+build=$root/build scene=plate preset=recommended seeds="" label="" compare=0 jobs=1 extra="" collect=0
 runs=$root/out/birth_overlap results=$root/bench/results/birth_overlap
 while (($#)); do
   case $1 in
@@ -31,8 +32,9 @@ while (($#)); do
     --results) results=$2; shift 2 ;;
     --jobs) jobs=$2; shift 2 ;;
     --extra) extra=$2; shift 2 ;;
+    --collect) collect=1; shift ;;
     --compare) compare=1; shift ;;
-    *) echo "birth_overlap: unknown option '$1'; allowed: --label, --build, --scene, --preset, --seeds, --runs, --results, --jobs, --extra, --compare" >&2; exit 2 ;;
+    *) echo "birth_overlap: unknown option '$1'; allowed: --label, --build, --scene, --preset, --seeds, --runs, --results, --jobs, --extra, --collect, --compare" >&2; exit 2 ;;
   esac
 done
 sieves="0.85 2.36 3.35 4.75 9.5 10"
@@ -79,7 +81,7 @@ run_one() {
 }
 export -f run_one
 export runs label scene preset deck build root extra
-printf "%s\n" $seeds | xargs -r -P "$jobs" -I{} bash -c 'run_one {}'
+((collect)) || printf "%s\n" $seeds | xargs -r -P "$jobs" -I{} bash -c 'run_one {}'
 
 # A JSON number of product.json by key (top level), empty when null.
 json_value() { grep -E "^  \"$1\":" "$2" | sed -E 's/.*: *([^,]*),?$/\1/; s/^null$//'; }

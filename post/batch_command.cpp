@@ -380,9 +380,11 @@ std::string plain_table(const std::vector<BatchGroup> &groups) {
 
 std::vector<BatchGroup> batch_input(const std::vector<std::string> &dirs, const std::string &table,
                                     const ProductOptions &options, const std::vector<std::string> &ignored_keys) {
+  // Usage errors (exit status 2, as the command line's own).
   if (!table.empty() && !dirs.empty())
-    throw std::runtime_error("give run folders or --table " + table + ", not both");
-  if (table.empty() && dirs.empty()) throw std::runtime_error("give run folders, or --table FILE (a batch CSV)");
+    throw CLI::ValidationError("give run folders or --table " + table + ", not both");
+  if (table.empty() && dirs.empty())
+    throw CLI::ValidationError("DIR is required: give run folders, or --table FILE (a batch CSV)");
   return table.empty() ? collect_batch(dirs, options, ignored_keys) : read_batch_table(table);
 }
 
