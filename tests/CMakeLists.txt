@@ -268,12 +268,12 @@ endforeach()
 add_test(NAME scene.rotary_breakage
          COMMAND ${SCENES}/scene_rotary_breakage.sh ${CRUSH_EXE} ${SCENE_OUT}/rotary_breakage)
 # The energy budget of the decks, recomputed from the component columns of the time series, closes
-# within 1 % at every row (docs/model.md §8): the plate deck (25.2 m/s, shape 5, seed 1; breakage
+# within 1 % at every row (docs/model.md §8; the plate deck within 1e-4): the plate deck (25.2 m/s, shape 5, seed 1; breakage
 # takes energy out of the contacts: e_fracture >= 0; the static plate does no work and the input is
 # the shot's kinetic energy 25.2^2/2 J/kg) and the rotary scene's quick preset (the rotor works).
 add_test(NAME scene.energy_budget.impact_plate
          COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.plate
-                 input/impact_plate/in.impact_plate 0.01 positive static:25.2 -var speed 25.2 -var shape 5
+                 input/impact_plate/in.impact_plate 1e-4 positive static:25.2 -var speed 25.2 -var shape 5
                  -var seed 1 -var series_dt 2e-6 -var dump_dt 1)
 add_test(NAME scene.energy_budget.rotary
          COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.rotary

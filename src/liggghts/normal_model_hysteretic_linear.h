@@ -11,7 +11,7 @@
 // History per contact: overlap and force of the previous step and the step they belong to (a
 // contact whose history is not from the previous step starts afresh: first touch); then what it
 // hands on to the tangential model and the energy tally (crush::glue::ContactHandOver).
-// Birth overlap (docs/model.md §3.6): a contact first seen within kBirthSteps of the birth of a
+// Birth overlap (docs/model.md §3.6): a pair contact first seen within kBirthSteps of the birth of a
 // fragment sphere (per-atom property crushBirthStep, set by fix breakage/tavares for every
 // fragment sphere that does not carry on a contact of its parent) and deeper than two steps of
 // approach explain was created overlapping, not loaded: its force starts from zero at that
@@ -146,16 +146,18 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
   void endPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
 
  private:
-  // A contact at first touch of a sphere born at most kBirthSteps ago (either sphere of a pair),
-  // deeper than two steps of approach explain (a contact that closed got there in one step). A
-  // pair is in the neighbour lists at once; a mesh wall's contacts of new spheres may come a few
-  // steps late (three seen).
+  // A pair contact at first touch of a sphere born at most kBirthSteps ago (either sphere),
+  // deeper than two steps of approach explain (a contact that closed got there in one step; a
+  // pair is in the neighbour lists from the birth on). Wall contacts are never birth overlaps:
+  // fragment spheres are placed clear of the walls near their parent, and a mesh wall's contact
+  // of a new sphere may be seen a few steps late, deeper than one step of approach, yet loaded by
+  // that approach (a force from zero there lets the sphere through the wall).
   static constexpr double kBirthSteps = 10.0;
   bool born_overlapping(const SurfacesIntersectData &sidata, double step) const {
-    if (!birth_step_) return false;
+    if (!birth_step_ || sidata.is_wall) return false;
     const double *born = birth_step_->vector_atom;
     const auto recent = [&](int atom) { return born[atom] >= 0.0 && step - born[atom] <= kBirthSteps; };
-    if (!recent(sidata.i) && (sidata.is_wall || !recent(sidata.j))) return false;
+    if (!recent(sidata.i) && !recent(sidata.j)) return false;
     return sidata.deltan > 2.0 * std::max(-sidata.vn, 0.0) * update->dt;
   }
 

@@ -51,6 +51,12 @@ class LoadingCycle {
     largest_rise_ = 0.0;
   }
 
+  // The body has no contact (and no cycle on): an inherited contact is over, and e_c is 0.
+  void free() {
+    inherited_ = 0.0;
+    energy_ = 0.0;
+  }
+
   bool loading() const { return loading_; }
   double peak() const { return peak_; }
   double energy() const { return energy_; }  // e_c of the last update, inherited part removed

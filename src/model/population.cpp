@@ -89,7 +89,10 @@ std::vector<long long> Population::follow_cycles(const std::map<long long, BodyC
     if (body.fate != Fate::simulated) continue;
     const auto contact = contacts.find(id);
     const bool touching = contact != contacts.end();
-    if (!touching && !body.cycle.loading()) continue;
+    if (!touching && !body.cycle.loading()) {
+      body.cycle.free();
+      continue;
+    }
     const double e_c = touching ? contact->second.energy / body.mass : 0.0;
     // Fragments: see LoadingCycle::inherit. The energy of a fragment's first step in contact is
     // inherited: a contact it carries on from its parent may be seen a few steps after its birth

@@ -49,6 +49,21 @@ TEST(LoadingCycle, InheritedEnergyDoesNotCountInTheFirstCycle) {
   EXPECT_EQ(c.update(300.0, 200.0, 0.1, true), Verdict::breaks);  // later cycles count in full
 }
 
+// A body without contacts is free: an inherited offset kept across a cycle's end goes, and the
+// next impact counts in full (and from zero for its one-step rise).
+TEST(LoadingCycle, FreeBodyKeepsNoInheritedOffset) {
+  LoadingCycle c;
+  c.inherit(400.0);
+  EXPECT_EQ(c.update(400.0, 200.0, 0.1, true), Verdict::none);
+  c.reset();
+  EXPECT_DOUBLE_EQ(c.inherited(), 400.0);
+  c.free();
+  EXPECT_DOUBLE_EQ(c.inherited(), 0.0);
+  EXPECT_EQ(c.update(150.0, 200.0, 0.1, true), Verdict::none);
+  EXPECT_DOUBLE_EQ(c.largest_rise(), 150.0);
+  EXPECT_EQ(c.update(250.0, 200.0, 0.1, true), Verdict::breaks);
+}
+
 // The cycle's provenance: the energy loaded (sum of the rises of e_c) and the largest rise in one
 // step, from the cycle's start.
 TEST(LoadingCycle, RecordsLoadedEnergyAndLargestOneStepRise) {
