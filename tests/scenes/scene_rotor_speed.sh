@@ -1,14 +1,14 @@
 #!/bin/bash
 # Rotary impact scene: the pipes turn at the requested speed, or follow the linear ramp from rest.
 # The angle of one pipe vertex at the rim is read from consecutive rotor dumps (vtk/rotor_STEP.vtp,
-# ASCII XML) at the times of the deck clock that rotor.pvd lists for them (fix crush/output); its
+# ASCII XML: -var rotor_ascii 1) at the times of the deck clock that rotor.pvd lists for them (fix crush/output); its
 # mean angular speed between two dumps must equal rpm * 2 pi / 60 (constant) or, within a ramp, that
 # times the mid-time of the interval over the ramp time (within 0.2 %).
 #   scene_rotor_speed.sh EXE OUT RPM RAMP
 source "$(dirname "$0")/scene_lib.sh"
 exe=$1 out=$2 rpm=$3 ramp=$4
 # The deck starts its clock at the end of the analytic fall (about 0.1 s); 12 ms of rotation.
-run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rotor reference -var rpm "$rpm" -var ramp "$ramp" -var tend 0.112 \
+run_deck "$exe" input/rotary_impact/in.rotary_impact "$out" -var rotor reference -var rotor_ascii 1 -var rpm "$rpm" -var ramp "$ramp" -var tend 0.112 \
   -var dump_dt 0.001 -var progress_dt 0.004
 pvd=$out/rotor.pvd
 [[ -s $pvd ]] || fail "no $pvd"
