@@ -91,7 +91,7 @@ passing_at() {
 }
 # The largest value of a column of the run's time series, by its header name.
 series_max() {
-  awk -v name="$1" 'index($0, "#") == 1 { n = split(substr($0, 2), h, " "); for (i = 1; i <= n; i++) if (h[i] == name) c = i; next }
+  awk -v name="$1" 'index($0, "#") == 1 { n = split(substr($0, 2), h, " "); for (i = 1; i <= n; i++) { sub(/\(.*$/, "", h[i]); if (h[i] == name) c = i }; next }
     c && $c + 0 > m { m = $c + 0 } END { print (c ? m : "") }' "$2"
 }
 samples=$results/samples.csv

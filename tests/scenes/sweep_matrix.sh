@@ -26,7 +26,8 @@ check_runs() {
   local d head
   for d in $(folders "$1"); do
     [[ -f $d/ledger.csv && -f $d/log.liggghts && -s $d/screen.txt ]] || fail "$d: no ledger.csv, log.liggghts or screen.txt"
-    grep -q "^finish: wrote under $d" "$d/screen.txt" || fail "$d: screen.txt is not the run's screen"
+    # scripts/sweep runs each deck inside its folder: out is the folder's name there.
+    grep -q -e "^finish: wrote under $d:" -e "^finish: wrote under ${d##*/}:" "$d/screen.txt" || fail "$d: screen.txt is not the run's screen"
     [[ ! -e $d/FAILED && ! -e $d/RUNNING ]] || fail "$d: marked $(ls "$d" | grep -E '^(FAILED|RUNNING)$')"
     head=$(head -n1 "$d/ledger.csv")
     [[ $head =~ \ seed=([0-9]+)\  && ${BASH_REMATCH[1]} == "${d##*seed}" ]] || fail "$d: ledger header seed: $head"
