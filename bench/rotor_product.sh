@@ -26,7 +26,7 @@ for rotor in fast reference; do
   fi
   for d in "$out/$rotor"/rpm*_seed*; do
     "$post" product "$d/ledger.csv" --out "$d/product" > /dev/null
-    awk -F, -v r=$rotor 'NR > 2 { print r, "passing_" $1 "mm", $2 }' "$d/product/sieves.csv"
+    awk -F, -v r=$rotor 'NR > 1 { print r, "passing_" $1 "mm", $2 }' "$d/product/sieves.csv"
     grep -o '"\(eta\|t10_percent\)": [-0-9.e+]*' "$d/product/product.json" | tr -d '":' | awk -v r=$rotor '{ print r, $1, $2 }'
   done
 done | awk -v student_t="$student_t" '

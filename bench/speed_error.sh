@@ -139,7 +139,7 @@ samples=$results/${scene}_samples.csv
         [[ $v == null ]] && v=""
         printf ",%s" "$v"
       done
-      awk -F, 'NR > 2 { printf ",%s", $2 }' "$dir/sieves.csv"
+      awk -F, 'NR > 1 { printf ",%s", $2 }' "$dir/sieves.csv"
       printf "\n"
     done
   done

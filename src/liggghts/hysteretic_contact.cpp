@@ -1,4 +1,5 @@
 #include "liggghts/hysteretic_contact.h"
+#include "liggghts/contact_history.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -16,6 +17,21 @@ namespace crush::glue {
 namespace {
 const char *const kHandOverName = "crush_hand_over";
 }  // namespace
+
+int NormalHistory::add(LIGGGHTS::IContactHistorySetup *hsetup) {
+  const int offset = hsetup->add_history_value("hystOverlapPrev", "0");
+  hsetup->add_history_value("hystForcePrev", "0");
+  hsetup->add_history_value("hystStep", "0");
+  return offset;
+}
+
+int TangentialHistory::add(LIGGGHTS::IContactHistorySetup *hsetup) {
+  const int offset = hsetup->add_history_value("coulombFx", "1");
+  hsetup->add_history_value("coulombFy", "1");
+  hsetup->add_history_value("coulombFz", "1");
+  hsetup->add_history_value("coulombSliding", "0");
+  return offset;
+}
 
 ContactHandOver ContactHandOver::add(LIGGGHTS::IContactHistorySetup *hsetup,
                                      LIGGGHTS::ContactModels::ContactModelBase *owner) {

@@ -8,9 +8,10 @@
 // Properties (fix property/global): youngsModulus peratomtype, coefficientRestitution
 // peratomtypepair (0 < e ≤ 1), optional residualForceFactor scalar λ (0 ≤ λ < 1, default 0) and
 // stiffnessSoftening scalar (0 < f ≤ 1, default 1).
-// History per contact: overlap and force of the previous step and the step they belong to (a
-// contact whose history is not from the previous step starts afresh: first touch); then what it
-// hands on to the tangential model and the energy tally (crush::glue::ContactHandOver).
+// History per contact (crush::glue::NormalHistory): overlap and force of the previous step and
+// the step they belong to, an integer kept exactly (a contact whose history is not from the
+// previous step starts afresh: first touch); then what it hands on to the tangential model and
+// the energy tally (crush::glue::ContactHandOver).
 // Birth overlap (docs/model.md §3.6): a pair contact first seen within kBirthSteps of the birth of a
 // fragment sphere (per-atom property crushBirthStep, set by fix breakage/tavares for every
 // fragment sphere that does not carry on a contact of its parent) and deeper than two steps of
@@ -22,6 +23,7 @@
 #include <string>
 
 #include <algorithm>
+#include <cstdint>
 
 #include "atom.h"
 #include "contact_models.h"
@@ -31,6 +33,7 @@
 #include "normal_model_base.h"
 #include "update.h"
 
+#include "liggghts/contact_history.h"
 #include "liggghts/hysteretic_contact.h"
 #include "model/contact_law.h"
 #include "model/text.h"
@@ -43,9 +46,7 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
  public:
   NormalModel(LAMMPS *lmp, IContactHistorySetup *hsetup, ContactModelBase *owner)
       : NormalModelBase(lmp, hsetup, owner) {
-    history_offset_ = hsetup->add_history_value("hystOverlapPrev", "0");
-    hsetup->add_history_value("hystForcePrev", "0");
-    hsetup->add_history_value("hystStep", "0");
+    history_offset_ = crush::glue::NormalHistory::add(hsetup);
     hand_over_ = crush::glue::ContactHandOver::add(hsetup, owner);
   }
 
@@ -100,11 +101,11 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
       loading = series_stiffness(spring_i, spring_j);
     }
 
-    double *const history = &sidata.contact_history[history_offset_];
-    const double step = static_cast<double>(update->ntimestep);
-    const bool first_touch = !(history[2] == step - 1.0 || history[2] == step);
-    const double previous_overlap = first_touch ? 0.0 : history[0];
-    const double previous_force = first_touch ? 0.0 : history[1];
+    crush::glue::NormalHistory history(&sidata.contact_history[history_offset_]);
+    const std::int64_t step = update->ntimestep;
+    const bool first_touch = !history.continues(step);
+    const double previous_overlap = first_touch ? 0.0 : history.overlap();
+    const double previous_force = first_touch ? 0.0 : history.force();
 
     const NormalLaw law = NormalLaw::from_restitution(
         loading, restitution_[sidata.itype][sidata.jtype], residual_factor_);
@@ -115,9 +116,7 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
     const double force =
         hysteretic_normal_force(law, overlap, overlap - previous_overlap, previous_force);
     if (sidata.computeflag && sidata.shearupdate) {
-      history[0] = overlap;
-      history[1] = force;
-      history[2] = step;
+      history.store(overlap, force, step);
     }
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_NORMAL_MODEL;
 
@@ -138,8 +137,7 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
   void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) override {
     if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_NORMAL_MODEL;
     if (!scdata.contact_history) return;
-    double *const history = &scdata.contact_history[history_offset_];
-    history[0] = history[1] = history[2] = 0.0;
+    crush::glue::NormalHistory(&scdata.contact_history[history_offset_]).clear();
   }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
@@ -153,10 +151,12 @@ class NormalModel<HYSTERETIC_LINEAR> : public NormalModelBase {
   // of a new sphere may be seen a few steps late, deeper than one step of approach, yet loaded by
   // that approach (a force from zero there lets the sphere through the wall).
   static constexpr double kBirthSteps = 10.0;
-  bool born_overlapping(const SurfacesIntersectData &sidata, double step) const {
+  bool born_overlapping(const SurfacesIntersectData &sidata, std::int64_t step) const {
     if (!birth_step_ || sidata.is_wall) return false;
     const double *born = birth_step_->vector_atom;
-    const auto recent = [&](int atom) { return born[atom] >= 0.0 && step - born[atom] <= kBirthSteps; };
+    const auto recent = [&](int atom) {
+      return born[atom] >= 0.0 && static_cast<double>(step) - born[atom] <= kBirthSteps;
+    };
     if (!recent(sidata.i) && !recent(sidata.j)) return false;
     return sidata.deltan > 2.0 * std::max(-sidata.vn, 0.0) * update->dt;
   }

@@ -23,6 +23,7 @@
 #include "update.h"
 
 #include "liggghts/contact_energy_tally.h"
+#include "liggghts/contact_history.h"
 #include "liggghts/hysteretic_contact.h"
 #include "model/contact_law.h"
 #include "model/text.h"
@@ -37,10 +38,7 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
       : TangentialModelBase(lmp, hsetup, owner),
         hand_over_(crush::glue::ContactHandOver::find(lmp, owner, "tangential linear/coulomb")),
         energy_tally_(hand_over_) {
-    history_offset_ = hsetup->add_history_value("coulombFx", "1");
-    hsetup->add_history_value("coulombFy", "1");
-    hsetup->add_history_value("coulombFz", "1");
-    hsetup->add_history_value("coulombSliding", "0");
+    history_offset_ = crush::glue::TangentialHistory::add(hsetup);
   }
 
   void registerSettings(Settings &) override {}
@@ -81,10 +79,12 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
                          ForceData &j_forces) override {
     using namespace crush::contact;
     if (sidata.contact_flags) *sidata.contact_flags |= CONTACT_TANGENTIAL_MODEL;
-    double *const history = &sidata.contact_history[history_offset_];
+    crush::glue::TangentialHistory history(&sidata.contact_history[history_offset_]);
     TangentialState state{{0.0, 0.0, 0.0}, false};
-    if (!hand_over_.first_touch(sidata.contact_history))
-      state = {{history[0], history[1], history[2]}, history[3] != 0.0};
+    if (!hand_over_.first_touch(sidata.contact_history)) {
+      const double *f = history.force();
+      state = {{f[0], f[1], f[2]}, history.sliding()};
+    }
 
     const Friction friction{static_friction_[sidata.itype][sidata.jtype],
                             dynamic_friction_[sidata.itype * (ntypes_ + 1) + sidata.jtype]};
@@ -92,10 +92,7 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
     const double previous[3] = {state.force[0], state.force[1], state.force[2]};
     const double stiffness = stiffness_ratio_ * sidata.kn;
     tangential_step(state, sidata.en, velocity, stiffness, update->dt, sidata.Fn, friction);
-    if (sidata.computeflag && sidata.shearupdate) {
-      for (int k = 0; k < 3; ++k) history[k] = state.force[k];
-      history[3] = state.sliding ? 1.0 : 0.0;
-    }
+    if (sidata.computeflag && sidata.shearupdate) history.store(state.force, state.sliding);
 
     const double *f = state.force;
     const double *en = sidata.en;
@@ -118,8 +115,7 @@ class TangentialModel<LINEAR_COULOMB> : public TangentialModelBase {
   void surfacesClose(SurfacesCloseData &scdata, ForceData &, ForceData &) override {
     if (scdata.contact_flags) *scdata.contact_flags &= ~CONTACT_TANGENTIAL_MODEL;
     if (!scdata.contact_history) return;
-    double *const history = &scdata.contact_history[history_offset_];
-    history[0] = history[1] = history[2] = history[3] = 0.0;
+    crush::glue::TangentialHistory(&scdata.contact_history[history_offset_]).clear();
   }
 
   void beginPass(SurfacesIntersectData &, ForceData &, ForceData &) override {}
