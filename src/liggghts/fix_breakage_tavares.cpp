@@ -645,8 +645,9 @@ void FixBreakageTavares::replace_bodies() {
       born[first + k] = b.parent && k < fresh ? static_cast<double>(update->ntimestep) : -1.0;
     }
   }
-  for (const crush::tavares::NewBody &b : plan.create)
-    if (b.parent) born_at_ = update->ntimestep;
+  // On every rank, for the collective forward communication in pre_force.
+  if (std::any_of(plan.create.begin(), plan.create.end(), [](const crush::tavares::NewBody &b) { return b.parent; }))
+    born_at_ = update->ntimestep;
   crush::glue::finalize_new_bodies(lmp, multisphere_);
   refresh_tag_map();
   report_handed_over(handed_over);
@@ -680,9 +681,7 @@ std::map<long long, std::vector<crush::Plane>> FixBreakageTavares::walls_near(
   std::vector<WallMessage> local;
   for (const auto &[id, owner] : owners) {
     const crush::tavares::Body &body = population_.bodies().at(id);
-    double reach = 0.0;
-    for (const Eigen::Vector3d &v : body.shape.vertices()) reach = std::max(reach, v.norm());
-    reach += neighbor->skin;
+    const double reach = body.shape.reach() + neighbor->skin;
     const Eigen::Vector3d &centre = owner.pose.centre;
     std::vector<Eigen::Vector3d> spheres;
     for (const crush::Sphere &s : body.clump) spheres.push_back(centre + owner.pose.rotation * s.centre);
@@ -725,8 +724,7 @@ std::map<long long, std::vector<crush::Sphere>> FixBreakageTavares::neighbours_n
   const double *body_ids = body_id_->vector_atom;
   for (const auto &[id, owner] : owners) {
     const crush::tavares::Body &body = population_.bodies().at(id);
-    double reach = 0.0;
-    for (const Eigen::Vector3d &v : body.shape.vertices()) reach = std::max(reach, v.norm());
+    const double reach = body.shape.reach();
     const Eigen::Vector3d &centre = owner.pose.centre;
     for (int i = 0; i < atom->nlocal; ++i) {
       if (body_ids[i] > 0.0 && owners.count(std::llround(body_ids[i]))) continue;

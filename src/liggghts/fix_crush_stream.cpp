@@ -122,8 +122,7 @@ void FixCrushStream::parse(int narg, char **arg) {
     for (const auto &z : sizes) {
       const double scale = z.value / kNominalSizeMm;
       crush::ConvexPolyhedron placed = nominal.transformed(Eigen::Matrix3d::Identity(), -centroid).scaled(scale);
-      double own_reach = 0.0;
-      for (const Eigen::Vector3d &v : placed.vertices()) own_reach = std::max(own_reach, v.norm());
+      const double own_reach = placed.reach();
       if (own_reach > reach) reach = own_reach, widest = "particle " + std::to_string(shape) + " at " + crush::number_text(z.value, 6) + " mm";
       classes.push_back({shape, z.value, placed.volume() * density_, s.fraction * z.fraction});
       class_shapes_.push_back(std::move(placed));

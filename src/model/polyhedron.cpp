@@ -301,6 +301,12 @@ Eigen::Vector3d ConvexPolyhedron::principal_dimensions() const {
   return d;
 }
 
+double ConvexPolyhedron::reach() const {
+  double farthest = 0.0;
+  for (const Eigen::Vector3d &v : vertices_) farthest = std::max(farthest, v.norm());
+  return farthest;
+}
+
 Eigen::Vector3d ConvexPolyhedron::extents() const {
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d hi = -lo;

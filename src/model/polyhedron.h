@@ -82,6 +82,9 @@ class ConvexPolyhedron {
   Eigen::Vector3d principal_dimensions() const;
   // Extents of the axis-aligned bounding box along x, y, z.
   Eigen::Vector3d extents() const;
+  // Distance of the farthest vertex from the origin of its frame (for a body frame, from the centre
+  // of mass: how far the solid reaches from it).
+  double reach() const;
   // Width of the solid measured along a unit direction (max - min of the vertex projections).
   double width(const Eigen::Vector3d &direction) const;
   // Diameter of the sphere of the same volume, (6V/π)^(1/3).

@@ -37,7 +37,7 @@ long long Population::add_body(long long parent, int generation, const ConvexPol
   body.mass = mass;
   body.shape = shape;
   body.clump = clump;
-  for (const Eigen::Vector3d &v : shape.vertices()) max_bound_ = std::max(max_bound_, v.norm());
+  max_bound_ = std::max(max_bound_, shape.reach());
   for (const Sphere &sphere : clump) max_sphere_radius_ = std::max(max_sphere_radius_, sphere.radius);
   if (generation == 0 && parent == 0) body.newborn = false;  // fed bodies inherit nothing
   body.size = size > 0.0 ? size : volume_equivalent_size(shape.volume());
@@ -387,8 +387,7 @@ std::vector<long long> Population::choose_retirements(const std::map<long long, 
     if (std::find(doomed_.begin(), doomed_.end(), id) != doomed_.end()) continue;
     Body &body = it->second;
     const bool below = rules.below_z && pose.centre.z() < *rules.below_z && pose.velocity.z() <= 0.0;
-    double reach = 0.0;  // farthest point of the body from its centre of mass
-    for (const Eigen::Vector3d &v : body.shape.vertices()) reach = std::max(reach, v.norm());
+    const double reach = body.shape.reach();  // farthest point of the body from its centre of mass
     const double speed = pose.velocity.norm() + pose.omega.norm() * reach;
     const bool slow = rules.rest_speed > 0.0 && speed < rules.rest_speed;
     if (below || (slow && body.slow)) chosen.push_back(id);

@@ -35,6 +35,33 @@ HeldContact face_contact(double overlap, double radius, double force) {
   return held;
 }
 
+// A contact held by the sphere of the body's clump that reaches farthest along n, its deepest
+// point at the sphere's surface (the partner beyond it), with a force of 1e4 N.
+HeldContact outermost_contact(const BreakingBody &body, const Eigen::Vector3d &n, double overlap,
+                              double loaded_overlap) {
+  const Sphere *outer = &body.clump.front();
+  for (const Sphere &s : body.clump)
+    if (s.centre.dot(n) + s.radius > outer->centre.dot(n) + outer->radius) outer = &s;
+  HeldContact held;
+  held.point = outer->centre + outer->radius * n;
+  held.normal = n;
+  held.overlap = overlap;
+  held.loaded_overlap = loaded_overlap;
+  held.radius = outer->radius;
+  held.force = 1e4;
+  return held;
+}
+
+// The largest value of measure(sphere) over the spheres of the outcome's fragments, each sphere
+// in the parent frame; -1 when there are none.
+template <typename Measure>
+double largest_over_spheres(const BreakageOutcome &o, Measure measure) {
+  double largest = -1.0;
+  for (const FragmentBody &f : o.fragments)
+    for (const Sphere &s : f.spheres) largest = std::max(largest, measure(Sphere{f.offset + f.axes * s.centre, s.radius}));
+  return largest;
+}
+
 // Fragments + unresolved pieces + fines.
 double outcome_mass(const BreakageOutcome &o) {
   double mass = o.fines.mass;
@@ -318,16 +345,7 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
     BreakingBody body = box_body(id, 400.0 + 30.0 * id);
     body.clump = fill_within(body.shape, 8, nullptr);
     const Eigen::Vector3d n(1.0, 0.0, 0.0);
-    const Sphere *outer = &body.clump[0];
-    for (const Sphere &s : body.clump)
-      if (s.centre.dot(n) + s.radius > outer->centre.dot(n) + outer->radius) outer = &s;
-    HeldContact held;
-    held.point = outer->centre + outer->radius * n;
-    held.normal = n;
-    held.overlap = 1e-4;
-    held.loaded_overlap = loaded;
-    held.radius = outer->radius;
-    held.force = 1e4;
+    const HeldContact held = outermost_contact(body, n, 1e-4, loaded);
     body.contacts = {held};
     body.impact = held.point;
     const BreakageOutcome out = break_body(p, FragmentOptions{}, body, 7);
@@ -346,7 +364,7 @@ TEST(Breakage, FragmentHoldingTheContactKeepsItsDeepestPointAndOverlap) {
       EXPECT_LE((deepest - held.point).norm(),
                 std::hypot(std::sqrt(2.0 * held.radius * held.overlap), held.overlap - loaded) * (1 + 1e-9));
       EXPECT_GE(s.radius, 2.0 * loaded);
-      EXPECT_LE(s.radius, outer->radius * (1.0 + 1e-12));
+      EXPECT_LE(s.radius, held.radius * (1.0 + 1e-12));
       EXPECT_GE(f.shape.inscribed_radius(s.centre), s.radius * (1.0 - 1e-9));
       // Against the partner's plane x = q.x − δ: the loaded overlap.
       EXPECT_NEAR(centre.x() + s.radius - (held.point.x() - held.overlap), loaded, 1e-12);
@@ -401,10 +419,7 @@ TEST(Breakage, FragmentSpheresStayClearOfNearbyWalls) {
   const Plane wall{{-1.0, 0.0, 0.0}, -0.010};  // free side x <= 0.010: the body reaches 2 mm beyond
   const BreakageOutcome free = break_body(p, FragmentOptions{}, body, 3);
   const auto deepest = [&](const BreakageOutcome &o) {
-    double worst = -1.0;
-    for (const FragmentBody &f : o.fragments)
-      for (const Sphere &s : f.spheres) worst = std::max(worst, s.radius - wall.signed_distance(f.offset + f.axes * s.centre));
-    return worst;
+    return largest_over_spheres(o, [&](const Sphere &s) { return s.radius - wall.signed_distance(s.centre); });
   };
   ASSERT_GT(deepest(free), 1e-4);  // without the wall, spheres fill the part beyond it
   body.walls = {wall};
@@ -434,12 +449,11 @@ TEST(Breakage, FragmentSpheresStayClearOfNeighbourSpheres) {
           neighbours.push_back(s);
         }
     const auto worst_overlap = [&](const BreakageOutcome &o) {
-      double worst = -1.0;
-      for (const FragmentBody &f : o.fragments)
-        for (const Sphere &s : f.spheres)
-          for (const Sphere &n : neighbours)
-            worst = std::max(worst, s.radius + n.radius - (f.offset + f.axes * s.centre - n.centre).norm());
-      return worst;
+      return largest_over_spheres(o, [&](const Sphere &s) {
+        double worst = -1.0;
+        for (const Sphere &n : neighbours) worst = std::max(worst, s.radius + n.radius - (s.centre - n.centre).norm());
+        return worst;
+      });
     };
     ASSERT_GT(worst_overlap(break_body(p, FragmentOptions{}, body, 5)), 1e-4);  // the case occurs
     body.neighbours = neighbours;
@@ -460,15 +474,7 @@ TEST(Breakage, HolderOverlapsOnlyItsPartner) {
     BreakingBody body = box_body(id, 500.0 + 30.0 * id);
     body.clump = fill_within(body.shape, 8, nullptr);
     const Eigen::Vector3d n(1.0, 0.0, 0.0);
-    const Sphere *outer = &body.clump[0];
-    for (const Sphere &s : body.clump)
-      if (s.centre.dot(n) + s.radius > outer->centre.dot(n) + outer->radius) outer = &s;
-    HeldContact held;
-    held.point = outer->centre + outer->radius * n;
-    held.normal = n;
-    held.overlap = held.loaded_overlap = 1e-4;
-    held.radius = outer->radius;
-    held.force = 1e4;
+    const HeldContact held = outermost_contact(body, n, 1e-4, 1e-4);
     body.contacts = {held};
     body.impact = held.point;
     const double rp = 0.004;  // the partner: a sphere beyond the face, overlapping by the overlap
@@ -477,7 +483,7 @@ TEST(Breakage, HolderOverlapsOnlyItsPartner) {
     // (beside the contact, reaching into the face where the parent's spheres leave room).
     Sphere other{held.point + Eigen::Vector3d(0.0005, 0.0, 0.0), 0.0};
     for (const double lateral : {0.6, 0.8, 1.0, 1.2}) {
-      Sphere s{held.point + Eigen::Vector3d(0.0005, lateral * outer->radius, 0.0), 0.002};
+      Sphere s{held.point + Eigen::Vector3d(0.0005, lateral * held.radius, 0.0), 0.002};
       for (const Sphere &c : body.clump) s.radius = std::min(s.radius, (s.centre - c.centre).norm() - c.radius);
       if (s.radius > other.radius) other = s;
     }
