@@ -211,6 +211,8 @@ foreach(case "1000;0" "1500;0" "1000;0.3")
   add_test(NAME scene.rotor_speed.rpm${rpm}.ramp${ramp}
            COMMAND ${SCENES}/scene_rotor_speed.sh ${CRUSH_EXE} ${SCENE_OUT}/rotor_speed.${rpm}.${ramp} ${rpm} ${ramp})
 endforeach()
+# the committed ParaView state opens what the rotary deck writes (docs/paraview.md)
+add_test(NAME scene.paraview_state COMMAND ${SCENES}/scene_paraview_state.sh ${CRUSH_EXE} ${SCENE_OUT}/paraview_state)
 foreach(case "25.2;5" "10;1")
   list(GET case 0 speed)
   list(GET case 1 shape)

@@ -46,14 +46,14 @@ def show_run(run, color="body_size"):
     if os.path.exists(tester):  # every mesh at the start (chamber, rotor, plate, feed tube)
         meshes = STLReader(registrationName="tester", FileNames=[tester])
         d = Show(meshes, view)
-        ColorBy(d, None)
+        d.ColorArrayName = [None, ""]  # one solid colour (ColorBy(d, None) fails on ParaView 5.11)
         d.DiffuseColor = [0.75, 0.75, 0.78]
         d.Opacity = 0.25
     rotor = os.path.join(run, "rotor.pvd")
     if os.path.exists(rotor):  # the moving pipes at the dump times
         pipes = PVDReader(registrationName="rotor", FileName=rotor)
         d = Show(pipes, view)
-        ColorBy(d, None)
+        d.ColorArrayName = [None, ""]  # one solid colour (ColorBy(d, None) fails on ParaView 5.11)
         d.DiffuseColor = [0.45, 0.47, 0.52]
     particles_file = os.path.join(run, "particles.pvd")
     if not os.path.exists(particles_file):
