@@ -293,6 +293,8 @@ foreach(mode lost retire)
            COMMAND ${SCENES}/scene_retire.sh ${CRUSH_EXE} ${SCENE_OUT}/retire.${mode} ${mode})
 endforeach()
 add_test(NAME scene.settle COMMAND ${SCENES}/scene_settle.sh ${CRUSH_EXE} ${SCENE_OUT}/settle)
+# -var breakage_file: the file's parameters (an equal-style and an index variable) are the run's.
+add_test(NAME scene.breakage_file COMMAND ${SCENES}/scene_breakage_file.sh ${CRUSH_EXE} ${SCENE_OUT}/breakage_file)
 add_test(NAME scene.settle_bad_value
          COMMAND ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -var settle -1 -log none
                  -var out ${SCENE_OUT}/settle_bad_value

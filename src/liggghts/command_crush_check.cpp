@@ -14,6 +14,9 @@
 //                                                             src/model/restart_seal.h);
 //                                                             defines NAME_given = 0 or 1
 //           folder                                            a folder this process can write into
+//           breakage_file                                     none, or a file of breakage variables
+//                                                             (src/model/breakage_file.h) that the
+//                                                             deck then includes; defines NAME_given
 //           output                                            the run's output folder: created with
 //                                                             its vtk/, written by this run only
 //                                                             (OUT/run.lock), an earlier run's
@@ -52,6 +55,7 @@
 
 #include "liggghts/interruption.h"
 #include "model/arguments.h"
+#include "model/breakage_file.h"
 #include "model/restart_seal.h"
 #include "model/text.h"
 
@@ -64,7 +68,7 @@ using crush::args::Range;
 
 const char *const kUsage =
     "use crush/check WHO NAME real [min X|above X] [max X|below X] [unit U] | integer [min A] [max B] | "
-    "choice WORD... | restart | folder | output";
+    "choice WORD... | restart | folder | breakage_file | output";
 
 void check_real(const std::string &name, const std::string &value, const std::vector<std::string> &words) {
   Range range = Range::any();
@@ -113,6 +117,21 @@ void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::st
       throw std::invalid_argument("keyword " + name + ": '" + value + "' was written by deck " +
                                   (deck.empty() ? std::string("(none named)") : deck) + ", not " + who +
                                   "; allowed is none or a restart file of this deck");
+  }
+  std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
+  char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
+  lmp->input->variable->set(3, set);
+}
+
+// none, or a file of breakage variables (checked line by line); NAME_given says which.
+void check_breakage_file(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::string &value) {
+  const bool given = value != "none";
+  if (given) {
+    try {
+      crush::check_breakage_file(value);
+    } catch (const std::invalid_argument &e) {
+      throw std::invalid_argument("keyword " + name + ": " + e.what());
+    }
   }
   std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
   char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
@@ -174,6 +193,7 @@ void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
     else if (rule == "choice") args::choice(name, value, words);
     else if (rule == "restart") check_restart(lmp, who, name, value);
     else if (rule == "folder") check_folder(name, value);
+    else if (rule == "breakage_file") check_breakage_file(lmp, name, value);
     else if (rule == "output") check_output(lmp, name, value);
     else throw std::logic_error("unknown rule " + rule + "; " + kUsage);
   } catch (const std::invalid_argument &e) {

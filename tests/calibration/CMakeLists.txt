@@ -15,7 +15,7 @@ endforeach()
 set(CALIBRATE $<TARGET_FILE:crush-calibrate>)
 set(CAL_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME calibrate.example
-         COMMAND ${CAL_DIR}/example.sh ${CALIBRATE} ${LIGGGHTS_EXECUTABLE} ${CMAKE_CURRENT_BINARY_DIR}/example
+         COMMAND ${CAL_DIR}/example.sh ${CALIBRATE} ${CRUSH_EXE} ${CMAKE_CURRENT_BINARY_DIR}/example
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set(CRUSH_BAD_CALIBRATION
     "unknown_column|--strength|unknown_column.csv:1: unknown column 'energy' in the header. strength files have the columns size_m,fracture_energy_J_per_kg"

@@ -1,7 +1,8 @@
 #!/bin/bash
 # crush-calibrate lab on examples/calibration (synthetic limestone data): every output is written,
-# the report has each fit with its interval, and LIGGGHTS reads the breakage.in it writes.
-# Usage: example.sh CRUSH_CALIBRATE LIGGGHTS OUT (run from the repository root)
+# the report has each fit with its interval, and a deck reads the breakage.in it writes as
+# -var breakage_file (input/common/breakage.in checks its lines).
+# Usage: example.sh CRUSH_CALIBRATE LIGGGHTS_CRUSH OUT (run from the repository root)
 set -euo pipefail
 exe=$1 liggghts=$2 out=$3
 rm -rf "$out"
@@ -16,7 +17,6 @@ for pattern in "e_inf .*95 % CI" "emax_ratio .*95 % CI" "pooled" "e50b .*95 % CI
                "best: " "gamma .*95 % CI .*profile likelihood" "Pearson chi2"; do
   grep -q -- "$pattern" "$out/report.txt" || { echo "example: no '$pattern' in the report"; exit 1; }
 done
-printf 'include input/common/breakage.in\ninclude %s\nprint "read: gamma=${tav_gamma} A=${tav_A} norm=${t10_norm}"\n' \
-  "$out/fit/breakage.in" > "$out/in.check"
-"$liggghts" -in "$out/in.check" -log none | tee "$out/liggghts.txt"
+printf 'include input/common/breakage.in\nprint "read: gamma=${tav_gamma} A=${tav_A} norm=${t10_norm}"\n' > "$out/in.check"
+"$liggghts" -in "$out/in.check" -log none -var breakage_file "$out/fit/breakage.in" | tee "$out/liggghts.txt"
 grep -q "read: gamma=4\.8.* norm=" "$out/liggghts.txt"

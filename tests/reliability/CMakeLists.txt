@@ -72,6 +72,21 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "unknown_vars|-var rpm 1000 -var sede 2|variable 'rpm' is not used by this deck. its variables are . not used either: 'sede'"
   "unused_vars_mode|-var unused_vars maybe -var rpm 1000|variable unused_vars: 'maybe' is not allowed. allowed are error, warn")
 
+# -var breakage_file (input/common/breakage.in), read by every deck: a missing file and one with a
+# line that is no breakage variable are refused, naming the variable, the file and the line.
+set(BAD_BREAKAGE ${CMAKE_CURRENT_BINARY_DIR}/breakage)
+file(WRITE ${BAD_BREAKAGE}/typo.in "# fitted\nvariable tav_a equal 30\n")
+file(WRITE ${BAD_BREAKAGE}/word.in "variable progeny index beta\n")
+foreach(deck plate|input/impact_plate/in.impact_plate rotary|input/rotary_impact/in.rotary_impact stream|input/stream/in.stream)
+  string(REPLACE "|" ";" deck "${deck}")
+  list(GET deck 0 prefix)
+  list(GET deck 1 file)
+  crush_bad_deck_table(${prefix}.breakage_file ${file}
+    "missing|-var breakage_file nowhere/fit.in|breakage.in: variable breakage_file: cannot read 'nowhere/fit.in'. allowed is none or a file of breakage variables"
+    "typo|-var breakage_file ${BAD_BREAKAGE}/typo.in|breakage.in: variable breakage_file: ${BAD_BREAKAGE}/typo.in:2: variable 'tav_a' is not a breakage variable. allowed are '#' comments"
+    "word|-var breakage_file ${BAD_BREAKAGE}/word.in|breakage.in: variable breakage_file: ${BAD_BREAKAGE}/word.in:1: variable progeny: 'beta' is not allowed. allowed are linear, gaudin-schumann")
+endforeach()
+
 # hull yes: the dented particle runs as its convex hull, with a warning naming both volumes.
 add_test(NAME reliability.plate.stl_hull_yes
          COMMAND ${REFUSE} 0 "WARNING: crush/stl: STL file ${BAD_STL}/dented.stl is not convex: the mesh holds 6.667e-07 m^3, its convex hull 1.333e-06 m^3 (the particle, the hull, is 100 % heavier). its convex hull is run (hull yes)"
