@@ -4,6 +4,8 @@
 
 #include <cstdio>
 #include <cstring>
+#include <string>
+#include <vector>
 
 #include "input.h"
 #include "lammps.h"
@@ -46,6 +48,13 @@ int main(int argc, char **argv) {
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0 && asks_for_help(argc, argv)) print_project_styles();
+
+  // A -var value with a space that names a path reaches the deck as a link without (docs/runs.md).
+  std::vector<std::string> args = crush::glue::without_spaced_paths(argc, argv, rank);
+  std::vector<char *> words;
+  for (std::string &word : args) words.push_back(word.data());
+  words.push_back(nullptr);
+  argv = words.data();
 
   auto *lmp = new LAMMPS_NS::LAMMPS(argc, argv, MPI_COMM_WORLD);
   crush::glue::silence_special_messages(lmp);

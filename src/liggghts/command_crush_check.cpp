@@ -157,7 +157,7 @@ void check_output(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::st
   if (value.find_first_of(" \t") != std::string::npos)
     throw std::invalid_argument("keyword " + name + ": '" + value + "' has a space: LIGGGHTS splits a deck's lines into "
                                 "words at spaces, so the deck's files would go elsewhere; allowed is a path without "
-                                "spaces (run in the folder with a relative out, as scripts/sweep does, or link it)");
+                                "spaces (liggghts-crush gives a -var value with spaces to the deck as a link without: docs/runs.md)");
   std::string message;
   if (lmp->comm->me == 0) {
     try {

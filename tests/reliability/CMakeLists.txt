@@ -95,12 +95,13 @@ add_test(NAME reliability.plate.stl_hull_yes
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(reliability.plate.stl_hull_yes PROPERTIES TIMEOUT 120 LABELS bad_input)
 
-# An out folder with a space: refused before anything is created (the decks' words split at spaces).
-add_test(NAME reliability.plate.out_space
-         COMMAND ${REFUSE} 1 "ERROR: impact_plate: variable out: '${BAD_OUT}/with space' has a space: LIGGGHTS splits a deck's lines into words at spaces"
-                 ${CRUSH_EXE} -in input/impact_plate/in.impact_plate -log none -echo none -var out "${BAD_OUT}/with space"
+# Paths with spaces (out, the log, particle_stl): the deck reads them through links without spaces
+# (LIGGGHTS splits deck lines at spaces); the run completes in the spaced folder, the links go.
+add_test(NAME reliability.plate.spaced_paths
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spaced_paths.sh ${CRUSH_EXE} "${CMAKE_CURRENT_BINARY_DIR}/spaced paths"
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
-set_tests_properties(reliability.plate.out_space PROPERTIES TIMEOUT 120 LABELS bad_input)
+set_tests_properties(reliability.plate.spaced_paths PROPERTIES TIMEOUT 120 LABELS bad_input
+                     PASS_REGULAR_EXPRESSION "spaced paths: out, log and particle_stl with spaces: exit 0")
 
 crush_bad_deck_table(rotary input/rotary_impact/in.rotary_impact
   "rpm_zero|-var rpm 0|rotary_impact: variable rpm: 0 is not allowed. allowed is in (0, 5000? rev/min"

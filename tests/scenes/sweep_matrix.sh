@@ -1,14 +1,15 @@
 #!/bin/bash
 # scripts/sweep and scripts/study on a 2 x 2 x 2 mini-matrix of short rotary runs (0.11 s, breakage
 # off: a few seconds each). Usage: sweep_matrix.sh BUILD OUT CASE, CASE one of
-#   partitions  the matrix in one mpirun as 2 partitions of 1 rank: every run folder complete, its
-#               ledger the one a process of its own writes (byte for byte), a relaunch keeps all runs
+#   partitions  the matrix in one mpirun as 2 partitions of 1 rank, into a folder with spaces: every
+#               run folder complete, its ledger the one a process of its own writes (byte for byte),
+#               a relaunch keeps all runs
 #   processes   the matrix as processes; a relaunch keeps the finished runs and reruns exactly a run
 #               without a ledger, one marked FAILED and one left RUNNING
 #   broken      one run broken (rpm 99999, refused by the deck) in each mode: reported with the
 #               deck's error, the others finish and enter the batch, exit status 1
-#   study       scripts/study on the matrix with a broken run: tables, figures and README of the
-#               others, the broken run listed
+#   study       scripts/study on the matrix with a broken run, into a folder with spaces: tables,
+#               figures and README of the others, the broken run listed
 #   slurm       --slurm writes a job array of the runs to do and prints its tasks; one task run
 #               here as SLURM would (SLURM_ARRAY_TASK_ID) makes its run folder
 #   bad         bad matrix options: exit status 2 and a message naming the option, the value and
@@ -24,41 +25,44 @@ folders() { for r in 1000 1300; do for s in 5 7; do for n in 1 2; do echo "$1/rp
 # Every run folder: a complete ledger of its own rpm, shape and seed, its log, no marks left.
 check_runs() {
   local d head
-  for d in $(folders "$1"); do
+  while IFS= read -r d; do
     [[ -f $d/ledger.csv && -f $d/log.liggghts && -s $d/screen.txt ]] || fail "$d: no ledger.csv, log.liggghts or screen.txt"
     # scripts/sweep runs each deck inside its folder: out is the folder's name there.
-    grep -q -e "^finish: wrote under $d:" -e "^finish: wrote under ${d##*/}:" "$d/screen.txt" || fail "$d: screen.txt is not the run's screen"
+    # (../../NAME from the partitions' folder OUT/.sweep/launchN).
+    grep -q -e "^finish: wrote under $d:" -e "^finish: wrote under ${d##*/}:" -e "^finish: wrote under ../../${d##*/}:" \
+        "$d/screen.txt" || fail "$d: screen.txt is not the run's screen"
     [[ ! -e $d/FAILED && ! -e $d/RUNNING ]] || fail "$d: marked $(ls "$d" | grep -E '^(FAILED|RUNNING)$')"
     head=$(head -n1 "$d/ledger.csv")
     [[ $head =~ \ seed=([0-9]+)\  && ${BASH_REMATCH[1]} == "${d##*seed}" ]] || fail "$d: ledger header seed: $head"
     [[ $head == *" rpm=$(basename "$d" | sed 's/rpm\([0-9]*\)_.*/\1/') "* ]] || fail "$d: ledger header rpm: $head"
     [[ $head == *" shape=$(basename "$d" | sed 's/.*shape\([0-9]*\)_.*/\1/') "* ]] || fail "$d: ledger header shape: $head"
-  done
+  done < <(folders "$1")
 }
 
 case $case in
   partitions)
-    "$root/scripts/sweep" "${matrix[@]}" --jobs 2 --mode partitions --out "$out/m" "${short[@]}" > "$out/first.txt" 2>&1 ||
+    m="$out/sweep with spaces"  # LIGGGHTS splits deck lines at spaces; the sweep must not care
+    "$root/scripts/sweep" "${matrix[@]}" --jobs 2 --mode partitions --out "$m" "${short[@]}" > "$out/first.txt" 2>&1 ||
       { tail -20 "$out/first.txt"; fail "the partition sweep failed"; }
     grep -q "launch 1: 8 run(s) on 2 partition(s) of 1 rank(s)" "$out/first.txt" || fail "not one launch of 2 partitions"
     grep -q "progress: done 8/8, running 0, failed 0, to go 0" "$out/first.txt" || fail "no final progress line"
-    check_runs "$out/m"
-    ls "$out"/m/.sweep/launch1/log.partition.0 "$out"/m/.sweep/launch1/log.partition.1 > /dev/null || fail "no partition logs"
-    [[ -f $out/m/batch/batch.csv && -f $out/m/batch/eta_vs_rpm.png ]] || fail "no batch tables and plots"
+    check_runs "$m"
+    ls "$m"/.sweep/launch1/log.partition.0 "$m"/.sweep/launch1/log.partition.1 > /dev/null || fail "no partition logs"
+    [[ -f $m/batch/batch.csv && -f $m/batch/eta_vs_rpm.png ]] || fail "no batch tables and plots"
     # Runs after the first of a partition (clear, crush/run_scope) equal a fresh process's.
     for run in "1300 7 2" "1000 7 2"; do
       read -r r s n <<<"$run"
       run_deck "$build/liggghts-crush" input/rotary_impact/in.rotary_impact "$out/alone_$r$s$n" -var preset recommended \
           -var tend 0.11 -var breakage no -var rpm "$r" -var shape "$s" -var seed "$n"
-      cmp "$out/alone_$r$s$n/ledger.csv" "$out/m/rpm${r}_shape${s}_seed${n}/ledger.csv" ||
+      cmp "$out/alone_$r$s$n/ledger.csv" "$m/rpm${r}_shape${s}_seed${n}/ledger.csv" ||
         fail "rpm $r shape $s seed $n: the partition's ledger differs from a process of its own"
     done
-    stamp=$(stat -c %Y "$out/m/rpm1000_shape5_seed1/ledger.csv")
-    "$root/scripts/sweep" "${matrix[@]}" --jobs 2 --mode partitions --out "$out/m" "${short[@]}" > "$out/again.txt" 2>&1 ||
+    stamp=$(stat -c %Y "$m/rpm1000_shape5_seed1/ledger.csv")
+    "$root/scripts/sweep" "${matrix[@]}" --jobs 2 --mode partitions --out "$m" "${short[@]}" > "$out/again.txt" 2>&1 ||
       fail "the relaunch failed"
     grep -q "8 runs: 8 finished before (kept), 0 to run" "$out/again.txt" || fail "relaunch did not keep the runs: $(head -1 "$out/again.txt")"
     ! grep -q "launch 1" "$out/again.txt" || fail "the relaunch started an mpirun"
-    [[ $(stat -c %Y "$out/m/rpm1000_shape5_seed1/ledger.csv") == "$stamp" ]] || fail "a kept run was written again"
+    [[ $(stat -c %Y "$m/rpm1000_shape5_seed1/ledger.csv") == "$stamp" ]] || fail "a kept run was written again"
     ;;
   processes)
     "$root/scripts/sweep" "${matrix[@]}" --jobs 2 --out "$out/m" "${short[@]}" > "$out/first.txt" 2>&1 ||
@@ -95,11 +99,12 @@ case $case in
     done
     ;;
   study)
+    sf="$out/study with spaces"
     status=0
-    "$root/scripts/study" --shapes "5 7" --rpm "1000 99999" --seeds "1 2" --jobs 2 --out "$out/s" "${short[@]}" > "$out/study.txt" 2>&1 ||
+    "$root/scripts/study" --shapes "5 7" --rpm "1000 99999" --seeds "1 2" --jobs 2 --out "$sf" "${short[@]}" > "$out/study.txt" 2>&1 ||
       status=$?
     [[ $status == 1 ]] || { tail -20 "$out/study.txt"; fail "study: exit status $status, expected 1 (a broken run)"; }
-    res=$out/s/results
+    res=$sf/results
     for f in README.md tables/batch.csv tables/batch_rpm.csv tables/batch_C.csv tables/batch_classes.csv \
              figures/eta_vs_rpm.png figures/eta_vs_rpm.svg figures/eta_vs_C.png figures/largest_vs_rpm.png \
              figures/mass_classes_shape5.png figures/number_classes_shape7.svg; do
@@ -129,7 +134,7 @@ case $case in
     grep -q "Welch straight-line trend over the case means" "$out/f/results/README.md" || fail "study --from-results: README trends"
     [[ -s $out/f/results/figures/eta_vs_C.png && -s $out/f/results/figures/mass_classes_shape5.png ]] || fail "study --from-results: figures"
     # A second call runs nothing more (the broken runs are tried again and fail again).
-    CRUSH_BUILD=$build "$root/scripts/study" --shapes "5 7" --rpm "1000" --seeds "1 2" --out "$out/s" "${short[@]}" > "$out/again.txt" 2>&1 ||
+    CRUSH_BUILD=$build "$root/scripts/study" --shapes "5 7" --rpm "1000" --seeds "1 2" --out "$sf" "${short[@]}" > "$out/again.txt" 2>&1 ||
       { tail -5 "$out/again.txt"; fail "study again: failed"; }
     grep -q "4 runs: 4 finished before (kept), 0 to run" "$out/again.txt" || fail "study again: $(head -1 "$out/again.txt")"
     ;;
