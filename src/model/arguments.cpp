@@ -112,7 +112,7 @@ bool yes_no(const std::string &keyword, const std::string &text) {
 std::string choice(const std::string &keyword, const std::string &text, const std::vector<std::string> &allowed) {
   for (const std::string &word : allowed)
     if (text == word) return text;
-  refuse(keyword, "'" + text + "' is not allowed", "are " + list_text(allowed));
+  refuse(keyword, "'" + text + "' is not allowed", (allowed.size() == 1 ? "is " : "are ") + list_text(allowed));
 }
 
 std::string unknown_keyword(const std::string &keyword, const std::vector<std::string> &allowed) {

@@ -27,6 +27,16 @@ file(WRITE ${BAD_STL}/open.stl "solid open\nfacet normal 0 0 0\n outer loop\n  v
 file(WRITE ${BAD_STL}/flipped.stl "solid flipped\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nendsolid flipped\n")
 file(WRITE ${BAD_STL}/dented.stl "solid dented\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0.02 0\n  vertex 0.0033333333333333335 0.0033333333333333335 0.0033333333333333335\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0.02 0\n  vertex 0 0 0.02\n  vertex 0.0033333333333333335 0.0033333333333333335 0.0033333333333333335\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0.02\n  vertex 0.02 0 0\n  vertex 0.0033333333333333335 0.0033333333333333335 0.0033333333333333335\n endloop\nendfacet\nendsolid dented\n")
 file(WRITE ${BAD_STL}/cut.stl "solid cut\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0.02 0\n  vertex 0 0 0.02\n endloop\nendfacet\n")
+# A closed, consistently oriented tetrahedron (legs 0.02 m, d_eq 13.7 mm) at other scales: in
+# millimetres (legs 20 "m"), 5 times larger (wider than the rotary feed tube), 1000 times smaller.
+set(TETRA "solid tetra\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0.02 0\n  vertex 0.02 0 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0.02 0 0\n  vertex 0 0 0.02\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0 0 0\n  vertex 0 0 0.02\n  vertex 0 0.02 0\n endloop\nendfacet\nfacet normal 0 0 0\n outer loop\n  vertex 0.02 0 0\n  vertex 0 0.02 0\n  vertex 0 0 0.02\n endloop\nendfacet\nendsolid tetra\n")
+foreach(scale "mm|20" "wide|0.1" "tiny|0.00002")
+  string(REPLACE "|" ";" scale "${scale}")
+  list(GET scale 0 name)
+  list(GET scale 1 leg)
+  string(REPLACE "0.02" "${leg}" tetra "${TETRA}")
+  file(WRITE ${BAD_STL}/tetra_${name}.stl "${tetra}")
+endforeach()
 crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "speed_text|-var speed abc|impact_plate: variable speed: 'abc' is not a number. allowed is a number in (0, 200? m/s"
   "speed_negative|-var speed -25.2|impact_plate: variable speed: -25.2 is not allowed. allowed is in (0, 200? m/s"
@@ -68,6 +78,8 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "hull_word|-var hull maybe|particle.in: variable hull: 'maybe' is not allowed. allowed are yes, no"
   "single_sphere_size_metres|-var single_sphere_size 4|feed.in: variable single_sphere_size: 4 is not allowed. allowed is < 0.185336 m"
   "min_size_metres|-var min_size 2|feed.in: variable min_size: 2 is not allowed. allowed is < 0.185336 m"
+  "stl_millimetres|-var particle_stl ${BAD_STL}/tetra_mm.stl|particle.in: variable particle_stl: ${BAD_STL}/tetra_mm.stl makes a particle of d_eq 13.6557 m. allowed is d_eq < 0.15 m (half the width of the simulation box, 0.3 m). an STL in millimetres where metres belong is 1000 times too large"
+  "stl_tiny|-var particle_stl ${BAD_STL}/tetra_tiny.stl|particle.in: variable particle_stl: ${BAD_STL}/tetra_tiny.stl makes a particle of d_eq 1.36557e-05 m. allowed is d_eq >= 0.001 m (1 mm. the STL is read in metres)"
   "unknown_var|-var spead 30|variable 'spead' is not used by this deck. its variables are . the nearest is 'speed'. a driver that passes more variables than a deck reads gives -var unused_vars warn"
   "unknown_vars|-var rpm 1000 -var sede 2|variable 'rpm' is not used by this deck. its variables are . not used either: 'sede'"
   "unused_vars_mode|-var unused_vars maybe -var rpm 1000|variable unused_vars: 'maybe' is not allowed. allowed are error, warn")
@@ -117,7 +129,16 @@ crush_bad_deck_table(rotary input/rotary_impact/in.rotary_impact
   "v0|-var v0 -1|rotary_impact: variable v0: -1 is not allowed. allowed is 0 to 100 m/s"
   "binsize|-var binsize 0|rotary_impact: variable binsize: 0 is not allowed. allowed is > 0 m"
   "tend_before_fall|-var tend 0.05|rotary_impact: variable tend: 0.05 is not allowed: the clock starts at z0 (0.097941 s to the cone). allowed is > 0.097941 s"
-  "restart_missing|-var restart nowhere.restart|rotary_impact: variable restart: cannot read 'nowhere.restart'")
+  "restart_missing|-var restart nowhere.restart|rotary_impact: variable restart: cannot read 'nowhere.restart'"
+  "stl_wider_than_tube|-var particle_stl ${BAD_STL}/tetra_wide.stl|particle.in: variable particle_stl: ${BAD_STL}/tetra_wide.stl makes a particle of d_eq 0.0682784 m. allowed is d_eq < 0.04 m (the inner diameter of the feed tube). an STL in millimetres where metres belong is 1000 times too large"
+  "stl_millimetres|-var particle_stl ${BAD_STL}/tetra_mm.stl|particle.in: variable particle_stl: ${BAD_STL}/tetra_mm.stl makes a particle of d_eq 13.6557 m. allowed is d_eq < 0.04 m (the inner diameter of the feed tube)")
+# A ramp longer than the run: allowed (a start-up study), with a warning that rpm is never reached.
+add_test(NAME reliability.rotary.ramp_beyond_tend
+         COMMAND ${REFUSE} 0 "WARNING: rotary_impact: variable ramp: 2 s is longer than the run (tend 0.11 s): the rotor turns at 55 rev/min at tend, not at rpm 1000 rev/min. allowed (a start-up study), but nothing meets the rotor at rpm"
+                 ${CRUSH_EXE} -in input/rotary_impact/in.rotary_impact -log none -echo none -var ramp 2 -var tend 0.11
+                 -var breakage no -var out ${BAD_OUT}/rotary.ramp_beyond_tend
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(reliability.rotary.ramp_beyond_tend PROPERTIES TIMEOUT 120 LABELS bad_input)
 
 crush_bad_deck_table(stream input/stream/in.stream
   "rate|-var rate 0|stream: variable rate: 0 is not allowed. allowed is > 0 kg/s"
@@ -125,7 +146,9 @@ crush_bad_deck_table(stream input/stream/in.stream
   "rpm|-var rpm -5|stream: variable rpm: -5 is not allowed. allowed is in (0, 5000? rev/min"
   "z0|-var z0 0|stream: variable z0: 0 is not allowed. allowed is 0.075 to 0.3 m"
   "v_rest|-var v_rest -1|stream: variable v_rest: -1 is not allowed. allowed is 0 to 1 m/s"
-  "restart|-var restart out/stream/restart.interrupted|stream: variable restart: cannot read 'out/stream/restart.interrupted'. allowed is none or a restart file")
+  "restart|-var restart out/stream/restart.interrupted|stream: variable restart: cannot read 'out/stream/restart.interrupted'. allowed is none or a restart file"
+  "particle_stl|-var particle_stl ${BAD_STL}/tetra_wide.stl|stream: variable particle_stl: '${BAD_STL}/tetra_wide.stl' is not allowed. allowed is none"
+  "particle_sphere|-var particle sphere|stream: variable particle: 'sphere' is not allowed. allowed is polyhedron")
 
 # Deck lines (tests/reliability/in.bad_line completed by LINE; "\n" separates lines): our styles'
 # arguments, contact properties and the start checks of crush/feed.
