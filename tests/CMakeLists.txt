@@ -270,17 +270,23 @@ endforeach()
 add_test(NAME scene.rotary_breakage
          COMMAND ${SCENES}/scene_rotary_breakage.sh ${CRUSH_EXE} ${SCENE_OUT}/rotary_breakage)
 # The energy budget of the decks, recomputed from the component columns of the time series, closes
-# within 1 % at every row (docs/model.md §8; the plate deck within 1e-4): the plate deck (25.2 m/s, shape 5, seed 1; breakage
+# within 1e-4 at every row (docs/model.md §8): the plate deck (25.2 m/s, shape 5, seed 1; breakage
 # takes energy out of the contacts: e_fracture >= 0; the static plate does no work and the input is
-# the shot's kinetic energy 25.2^2/2 J/kg) and the rotary scene's quick preset (the rotor works).
+# the shot's kinetic energy 25.2^2/2 J/kg), the rotary scene's quick preset (the rotor works), and
+# the rotary scene at its recommended preset through the particle's landing on the rotor and the
+# first push of a pipe (seed 7: without velocity Verlet's offset of §8.1, 3.2e-4 at the landing).
 add_test(NAME scene.energy_budget.impact_plate
          COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.plate
                  input/impact_plate/in.impact_plate 1e-4 positive static:25.2 -var speed 25.2 -var shape 5
                  -var seed 1 -var series_dt 2e-6 -var dump_dt 1)
 add_test(NAME scene.energy_budget.rotary
          COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.rotary
-                 input/rotary_impact/in.rotary_impact 0.01 any moving -var fast 1 -var seed 1 -var tend 0.22
+                 input/rotary_impact/in.rotary_impact 1e-4 any moving -var fast 1 -var seed 1 -var tend 0.22
                  -var dump_dt 1 -var progress_dt 0.01)
+add_test(NAME scene.energy_budget.rotary_landing
+         COMMAND ${SCENES}/scene_energy_budget.sh ${CRUSH_EXE} ${SCENE_OUT}/energy_budget.rotary_landing
+                 input/rotary_impact/in.rotary_impact 1e-4 any moving -var preset recommended -var seed 7
+                 -var tend 0.14 -var dump_dt 1)
 # The rotary scene serially and on 2 ranks: the same energies and rotor work.
 add_test(NAME scene.rotary_serial_vs_mpi
          COMMAND ${SCENES}/scene_rotary_mpi.sh ${CRUSH_EXE} ${CMAKE_SOURCE_DIR}/scripts/mpirun ${SCENE_OUT}/rotary_mpi)

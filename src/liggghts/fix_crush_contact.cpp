@@ -15,11 +15,14 @@
 #include "pair.h"
 #include "memory.h"
 #include "modify.h"
+#include "fix_multisphere.h"
+#include "multisphere.h"
 #include "neighbor.h"
 #include "update.h"
 
 #include "model/arguments.h"
 #include "model/contact_law.h"
+#include "model/verlet_offset.h"
 #include "model/text.h"
 
 namespace LAMMPS_NS {
@@ -57,7 +60,7 @@ FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg)
   size_peratom_cols = 2;
   peratom_freq = 1;
   vector_flag = 1;
-  size_vector = 14;
+  size_vector = 15;
   global_freq = 1;
   extvector = 0;
   restart_global = 1;
@@ -107,6 +110,7 @@ int FixCrushContact::setmask() {
 // The first half of the velocity update has applied the contact forces of the last force pass:
 // their work on the bodies at the velocities now (docs/model.md §8).
 void FixCrushContact::post_integrate() {
+  step_dt_ = update->dt;  // the step whose velocity update the offset of f_ID[15] belongs to
   const double half_dt = 0.5 * update->dt;
   double **v = atom->v, **omega = atom->omega;
   for (int i = 0; i < atom->nlocal; ++i) {
@@ -137,6 +141,7 @@ void FixCrushContact::init() {
   if (update->dt != adapted_dt_) deck_dt_ = update->dt;  // a timestep command since we last set it
   if (update->dt != judged_dt_) lightest_mass_ = -1.0;    // judge the new timestep at setup
   if (dt_action_ == DtAction::follow) follower_.init("fix crush/contact");
+  multisphere_ = static_cast<FixMultisphere *>(modify->find_fix_style("multisphere", 0));
 }
 
 // Per-step values (per atom and the stored energy now) start from zero in every force pass.
@@ -278,6 +283,11 @@ void FixCrushContact::apply_timestep(double dt) {
 }
 
 double FixCrushContact::compute_vector(int n) {
+  if (n == 14) {
+    double total = 0.0, local = verlet_offset();
+    MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
+    return total;
+  }
   if (n == 2) return critical_time_;
   if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;
   if (n == 12 || n == 13) {
@@ -314,6 +324,43 @@ double FixCrushContact::compute_vector(int n) {
   double global = 0.0;
   MPI_Allreduce(&local, &global, 1, MPI_DOUBLE, n == 0 ? MPI_MAX : MPI_SUM, world);
   return global;
+}
+
+// This rank's share of velocity Verlet's offset of the kinetic energy at this full step (docs/model.md
+// §8.1): dt²/8·(|F|²/m + T·I⁻¹·T) of every body under the force and torque its last half update
+// applied, multisphere bodies from their total force and torque (summed in fix multisphere's final
+// integrate, kept until the next force pass), other spheres from their own (nve/sphere: I = 0.4·m·r²).
+double FixCrushContact::verlet_offset() const {
+  const double dt = step_dt_ > 0.0 ? step_dt_ : update->dt;
+  double local = 0.0;
+  if (multisphere_) {
+    Multisphere &data = multisphere_->data();
+    CustomValueTracker &prop = data.prop();
+    double **force = prop.getElementProperty<VectorContainer<double, 3>>("fcm")->begin();
+    double **torque = prop.getElementProperty<VectorContainer<double, 3>>("torque")->begin();
+    double **inertia = prop.getElementProperty<VectorContainer<double, 3>>("inertia")->begin();
+    double **axes[3] = {prop.getElementProperty<VectorContainer<double, 3>>("ex_space")->begin(),
+                        prop.getElementProperty<VectorContainer<double, 3>>("ey_space")->begin(),
+                        prop.getElementProperty<VectorContainer<double, 3>>("ez_space")->begin()};
+    for (int ibody = 0; ibody < data.n_body(); ++ibody) {
+      double principal[3];
+      for (int k = 0; k < 3; ++k) {
+        const double *e = axes[k][ibody];
+        principal[k] = torque[ibody][0] * e[0] + torque[ibody][1] * e[1] + torque[ibody][2] * e[2];
+      }
+      local += crush::contact::verlet_offset_translation(dt, force[ibody], data.mass(ibody)) +
+               crush::contact::verlet_offset_rotation(dt, principal, inertia[ibody]);
+    }
+  }
+  double **f = atom->f, **torque = atom->torque;
+  for (int i = 0; i < atom->nlocal; ++i) {
+    if (multisphere_ && multisphere_->belongs_to(i) >= 0) continue;
+    const double m = atom->rmass[i], r = atom->radius ? atom->radius[i] : 0.0;
+    const double moment = 0.4 * m * r * r, inertia[3] = {moment, moment, moment};
+    local += crush::contact::verlet_offset_translation(dt, f[i], m);
+    if (torque) local += crush::contact::verlet_offset_rotation(dt, torque[i], inertia);
+  }
+  return local;
 }
 
 void FixCrushContact::grow_arrays(int nmax) {

@@ -33,7 +33,9 @@
 // Birth overlaps (docs/model.md §3.6), f_ID[13..14]: contacts that a fragment sphere had at its
 // birth without carrying on a contact of its parent, counted in this run so far (they carry no
 // force at their birth overlap, so they create no energy), and the largest birth overlap relative
-// to the sphere's radius. Cumulative terms are kept in restart files with the wall work, and so are the deck's
+// to the sphere's radius. f_ID[15]: velocity Verlet's offset of the bodies' kinetic energy at this
+// full step, Σ dt²/8·(|F|²/m + T·I⁻¹·T) (J, docs/model.md §8.1): not energy, taken off the kinetic
+// energy in the budget. Cumulative terms are kept in restart files with the wall work, and so are the deck's
 // timestep and the last one the fix set (a resumed run adapts below the same ceiling).
 // t_c is computed at setup and whenever the lightest body changes; dt above dt_fraction·t_c warns
 // (or stops).
@@ -180,6 +182,9 @@ class FixCrushContact : public Fix {
   void judge_timestep(double mass, double density, int type, bool at_once);
   void apply_timestep(double dt);
   double lightest_body(double &density, int &type) const;
+  double verlet_offset() const;
+  class FixMultisphere *multisphere_ = nullptr;  // the deck's bodies, if it has any
+  double step_dt_ = -1.0;                          // the timestep of this step's velocity update
 
   double **contact_ = nullptr;
   static double *slot(double *slots, int k) { return slots + 1 + kSlotSize * k; }

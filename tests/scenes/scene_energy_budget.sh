@@ -1,7 +1,7 @@
 #!/bin/bash
 # Energy budget of a deck (docs/model.md §8), read from its timeseries.txt by column name, recomputed
 # here from its component columns rather than taken from the deck's own energy_residual:
-#  - at every row accounted = kinetic + potential + elastic + hysteresis + friction + (lost − created)
+#  - at every row accounted = kinetic − Verlet's offset + potential + elastic + hysteresis + friction + (lost − created)
 #    + fines, and |input − accounted| / input ≤ LIMIT (default 0.01); the deck's energy_residual
 #    (which sums the contacts' work W instead of its parts) agrees with it within 1e-6;
 #  - e_fracture = e_lost − e_created, and it is ≥ 0 when FRACTURE is "positive" (breakage takes
@@ -20,7 +20,7 @@ awk -v limit="$limit" -v fracture="$fracture" -v walls="$walls" "$by_name"'
   /^#/ { header(); next }
   { rows++
     input = field("e_input"); w = field("e_walls"); lost = field("e_lost"); created = field("e_created")
-    accounted = field("e_kinetic") + field("e_potential") + field("e_elastic") + field("e_hysteresis") + \
+    accounted = field("e_kinetic") - field("e_verlet") + field("e_potential") + field("e_elastic") + field("e_hysteresis") + \
                 field("e_friction") + lost - created + field("e_fines")
     r = abs(input - accounted) / input
     if (r > worst) { worst = r; at = field("time") }
