@@ -22,6 +22,7 @@ namespace {
 using tavares::Parameters;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kEtaBinMm = 1.0;  // the bins of η, as crush-post product's default (docs/model.md §7.4)
 
 std::string number(double value) { return number_text(value, 6); }
 
@@ -38,17 +39,30 @@ const std::vector<NumberColumn> &number_columns() {
       {"size_m", "a volume-equivalent diameter in metres in (0, 1] (e.g. 0.0185 for 18.5 mm)",
        [](double v) { return v > 0.0 && v <= 1.0; }},
       {"speed_m_per_s", "an impact speed in m/s in (0, 300]", [](double v) { return v > 0.0 && v <= 300.0; }},
+      {"rpm", "a rotor speed in rev/min in (0, 5000]", [](double v) { return v > 0.0 && v <= 5000.0; }},
       {"sieve_mm", "a sieve aperture in mm in (0, 1000]", [](double v) { return v > 0.0 && v <= 1000.0; }},
       {"passing_percent", "a cumulative mass % passing in [0, 100]", [](double v) { return v >= 0.0 && v <= 100.0; }},
       {"weight", "a weight >= 0 of the sieve's squared residual", [](double v) { return v >= 0.0 && v < 1e12; }},
       {"largest_mm", "the largest fragment's sieve size in mm, > 0", [](double v) { return v > 0.0 && v <= 1000.0; }},
       {"fraction_broken", "the fraction of particles that broke, in [0, 1]", [](double v) { return v >= 0.0 && v <= 1.0; }},
+      {"above_mm", "a size in mm in (0, 1000] above which above_percent of the mass lies",
+       [](double v) { return v > 0.0 && v <= 1000.0; }},
+      {"above_percent", "the mass % of the product above above_mm, in [0, 100]", [](double v) { return v >= 0.0 && v <= 100.0; }},
+      {"eta", "the maximum continuous crushing degree, in [0, 1]", [](double v) { return v >= 0.0 && v <= 1.0; }},
+      {"experiment_weight", "a weight > 0 of all the experiment's terms", [](double v) { return v > 0.0 && v < 1e12; }},
   };
   return columns;
 }
 
 const std::vector<std::string> &required_columns() {
-  static const std::vector<std::string> names = {"experiment", "shape", "speed_m_per_s", "sieve_mm", "passing_percent"};
+  static const std::vector<std::string> names = {"experiment", "shape", "sieve_mm", "passing_percent"};
+  return names;
+}
+
+// The fields that belong to an experiment, not to one of its sieves: the same on all its rows.
+const std::vector<std::string> &experiment_fields() {
+  static const std::vector<std::string> names = {"scene", "shape", "speed_m_per_s", "rpm", "mass_kg", "size_m", "largest_mm",
+                                                 "fraction_broken", "above_mm", "above_percent", "eta", "experiment_weight"};
   return names;
 }
 
@@ -85,7 +99,7 @@ void check_plausible(const std::string &path, const Experiment &e) {
   const double size_mm = 1e3 * std::cbrt(6.0 * mass / (M_PI * kLimestoneDensity));
   if (size_mm > 100.0)
     throw std::invalid_argument(at + "field mass_kg: " + number(mass) + " kg is a limestone particle of " + number(size_mm) +
-                                " mm (volume-equivalent), too large for the impact plate deck; likely a mass in g given "
+                                " mm (volume-equivalent), too large for the " + (e.scene == Scene::rotary ? std::string("rotary impact") : std::string("impact plate")) + " deck; likely a mass in g given "
                                 "as kg; allowed is the particle's mass in kg (e.g. 0.009 for 9 g)");
   double largest_sieve = 0.0;
   for (const Sieve &s : e.sieves) largest_sieve = std::max(largest_sieve, s.size_mm);
@@ -107,10 +121,13 @@ double shape_mass(int shape) {
   return masses[shape - 1];
 }
 
+std::string to_string(Scene scene) { return scene == Scene::rotary ? "rotary" : "plate"; }
+
 const std::string &experiment_columns() {
   static const std::string text =
-      "experiment,shape,speed_m_per_s,sieve_mm,passing_percent (required), mass_kg or size_m, weight, largest_mm, "
-      "fraction_broken (optional)";
+      "experiment,shape,sieve_mm,passing_percent (required), scene (plate or rotary, default plate), speed_m_per_s "
+      "(plate rows) or rpm (rotary rows), mass_kg or size_m, weight, largest_mm, fraction_broken, above_mm and "
+      "above_percent, eta, experiment_weight (optional)";
   return text;
 }
 
@@ -124,6 +141,8 @@ const csv::Columns &experiment_file_columns() {
       c.names.push_back({name});
       c.required.push_back(true);
     }
+    c.names.push_back({"scene"});
+    c.required.push_back(false);
     for (const NumberColumn &n : number_columns())
       if (std::find(required_columns().begin(), required_columns().end(), n.name) == required_columns().end()) {
         c.names.push_back({n.name});
@@ -169,8 +188,11 @@ class ExperimentsReader {
     }
     check_same_per_experiment(r, it->second, row);
     Experiment &e = experiments_[it->second];
-    if (added) read_shape(r, row["shape"], e);
-    read_numbers(r, added, row, e);
+    if (added) {
+      read_scene(r, row, e);
+      read_shape(r, row["shape"], e);
+    }
+    read_numbers(r, row, e);
   }
 
   std::vector<Experiment> finish() {
@@ -183,12 +205,12 @@ class ExperimentsReader {
   // Fields of the experiment: the same text on every row of it (optional numbers may be left
   // empty on all but one row).
   void check_same_per_experiment(const RowReader &r, std::size_t experiment, const std::map<std::string, std::string> &row) {
-    for (const std::string key : {"shape", "speed_m_per_s", "mass_kg", "size_m", "largest_mm", "fraction_broken"}) {
+    for (const std::string &key : experiment_fields()) {
       if (!row.count(key)) continue;
       const std::string &text = row.at(key);
       const auto seen = first_.find({experiment, key});
       if (seen == first_.end()) {
-        if (!text.empty() || key == "shape" || key == "speed_m_per_s") first_[{experiment, key}] = {text, r.line};
+        if (!text.empty() || key == "shape" || key == "scene") first_[{experiment, key}] = {text, r.line};
       } else if (!text.empty() && text != seen->second.first) {
         r.fail(key, "'" + text + "' differs from '" + seen->second.first + "' on line " + std::to_string(seen->second.second) +
                         " of experiment " + row.at("experiment") + "; allowed is one value per experiment");
@@ -196,10 +218,29 @@ class ExperimentsReader {
     }
   }
 
-  void read_numbers(const RowReader &r, bool first_row, std::map<std::string, std::string> &row, Experiment &e) const {
+  // The scene (empty: plate) and its speed: speed_m_per_s for the plate, rpm for the rotary tester.
+  static void read_scene(const RowReader &r, std::map<std::string, std::string> &row, Experiment &e) {
+    const std::string scene = row.count("scene") ? row["scene"] : "";
+    if (scene == "rotary") e.scene = Scene::rotary;
+    else if (scene.empty() || scene == "plate") e.scene = Scene::plate;
+    else r.fail("scene", "'" + scene + "' is not allowed; allowed are plate (the impact plate, the default) and rotary (the rotary impact tester)");
+    const std::string own = e.scene == Scene::plate ? "speed_m_per_s" : "rpm";
+    const std::string other = e.scene == Scene::plate ? "rpm" : "speed_m_per_s";
+    const auto given = [&](const std::string &key) { return row.count(key) && !row[key].empty(); };
+    if (given(other))
+      r.fail(other, "'" + row[other] + "' given for a " + to_string(e.scene) + " experiment; allowed is " + own + " for " +
+                        to_string(e.scene) + " rows and " + other + " for " +
+                        (e.scene == Scene::plate ? "rotary" : "plate") + " rows (leave it empty)");
+    if (!given(own))
+      r.fail(own, "missing for the " + to_string(e.scene) + " experiment " + e.name + "; allowed is " +
+                      number_column(own).allowed + " on its first row");
+    if (e.scene == Scene::plate) e.speed = r.number(number_column(own), row[own]);
+    else e.rpm = r.number(number_column(own), row[own]);
+  }
+
+  void read_numbers(const RowReader &r, std::map<std::string, std::string> &row, Experiment &e) const {
     const auto given = [&](const std::string &key) { return row.count(key) && !row[key].empty(); };
     const auto number = [&](const std::string &key) { return r.number(number_column(key), row[key]); };
-    if (first_row) e.speed = number("speed_m_per_s");
     if (given("mass_kg")) e.mass_kg = number("mass_kg");
     if (given("size_m")) {
       const double d = number("size_m");
@@ -207,6 +248,10 @@ class ExperimentsReader {
     }
     if (given("largest_mm")) e.largest_mm = number("largest_mm");
     if (given("fraction_broken")) e.fraction_broken = number("fraction_broken");
+    if (given("above_mm")) e.above_mm = number("above_mm");
+    if (given("above_percent")) e.above_percent = number("above_percent");
+    if (given("eta")) e.eta = number("eta");
+    if (given("experiment_weight")) e.weight = number("experiment_weight");
     Sieve s;
     s.size_mm = number("sieve_mm");
     s.passing = number("passing_percent");
@@ -220,6 +265,12 @@ class ExperimentsReader {
   }
 
   void check_experiment(Experiment &e) const {
+    check_sieve_order(e);
+    if (e.above_mm.has_value() != e.above_percent.has_value())
+      throw std::invalid_argument(csv::where(path_, e.line) + "field " + (e.above_mm ? "above_percent" : "above_mm") +
+                                  ": missing for experiment " + e.name + ", which gives " +
+                                  (e.above_mm ? "above_mm" : "above_percent") +
+                                  "; allowed is both (the mass % above a size) or neither");
     std::sort(e.sieves.begin(), e.sieves.end(), [](const Sieve &a, const Sieve &b) { return a.size_mm < b.size_mm; });
     for (std::size_t i = 1; i < e.sieves.size(); ++i)
       if (e.sieves[i].passing < e.sieves[i - 1].passing)
@@ -232,6 +283,20 @@ class ExperimentsReader {
       throw std::invalid_argument(csv::where(path_, e.line) + "field mass_kg: missing for the STL particle of experiment " + e.name +
                                   "; allowed is a mass_kg or size_m column with a value on one of its rows");
     check_plausible(path_, e);
+  }
+
+  // The sieves in the file's order: all increasing or all decreasing (a sieve table read from
+  // either end); a row out of that order is named.
+  void check_sieve_order(const Experiment &e) const {
+    if (e.sieves.size() < 3) return;
+    const bool up = e.sieves[1].size_mm > e.sieves[0].size_mm;
+    for (std::size_t i = 2; i < e.sieves.size(); ++i)
+      if ((e.sieves[i].size_mm > e.sieves[i - 1].size_mm) != up)
+        throw std::invalid_argument(csv::where(path_, e.sieves[i].line) + "field sieve_mm: " + number(e.sieves[i].size_mm) +
+                                    " mm after " + number(e.sieves[i - 1].size_mm) + " mm (line " +
+                                    std::to_string(e.sieves[i - 1].line) + ") breaks the " +
+                                    (up ? "increasing" : "decreasing") + " order of experiment " + e.name +
+                                    "'s sieves; allowed is its sieves sorted, increasing or decreasing");
   }
 
   const std::string &path_;
@@ -401,6 +466,20 @@ RunResult run_result(const Ledger &ledger, const std::vector<Sieve> &sieves, Siz
     if (!p.fines) r.largest_mm = std::max(r.largest_mm, p.size_mm);
   r.broken = ledger.rows.size() > 1 ||
              std::any_of(ledger.rows.begin(), ledger.rows.end(), [](const LedgerRow &row) { return row.kind == LedgerKind::fines; });
+  std::vector<double> bin_mass;
+  for (const SizeBin &b : size_bins(pieces, kEtaBinMm, total)) bin_mass.push_back(b.mass_kg);
+  r.eta = total > 0.0 ? max_continuous_run(bin_mass).mass_kg / total : 0.0;
+  return r;
+}
+
+RunResult run_result(const Ledger &ledger, const Experiment &experiment, SizeDefinition size) {
+  RunResult r = run_result(ledger, experiment.sieves, size);
+  if (experiment.above_mm) {
+    const std::vector<Piece> pieces = ledger_pieces(ledger, size);
+    double total = 0.0;
+    for (const Piece &p : pieces) total += p.mass_kg;
+    r.above_percent = 100.0 - percent_passing(pieces, *experiment.above_mm, total);
+  }
   return r;
 }
 
@@ -415,6 +494,8 @@ Simulated mean_of_runs(const std::vector<RunResult> &runs) {
     for (std::size_t i = 0; i < n; ++i) s.passing[i] += r.passing.at(i) / runs.size();
     s.largest_mm += r.largest_mm / runs.size();
     s.fraction_broken += (r.broken ? 1.0 : 0.0) / runs.size();
+    s.above_percent += r.above_percent / runs.size();
+    s.eta += r.eta / runs.size();
   }
   if (runs.size() > 1)
     for (const RunResult &r : runs)
@@ -430,26 +511,25 @@ Residuals residuals(const std::vector<Experiment> &experiments, const std::vecto
   for (std::size_t e = 0; e < experiments.size(); ++e) {
     const Experiment &x = experiments[e];
     const Simulated &s = simulated.at(e);
+    // One term: residual d with weight w, times the experiment's weight.
+    const auto term = [&](double d, double w) {
+      sum += x.weight * w * d * d;
+      weight += x.weight * w;
+      return d;
+    };
     std::vector<double> per_sieve;
-    for (std::size_t i = 0; i < x.sieves.size(); ++i) {
-      const double d = s.passing.at(i) - x.sieves[i].passing;
-      per_sieve.push_back(d);
-      sum += x.sieves[i].weight * d * d;
-      weight += x.sieves[i].weight;
-    }
+    for (std::size_t i = 0; i < x.sieves.size(); ++i) per_sieve.push_back(term(s.passing.at(i) - x.sieves[i].passing, x.sieves[i].weight));
     r.sieve.push_back(per_sieve);
     r.largest.push_back(kNaN);
     r.broken.push_back(kNaN);
-    if (x.largest_mm && weights.largest > 0.0) {
-      r.largest.back() = 100.0 * (s.largest_mm - *x.largest_mm) / *x.largest_mm;
-      sum += weights.largest * r.largest.back() * r.largest.back();
-      weight += weights.largest;
-    }
-    if (x.fraction_broken && weights.broken > 0.0) {
-      r.broken.back() = 100.0 * (s.fraction_broken - *x.fraction_broken);
-      sum += weights.broken * r.broken.back() * r.broken.back();
-      weight += weights.broken;
-    }
+    r.above.push_back(kNaN);
+    r.eta.push_back(kNaN);
+    if (x.largest_mm && weights.largest > 0.0)
+      r.largest.back() = term(100.0 * (s.largest_mm - *x.largest_mm) / *x.largest_mm, weights.largest);
+    if (x.fraction_broken && weights.broken > 0.0)
+      r.broken.back() = term(100.0 * (s.fraction_broken - *x.fraction_broken), weights.broken);
+    if (x.above_percent && weights.above > 0.0) r.above.back() = term(s.above_percent - *x.above_percent, weights.above);
+    if (x.eta && weights.eta > 0.0) r.eta.back() = term(100.0 * (s.eta - *x.eta), weights.eta);
   }
   if (!(weight > 0.0)) throw std::invalid_argument("objective: every weight is 0; give at least one sieve a weight > 0");
   r.objective = sum / weight;
@@ -669,7 +749,8 @@ class VariantFit {
     for (const std::vector<double> &u : points) {
       candidates.push_back(parameters_at(u));
       for (std::size_t e = 0; e < experiments_.size(); ++e)
-        for (int seed = 1; seed <= options_.seeds; ++seed) requests.push_back({e, seed, candidates.back(), variant_});
+        for (int seed = options_.first_seed; seed < options_.first_seed + options_.seeds; ++seed)
+          requests.push_back({e, seed, candidates.back(), variant_});
     }
     const std::vector<RunResult> results = runner_(requests);
     if (results.size() != requests.size()) throw std::runtime_error("dem fit: the runner returned a wrong number of results");

@@ -1,7 +1,9 @@
 // DEM calibration of the Tavares breakage model (docs/calibration.md, "DEM fit"): the breakage
-// parameters that make the simulated impact plate reproduce a user's own impact tests.
-//  - the experiments file: one row per sieve of an experiment (particle shape, mass, impact speed,
-//    cumulative % passing; optionally the largest fragment and the fraction broken);
+// parameters that make the simulated testers (impact plate, rotary impact tester) reproduce a
+// user's own tests.
+//  - the experiments file: one row per sieve of an experiment (scene, particle shape, mass, impact
+//    speed or rotor speed, cumulative % passing; optionally the largest fragment, the mass % above
+//    a size, η, the fraction broken, and the experiment's weight);
 //  - the free parameters with their bounds, and the discrete model choices (variants);
 //  - the objective: the weighted mean of squared differences between simulated (mean over seeds)
 //    and measured % passing at every sieve, plus optional terms for the largest fragment and the
@@ -35,15 +37,25 @@ struct Sieve {
   int line = 0;
 };
 
+// The tester an experiment was made on: the impact plate (input/impact_plate) or the rotary
+// impact tester (input/rotary_impact).
+enum class Scene { plate, rotary };
+std::string to_string(Scene scene);
+
 struct Experiment {
   std::string name;
+  Scene scene = Scene::plate;
   int shape = 0;          // particle 1..7 of docs/model.md §4, or 0 for an STL file
   std::string stl;        // the STL file when shape == 0
   double mass_kg = 0.0;   // the particle's mass; 0: the shape's own mass of docs/model.md §4
-  double speed = 0.0;     // impact speed, m/s
+  double speed = 0.0;     // plate: impact speed, m/s
+  double rpm = 0.0;       // rotary: rotor speed, rev/min
   std::vector<Sieve> sieves;  // by increasing size
   std::optional<double> largest_mm;       // largest fragment (sieve size), mm
   std::optional<double> fraction_broken;  // fraction of the particles tested that broke, 0..1
+  std::optional<double> above_mm, above_percent;  // mass % of the product above a size
+  std::optional<double> eta;              // maximum continuous crushing degree η (docs/model.md §7.4), 0..1
+  double weight = 1.0;    // of all its terms in the objective (> 0)
   int line = 0;           // its first row
 };
 
@@ -54,8 +66,10 @@ double shape_mass(int shape);
 const std::string &experiment_columns();
 
 // Reads an experiments file (CSV, header line, '#' comments; docs/calibration.md). Rows of one
-// experiment share its name and must agree on shape, mass/size, speed, largest and fraction
-// broken; % passing must not fall as the sieve grows. Throws std::invalid_argument
+// experiment share its name and must agree on scene, shape, mass/size, speed or rpm, and the
+// per-experiment measures; a row without scene (or a file without the column) is a plate row;
+// plate rows give speed_m_per_s, rotary rows rpm; its sieves come in increasing (or decreasing)
+// order and % passing must not fall as the sieve grows. Throws std::invalid_argument
 // "PATH:LINE: field NAME: ...; allowed is ..." on the first bad row, naming the line and field.
 std::vector<Experiment> read_experiments(const std::string &path);
 
@@ -105,24 +119,31 @@ std::string breakage_include(const tavares::Parameters &p, const Variant &varian
 
 // ---- runs and the objective -----------------------------------------------------------------
 
-// What one simulated impact gives: % passing at the experiment's sieves, the largest body
-// (sieve size, mm, 0 when all is fines) and whether the particle broke.
+// What one simulated test gives: % passing at the experiment's sieves, the largest body (sieve
+// size, mm, 0 when all is fines), whether the particle broke, the mass % above the experiment's
+// above_mm (0 when it gives none) and η (1 mm bins of the same sizes).
 struct RunResult {
   std::vector<double> passing;
   double largest_mm = 0.0;
   bool broken = false;
+  double above_percent = 0.0;
+  double eta = 0.0;
 };
 
 // The measures of a run's ledger at these sieves (sizes by `size`, default sieve size as a
 // laboratory sieve measures). Broken: more than one row, or a fines row.
 RunResult run_result(const Ledger &ledger, const std::vector<Sieve> &sieves,
                      SizeDefinition size = SizeDefinition::d_sieve);
+// The same with the experiment's other measures (above_mm).
+RunResult run_result(const Ledger &ledger, const Experiment &experiment, SizeDefinition size = SizeDefinition::d_sieve);
 
 // The mean over seeds of one experiment's runs, with the standard deviation of % passing.
 struct Simulated {
   std::vector<double> passing, passing_sd;
   double largest_mm = 0.0;
   double fraction_broken = 0.0;
+  double above_percent = 0.0;
+  double eta = 0.0;
   int runs = 0;
 };
 Simulated mean_of_runs(const std::vector<RunResult> &runs);
@@ -132,15 +153,19 @@ struct ObjectiveWeights {
   // seeds jumps by tens of % when a seed's largest piece breaks or not
   double largest = 0.1;
   double broken = 1.0;   // weight of (100 (f_sim − f))², when the experiment gives f
+  double above = 1.0;    // weight of (A_sim − A)² (% points), when the experiment gives A above a size
+  double eta = 1.0;      // weight of (100 (η_sim − η))², when the experiment gives η
 };
 
 // Residuals in percentage points: per sieve P_sim − P (%), per experiment the largest fragment
-// 100 (L_sim − L)/L and the fraction broken 100 (f_sim − f) (NaN where not measured), and the
-// objective J = Σ w r² / Σ w over all of them (sieve weights, then the ObjectiveWeights).
+// 100 (L_sim − L)/L, the fraction broken 100 (f_sim − f), the mass % above a size A_sim − A and
+// η 100 (η_sim − η) (NaN where not measured), and the objective J = Σ W w r² / Σ W w over all of
+// them (W the experiment's weight, w the sieve weights, then the ObjectiveWeights): plate and
+// rotary experiments fitted jointly.
 struct Residuals {
   double objective = 0.0;
   std::vector<std::vector<double>> sieve;
-  std::vector<double> largest, broken;
+  std::vector<double> largest, broken, above, eta;
 };
 Residuals residuals(const std::vector<Experiment> &experiments, const std::vector<Simulated> &simulated,
                     const ObjectiveWeights &weights);
@@ -167,7 +192,8 @@ struct Evaluation {
 struct FitOptions {
   tavares::Parameters base;        // fixed values; the free ones start from here
   std::vector<FreeParameter> free;  // may be empty: the base is evaluated once
-  int seeds = 3;                    // seeds 1..seeds per experiment and candidate
+  int seeds = 3;                    // seeds first_seed.. first_seed + seeds − 1 per experiment and candidate
+  int first_seed = 1;
   int budget = 30;                  // most candidates evaluated, the design's included
   // Stage 1: the start plus `design` points of a Halton sequence over the search box, all asked
   // of the runner in one batch (-1: 4 per free parameter); stage 2: the local optimiser from the

@@ -11,6 +11,7 @@
 #include <regex>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
 
 namespace crush::calibration::dem {
 namespace {
@@ -64,24 +65,32 @@ std::pair<std::string, std::string> parse_deck_var(const std::string &text) {
   if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
     throw std::invalid_argument("--deck-var " + text + ": allowed is NAME=VALUE (a -var of the plate deck, e.g. min_size=3e-3)");
   const std::string name = text.substr(0, eq);
-  for (const std::string reserved : {"speed", "shape", "shape_file", "particle_stl", "seed", "out", "t10_norm", "inherited", "progeny"})
+  for (const std::string reserved : {"speed", "rpm", "shape", "shape_file", "particle_stl", "seed", "out", "t10_norm", "inherited",
+                                     "progeny", "preset", "breakage_file"})
     if (name == reserved)
       throw std::invalid_argument("--deck-var " + text + ": " + name +
-                                  " is set by crush-calibrate itself (from the experiments file, the seeds and the variants)");
+                                  " is set by crush-calibrate itself (from the experiments file, the seeds, the variants, "
+                                  "--preset and the candidates)");
   if (name.rfind("tav_", 0) == 0)
     throw std::invalid_argument("--deck-var " + text + ": the breakage parameters are given by --set and --fit, not as deck variables");
   return {name, text.substr(eq + 1)};
 }
 
-std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include) {
-  static const std::regex line(R"((^|\n)[ \t]*include[ \t]+(\$\{crush_root\}/)?input/common/breakage\.in[ \t]*(#[^\n]*)?(\n|$))");
-  std::smatch m;
-  if (!std::regex_search(deck_text, m, line))
-    throw std::invalid_argument(deck_name + ": no line 'include input/common/breakage.in'; the DEM fit puts its parameters "
-                                "right after it (use the impact plate deck or a deck that includes that file)");
-  const std::size_t end = static_cast<std::size_t>(m.position(0) + m.length(0));
-  const bool newline = m.str(4) == "\n";
-  return deck_text.substr(0, end) + (newline ? "" : "\n") + "include " + include + "\n" + deck_text.substr(end);
+DeckVar parse_scene_deck_var(const std::string &text) {
+  DeckVar v;
+  std::string rest = text;
+  const auto colon = text.find(':');
+  if (colon != std::string::npos && colon < text.find('=')) {
+    const std::string scene = text.substr(0, colon);
+    if (scene == "plate") v.scene = Scene::plate;
+    else if (scene == "rotary") v.scene = Scene::rotary;
+    else
+      throw std::invalid_argument("--deck-var " + text + ": '" + scene + "' is no scene; allowed is NAME=VALUE (every deck) or " +
+                                  "plate:NAME=VALUE, rotary:NAME=VALUE (one deck)");
+    rest = text.substr(colon + 1);
+  }
+  std::tie(v.name, v.value) = parse_deck_var(rest);
+  return v;
 }
 
 std::string feed_with_progeny(const std::string &feed_text, const std::string &family) {
@@ -121,44 +130,58 @@ std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment 
   return vars;
 }
 
-PlateRunner::PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, std::string cache)
-    : deck_(std::move(deck)), experiments_(std::move(experiments)), cache_(fs::absolute(cache).string()) {
-  if (deck_.liggghts.empty() || !fs::exists(deck_.liggghts))
-    throw std::invalid_argument("--liggghts " + deck_.liggghts + ": no such executable (build liggghts-crush first)");
-  deck_.liggghts = fs::absolute(deck_.liggghts).string();
-  deck_.root = fs::absolute(deck_.root).string();
-  const std::string deck_path = fs::path(deck_.deck).is_absolute() ? deck_.deck : deck_.root + "/" + deck_.deck;
-  if (!fs::exists(deck_path))
-    throw std::invalid_argument("--deck " + deck_.deck + ": not found under --root " + deck_.root +
-                                " (give --root: the folder that holds input/)");
-  deck_text_ = read_text(deck_path);
-  deck_with_include(deck_text_, deck_.deck, "check");  // refuses a deck without the include line
-  feed_text_ = read_text(deck_.root + "/input/common/feed.in");
+TesterRunner::TesterRunner(TesterDecks decks, std::vector<Experiment> experiments, std::string cache)
+    : decks_(std::move(decks)), experiments_(std::move(experiments)), cache_(fs::absolute(cache).string()) {
+  if (decks_.liggghts.empty() || !fs::exists(decks_.liggghts))
+    throw std::invalid_argument("--liggghts " + decks_.liggghts + ": no such executable (build liggghts-crush first)");
+  decks_.liggghts = fs::absolute(decks_.liggghts).string();
+  decks_.root = fs::absolute(decks_.root).string();
+  for (const Experiment &e : experiments_) {
+    if (deck_text_.count(e.scene)) continue;
+    const std::string &deck = decks_.deck(e.scene);
+    const std::string deck_path = fs::path(deck).is_absolute() ? deck : decks_.root + "/" + deck;
+    if (!fs::exists(deck_path))
+      throw std::invalid_argument("--" + std::string(e.scene == Scene::rotary ? "rotary-deck " : "deck ") + deck +
+                                  ": not found under --root " + decks_.root + " (give --root: the folder that holds input/)");
+    deck_text_[e.scene] = read_text(deck_path);
+  }
+  feed_text_ = read_text(decks_.root + "/input/common/feed.in");
   feed_passes_progeny_ = feed_text_.find("${progeny}") != std::string::npos;
   // The decks take a particle file as particle_stl (input/common/particle.in) or, before that
   // variable, as shape_file.
-  const std::string particle_in = read_text(deck_.root + "/input/common/particle.in");
+  const std::string particle_in = read_text(decks_.root + "/input/common/particle.in");
   const std::string stl_var = particle_in.find("${particle_stl}") != std::string::npos ? "particle_stl" : "shape_file";
-  for (const Experiment &e : experiments_) particle_vars_.push_back(particle_vars(e, deck_.root, cache_ + "/particles", stl_var));
+  for (const Experiment &e : experiments_) particle_vars_.push_back(particle_vars(e, decks_.root, cache_ + "/particles", stl_var));
 }
 
-std::string PlateRunner::key(const RunRequest &r) const {
+// The -var options of the experiment's deck besides the particle's, seed and out.
+std::vector<std::pair<std::string, std::string>> TesterRunner::deck_vars(const Experiment &e) const {
+  std::vector<std::pair<std::string, std::string>> vars;
+  if (e.scene == Scene::plate) vars.emplace_back("speed", number_text(e.speed));
+  else vars.emplace_back("rpm", number_text(e.rpm));
+  for (const DeckVar &v : decks_.vars)
+    if (!v.scene || *v.scene == e.scene) vars.emplace_back(v.name, v.value);
+  vars.emplace_back("preset", decks_.preset);
+  return vars;
+}
+
+std::string TesterRunner::key(const RunRequest &r) const {
   const Experiment &e = experiments_.at(r.experiment);
-  std::string k = "liggghts " + deck_.liggghts + "\ndeck " + deck_.deck + " " + text_hash(deck_text_) + "\n";
-  k += "speed " + number_text(e.speed) + "\nseed " + std::to_string(r.seed) + "\nmass " + number_text(e.mass_kg) + "\n";
+  std::string k = "liggghts " + decks_.liggghts + "\ndeck " + decks_.deck(e.scene) + " " + text_hash(deck_text_.at(e.scene)) + "\n";
+  k += "seed " + std::to_string(r.seed) + "\nmass " + number_text(e.mass_kg) + "\n";
   for (const auto &[n, v] : particle_vars_.at(r.experiment)) k += "var " + n + " " + (n == "shape_file" || n == "particle_stl" ? text_hash(read_text(v)) : v) + "\n";
-  for (const auto &[n, v] : deck_.vars) k += "var " + n + " " + v + "\n";
+  for (const auto &[n, v] : deck_vars(e)) k += "var " + n + " " + v + "\n";
   k += breakage_include(r.parameters, r.variant);
   if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) k += "feed " + text_hash(feed_text_) + "\n";
   return k;
 }
 
-std::string PlateRunner::folder(const RunRequest &r) const {
+std::string TesterRunner::folder(const RunRequest &r) const {
   return cache_ + "/runs/" + r.variant.tag() + "/" + file_name(experiments_.at(r.experiment).name) + "-seed" +
          std::to_string(r.seed) + "-" + text_hash(key(r));
 }
 
-RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
+RunResult TesterRunner::run(const RunRequest &r, bool *cached) const {
   const Experiment &e = experiments_.at(r.experiment);
   const std::string k = key(r);
   const std::string dir = folder(r);
@@ -172,34 +195,33 @@ RunResult PlateRunner::run(const RunRequest &r, bool *cached) const {
                           breakage_include(r.parameters, r.variant,
                                            {"Breakage parameters of one candidate of crush-calibrate dem (docs/calibration.md)",
                                             r.variant.label()}));
-    std::string deck_text = deck_with_include(deck_text_, deck_.deck, dir + "/breakage.in");
+    std::string deck_text = deck_text_.at(e.scene);
     if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) {
       static const std::regex feed_include(R"((^|\n)([ \t]*include[ \t]+)(\$\{crush_root\}/)?input/common/feed\.in)");
       if (!std::regex_search(deck_text, feed_include))
-        throw std::invalid_argument(deck_.deck + ": no line 'include input/common/feed.in', so the progeny family cannot be set");
+        throw std::invalid_argument(decks_.deck(e.scene) + ": no line 'include input/common/feed.in', so the progeny family cannot be set");
       write_text_atomically(dir + "/feed.in", feed_with_progeny(feed_text_, tavares::to_string(r.variant.progeny)));
       deck_text = std::regex_replace(deck_text, feed_include, "$1$2" + dir + "/feed.in");
     }
     write_text_atomically(dir + "/in.deck", deck_text);
-    std::vector<std::string> argv = {deck_.liggghts, "-in", dir + "/in.deck", "-log", dir + "/log.liggghts",
-                                     "-screen", dir + "/screen.txt", "-var", "speed", number_text(e.speed),
-                                     "-var", "seed", std::to_string(r.seed), "-var", "out", dir};
+    std::vector<std::string> argv = {decks_.liggghts, "-in", dir + "/in.deck", "-log", dir + "/log.liggghts",
+                                     "-screen", dir + "/screen.txt", "-var", "seed", std::to_string(r.seed),
+                                     "-var", "out", dir, "-var", "breakage_file", dir + "/breakage.in"};
     for (const auto &[n, v] : particle_vars_.at(r.experiment)) argv.insert(argv.end(), {"-var", n, v});
-    for (const auto &[n, v] : deck_.vars) argv.insert(argv.end(), {"-var", n, v});
-    argv.insert(argv.end(), {"-var", "preset", "full"});  // unless --deck-var preset=... said otherwise
-    const int status = run_program(argv, deck_.root);
+    for (const auto &[n, v] : deck_vars(e)) argv.insert(argv.end(), {"-var", n, v});
+    const int status = run_program(argv, decks_.root);
     if (status != 0 || !fs::exists(dir + "/ledger.csv")) {
       const std::string error = error_line(dir + "/log.liggghts");
-      throw std::runtime_error("the plate run in " + dir + " failed (exit status " + std::to_string(status) + "; see " + dir +
+ throw std::runtime_error("the " + to_string(e.scene) + " run in " + dir + " failed (exit status " + std::to_string(status) + "; see " + dir +
                                "/log.liggghts" + (error.empty() ? "" : ": " + error) + ")");
     }
     write_text_atomically(dir + "/done", k);
   }
   const Ledger ledger = read_ledger(dir + "/ledger.csv");
   if (ledger.header.status == "running" || ledger.header.find("interrupted") || ledger.header.find("failed"))
-    throw std::runtime_error("the plate run in " + dir + " did not finish: its ledger " + dir +
+    throw std::runtime_error("the " + to_string(e.scene) + " run in " + dir + " did not finish: its ledger " + dir +
                              "/ledger.csv says status=running (see " + dir + "/log.liggghts); remove the folder to run it again");
-  return run_result(ledger, e.sieves, deck_.size);
+  return run_result(ledger, e, decks_.size);
 }
 
 }  // namespace crush::calibration::dem

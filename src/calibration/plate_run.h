@@ -1,10 +1,11 @@
-// Runs of the impact plate deck (input/impact_plate/in.impact_plate) for the DEM calibration
-// (docs/calibration.md, "DEM fit"): one run per (candidate parameters, variant, experiment, seed).
-// Each run has its own folder under the cache, named by a hash of everything that decides it
-// (deck text, breakage include, -var options, particle file). The folder holds
-//   in.deck       the deck with `include <folder>/breakage.in` right after its
-//                 `include input/common/breakage.in`
-//   breakage.in   the candidate's parameters (calibration_dem.h: breakage_include)
+// Runs of the testers' decks (input/impact_plate/in.impact_plate, input/rotary_impact/in.rotary_impact)
+// for the DEM calibration (docs/calibration.md, "DEM fit"): one run per (candidate parameters,
+// variant, experiment, seed), the experiment's scene choosing the deck. Each run has its own
+// folder under the cache, named by a hash of everything that decides it (deck text, breakage
+// include, preset, -var options, particle file). The folder holds
+//   in.deck       the deck (a copy; with feed.in's replacement below)
+//   breakage.in   the candidate's parameters (calibration_dem.h: breakage_include), read by the
+//                 deck as -var breakage_file (input/common/breakage.in)
 //   feed.in       only for a progeny other than linear while input/common/feed.in does not pass
 //                 `progeny ${progeny}` to the breakage fix: a copy of it with `progeny FAMILY` on
 //                 the fix line, which in.deck includes instead
@@ -18,29 +19,37 @@
 
 #include "calibration/calibration_dem.h"
 
+#include <map>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 namespace crush::calibration::dem {
 
-struct PlateDeck {
-  std::string liggghts;  // the liggghts-crush executable
-  std::string deck = "input/impact_plate/in.impact_plate";
-  std::string root = ".";  // folder the deck's includes are relative to (the repository root)
-  std::vector<std::pair<std::string, std::string>> vars;  // further -var NAME VALUE
-  SizeDefinition size = SizeDefinition::d_sieve;
+// A further -var of the decks: for every scene, or (SCENE:NAME=VALUE) for one.
+struct DeckVar {
+  std::optional<Scene> scene;
+  std::string name, value;
 };
 
-// "NAME=VALUE" -> {NAME, VALUE}; refuses the variables the runner sets itself (speed, shape,
-// shape_file, particle_stl, seed, out, t10_norm, inherited, progeny) and the breakage
-// parameters (which go through breakage.in).
-std::pair<std::string, std::string> parse_deck_var(const std::string &text);
+struct TesterDecks {
+  std::string liggghts;  // the liggghts-crush executable
+  std::string plate = "input/impact_plate/in.impact_plate";
+  std::string rotary = "input/rotary_impact/in.rotary_impact";
+  std::string root = ".";  // folder the deck's includes are relative to (the repository root)
+  std::string preset = "recommended";  // -var preset (input/common/preset.in)
+  std::vector<DeckVar> vars;  // further -var NAME VALUE
+  SizeDefinition size = SizeDefinition::d_sieve;
+  const std::string &deck(Scene scene) const { return scene == Scene::rotary ? rotary : plate; }
+};
 
-// The deck text with `include INCLUDE` inserted after its `include input/common/breakage.in`
-// line (or `include ${crush_root}/input/common/breakage.in`); throws std::invalid_argument naming
-// the deck when it has no such line.
-std::string deck_with_include(const std::string &deck_text, const std::string &deck_name, const std::string &include);
+// "NAME=VALUE" -> {NAME, VALUE}; refuses the variables the runner sets itself (speed, rpm, shape,
+// shape_file, particle_stl, seed, out, t10_norm, inherited, progeny, preset, breakage_file) and
+// the breakage parameters (which go through breakage.in).
+std::pair<std::string, std::string> parse_deck_var(const std::string &text);
+// "[plate:|rotary:]NAME=VALUE": the same, for one scene's deck when prefixed.
+DeckVar parse_scene_deck_var(const std::string &text);
 
 // feed.in's text with `progeny FAMILY` after `t10_norm ${t10_norm}` on the breakage fix line;
 // throws std::invalid_argument when that text is not there.
@@ -56,10 +65,11 @@ std::vector<std::pair<std::string, std::string>> particle_vars(const Experiment 
                                                                const std::string &folder,
                                                                const std::string &stl_var = "particle_stl");
 
-class PlateRunner {
+class TesterRunner {
  public:
-  // Checks the executable and the deck, writes the particle files under cache/particles.
-  PlateRunner(PlateDeck deck, std::vector<Experiment> experiments, std::string cache);
+  // Checks the executable and the decks of the experiments' scenes, writes the particle files
+  // under cache/particles.
+  TesterRunner(TesterDecks decks, std::vector<Experiment> experiments, std::string cache);
 
   // Runs (or reads back when finished before) one request; safe to call from several threads at
   // once for different requests. Throws std::runtime_error naming the folder and the log when the
@@ -71,8 +81,10 @@ class PlateRunner {
 
  private:
   std::string key(const RunRequest &request) const;
-  PlateDeck deck_;
-  std::string deck_text_, feed_text_;
+  std::vector<std::pair<std::string, std::string>> deck_vars(const Experiment &experiment) const;
+  TesterDecks decks_;
+  std::map<Scene, std::string> deck_text_;
+  std::string feed_text_;
   bool feed_passes_progeny_ = false;
   std::vector<Experiment> experiments_;
   std::vector<std::vector<std::pair<std::string, std::string>>> particle_vars_;

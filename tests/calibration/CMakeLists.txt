@@ -49,6 +49,16 @@ add_test(NAME calibrate.dem.variant_found
          COMMAND ${CAL_DIR}/dem_variants.sh ${CALIBRATE} ${CMAKE_CURRENT_BINARY_DIR}/dem_variants
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(calibrate.dem.synthetic_A calibrate.dem.variant_found PROPERTIES TIMEOUT 600 PROCESSORS 2)
+# Both testers (docs/calibration.md, "DEM fit"): synthetic truth made with the plate and the
+# rotary deck at a coarse setting; A recovered from the rotary experiment alone, with the resume
+# (dem_rotary.sh), then from plate and rotary experiments fitted jointly (dem_joint.sh, in the
+# same folder: the rotary runs come from the cache). About 2 and 1.5 min on 2 cores.
+set(DEM_BOTH ${CMAKE_CURRENT_BINARY_DIR}/dem_both)
+add_test(NAME calibrate.dem.rotary_A COMMAND ${CAL_DIR}/dem_rotary.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME calibrate.dem.joint_A COMMAND ${CAL_DIR}/dem_joint.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(calibrate.dem.rotary_A PROPERTIES FIXTURES_SETUP dem_both)
+set_tests_properties(calibrate.dem.joint_A PROPERTIES FIXTURES_REQUIRED dem_both)
+set_tests_properties(calibrate.dem.rotary_A calibrate.dem.joint_A PROPERTIES TIMEOUT 600 PROCESSORS 2)
 set(CRUSH_BAD_DEM
     "dem_missing_column|dem_missing_column.csv:2: the header lacks the column passing_percent"
     "dem_passing_falls|dem_passing_falls.csv:3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"
@@ -56,7 +66,13 @@ set(CRUSH_BAD_DEM
     "dem_speed_range|dem_speed_range.csv:2: field speed_m_per_s: -3 is not allowed. allowed is an impact speed in m/s in (0, 300"
     "dem_unknown_shape|dem_unknown_shape.csv:2: field shape: 'cube' is not allowed. allowed is a particle 1..7 of docs/model.md"
     "dem_speed_differs|dem_speed_differs.csv:3: field speed_m_per_s: '20' differs from '25.2' on line 2 of experiment plate"
-    "dem_fraction_range|dem_fraction_range.csv:2: field fraction_broken: 1.5 is not allowed. allowed is the fraction of particles that broke")
+    "dem_fraction_range|dem_fraction_range.csv:2: field fraction_broken: 1.5 is not allowed. allowed is the fraction of particles that broke"
+    "dem_unknown_scene|dem_unknown_scene.csv:3: field scene: 'crusher' is not allowed. allowed are plate (the impact plate, the default) and rotary"
+    "dem_rpm_zero|dem_rpm_zero.csv:2: field rpm: 0 is not allowed. allowed is a rotor speed in rev/min in (0, 5000"
+    "dem_rotary_speed|dem_rotary_speed.csv:2: field speed_m_per_s: '20' given for a rotary experiment. allowed is rpm for rotary rows"
+    "dem_rotary_passing_falls|dem_rotary_passing_falls.csv:3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"
+    "dem_sieves_unsorted|dem_sieves_unsorted.csv:4: field sieve_mm: 4.75 mm after 9.5 mm (line 3) breaks the increasing order of experiment rotor's sieves. allowed is its sieves sorted, increasing or decreasing"
+    "dem_weight_zero|dem_weight_zero.csv:3: field experiment_weight: 0 is not allowed. allowed is a weight > 0 of all the experiment's terms")
 foreach(entry ${CRUSH_BAD_DEM})
   string(FIND "${entry}" "|" bar)
   string(SUBSTRING "${entry}" 0 ${bar} name)

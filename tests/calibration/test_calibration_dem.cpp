@@ -78,6 +78,51 @@ TEST(CalibrationDemExperiments, ErrorsNameLineAndField) {
   EXPECT_NE(error_of("experiment,shape,speed,sieve_mm,passing_percent\n").find(":1: unknown column 'speed'"), std::string::npos);
 }
 
+// Rotary rows beside plate rows: the scene, its speed, the further measures and the weight.
+TEST(CalibrationDemExperiments, ReadsRotaryRowsBesidePlateRows) {
+  const std::string path = write_file("joint.csv",
+                                      "experiment,scene,shape,speed_m_per_s,rpm,sieve_mm,passing_percent,above_mm,above_percent,eta,"
+                                      "experiment_weight\n"
+                                      "p,,5,25.2,,2.36,10,,,,\n"
+                                      "r,rotary,7,,1200,9.5,40,13.2,30,0.3,2\n"
+                                      "r,rotary,7,,,4.75,20,,,,\n"
+                                      "r,rotary,7,,,2.36,8,,,,\n");
+  const std::vector<Experiment> e = read_experiments(path);
+  ASSERT_EQ(e.size(), 2u);
+  EXPECT_EQ(e[0].scene, Scene::plate);  // no scene: a plate row, as in older files
+  EXPECT_DOUBLE_EQ(e[0].speed, 25.2);
+  EXPECT_DOUBLE_EQ(e[0].weight, 1.0);
+  EXPECT_EQ(e[1].scene, Scene::rotary);
+  EXPECT_DOUBLE_EQ(e[1].rpm, 1200.0);
+  EXPECT_DOUBLE_EQ(e[1].weight, 2.0);
+  EXPECT_DOUBLE_EQ(*e[1].above_mm, 13.2);
+  EXPECT_DOUBLE_EQ(*e[1].above_percent, 30.0);
+  EXPECT_DOUBLE_EQ(*e[1].eta, 0.3);
+  ASSERT_EQ(e[1].sieves.size(), 3u);  // given decreasing, sorted increasing
+  EXPECT_DOUBLE_EQ(e[1].sieves[0].size_mm, 2.36);
+}
+
+TEST(CalibrationDemExperiments, RotaryErrorsNameLineAndField) {
+  const std::string h = "experiment,scene,shape,speed_m_per_s,rpm,sieve_mm,passing_percent\n";
+  EXPECT_NE(error_of(h + "r,rotary,7,,,2.36,30\n").find(":2: field rpm: missing for the rotary experiment r; allowed is a rotor speed"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "p,plate,7,,900,2.36,30\n").find(":2: field rpm: '900' given for a plate experiment"), std::string::npos);
+  EXPECT_NE(error_of(h + "r,rotary,7,,-5,2.36,30\n").find(":2: field rpm: -5 is not allowed; allowed is a rotor speed in rev/min in (0, 5000]"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "r,Rotary,7,,900,2.36,30\n").find(":2: field scene: 'Rotary' is not allowed; allowed are plate"), std::string::npos);
+  EXPECT_NE(error_of(h + "r,rotary,7,,900,2.36,30\nr,rotary,7,,1000,4.75,40\n").find(":3: field rpm: '1000' differs from '900' on line 2"),
+            std::string::npos);
+  EXPECT_NE(error_of(h + "r,rotary,7,,900,2.36,10\nr,rotary,7,,900,4.75,20\nr,rotary,7,,900,3.35,15\n")
+                .find(":4: field sieve_mm: 3.35 mm after 4.75 mm (line 3) breaks the increasing order"),
+            std::string::npos);
+  EXPECT_NE(error_of("experiment,scene,shape,rpm,sieve_mm,passing_percent,above_mm\nr,rotary,7,900,2.36,10,9.5\n")
+                .find(":2: field above_percent: missing for experiment r, which gives above_mm"),
+            std::string::npos);
+  EXPECT_NE(error_of("experiment,scene,shape,rpm,sieve_mm,passing_percent,experiment_weight\nr,rotary,7,900,2.36,10,-1\n")
+                .find(":2: field experiment_weight: -1 is not allowed; allowed is a weight > 0"),
+            std::string::npos);
+}
+
 TEST(CalibrationDemParameters, FreeParameterScalesAndErrors) {
   const FreeParameter a = parse_free_parameter("A=20:80");
   EXPECT_EQ(a.name, "A");
@@ -113,19 +158,25 @@ TEST(CalibrationDemParameters, VariantsAndBreakageInclude) {
   EXPECT_NE(text.find("variable inherited       index discount\n"), std::string::npos);
 }
 
-TEST(CalibrationDemDeck, IncludesAfterTheBreakageLineAndProgenyOnTheFixLine) {
-  const std::string deck = "units si\ninclude         input/common/breakage.in\nvariable x equal 1\n";
-  EXPECT_EQ(deck_with_include(deck, "d", "/r/breakage.in"),
-            "units si\ninclude         input/common/breakage.in\ninclude /r/breakage.in\nvariable x equal 1\n");
-  EXPECT_THROW(deck_with_include("units si\n# include input/common/breakage.in\n", "d", "x"), std::invalid_argument);
-  EXPECT_EQ(deck_with_include("include ${crush_root}/input/common/breakage.in", "d", "/r/b.in"),
-            "include ${crush_root}/input/common/breakage.in\ninclude /r/b.in\n");
+TEST(CalibrationDemDeck, ProgenyOnTheFixLineAndDeckVariablesPerScene) {
   EXPECT_EQ(feed_with_progeny("fix crush all breakage/tavares t10_norm ${t10_norm} &\n", "beta"),
             "fix crush all breakage/tavares t10_norm ${t10_norm} progeny beta &\n");
   EXPECT_THROW(feed_with_progeny("fix crush all breakage/tavares\n", "beta"), std::invalid_argument);
   EXPECT_EQ(parse_deck_var("min_size=3e-3"), std::make_pair(std::string("min_size"), std::string("3e-3")));
   EXPECT_THROW(parse_deck_var("seed=3"), std::invalid_argument);
   EXPECT_THROW(parse_deck_var("tav_A=3"), std::invalid_argument);
+  EXPECT_THROW(parse_deck_var("rpm=900"), std::invalid_argument);            // from the experiments file
+  EXPECT_THROW(parse_deck_var("breakage_file=x.in"), std::invalid_argument);  // the candidate's
+  EXPECT_THROW(parse_deck_var("preset=full"), std::invalid_argument);         // --preset
+  const DeckVar every = parse_scene_deck_var("min_size=3e-3");
+  EXPECT_FALSE(every.scene.has_value());
+  EXPECT_EQ(every.name, "min_size");
+  const DeckVar rotary = parse_scene_deck_var("rotary:fast=1");
+  ASSERT_TRUE(rotary.scene.has_value());
+  EXPECT_EQ(*rotary.scene, Scene::rotary);
+  EXPECT_EQ(rotary.name + "=" + rotary.value, "fast=1");
+  EXPECT_EQ(*parse_scene_deck_var("plate:settle=1e-4").scene, Scene::plate);
+  EXPECT_THROW(parse_scene_deck_var("stream:rate=1"), std::invalid_argument);
   EXPECT_EQ(text_hash("a"), "af63dc4c8601ec8c");  // FNV-1a 64 of "a"
 }
 
@@ -144,6 +195,26 @@ TEST(CalibrationDemObjective, WeightedMeanOfSquaredResiduals) {
   EXPECT_DOUBLE_EQ(r.largest[0], 20.0);   // 100 (12 − 10)/10
   EXPECT_DOUBLE_EQ(r.broken[0], -50.0);   // 100 (0.5 − 1)
   EXPECT_NEAR(r.objective, (16.0 + 3.0 * 4.0 + 400.0 + 0.5 * 2500.0) / (1.0 + 3.0 + 1.0 + 0.5), 1e-12);
+}
+
+// Experiments of both scenes in one objective, each by its weight, with the mass above a size and η.
+TEST(CalibrationDemObjective, JointTermsByExperimentWeight) {
+  Experiment plate, rotary;
+  plate.sieves = {{2.0, 10.0, 1.0, 2}};
+  rotary.scene = Scene::rotary;
+  rotary.weight = 3.0;
+  rotary.sieves = {{2.0, 20.0, 1.0, 2}};
+  rotary.above_mm = 9.5;
+  rotary.above_percent = 40.0;
+  rotary.eta = 0.5;
+  RunResult p{{12.0}, 0.0, true, 0.0, 0.0};
+  RunResult r{{21.0}, 0.0, true, 44.0, 0.45};
+  const Residuals res = residuals({plate, rotary}, {mean_of_runs({p}), mean_of_runs({r})}, {0.1, 1.0, 1.0, 2.0});
+  EXPECT_DOUBLE_EQ(res.above[1], 4.0);
+  EXPECT_NEAR(res.eta[1], -5.0, 1e-12);
+  EXPECT_TRUE(std::isnan(res.above[0]));
+  // plate: 2² (weight 1); rotary (weight 3): 1², 4², 2 x 5²
+  EXPECT_NEAR(res.objective, (4.0 + 3.0 * (1.0 + 16.0 + 2.0 * 25.0)) / (1.0 + 3.0 * (1.0 + 1.0 + 2.0)), 1e-12);
 }
 
 // Stand-in for the plate: events at x = e/Ê of 1, 2 and 4 (a spread that tells A from b′), each

@@ -1,6 +1,7 @@
-// crush-calibrate dem: fits breakage parameters to the user's impact tests by running the impact
-// plate deck (docs/calibration.md, "DEM fit"): several seeds per candidate, runs in parallel
-// processes and cached, one fit per discrete model choice; the report, fit.json, breakage.in
+// crush-calibrate dem: fits breakage parameters to the user's impact tests by running the testers'
+// decks, impact plate and rotary impact tester, fitted jointly (docs/calibration.md, "DEM fit"):
+// several seeds per candidate, runs in parallel processes and cached, one fit per discrete model
+// choice; the report, fit.json, breakage.in
 // files and the measured-vs-simulated figures.
 #include "tools/calibrate/calibrate.h"
 
@@ -40,9 +41,10 @@ struct DemOptions {
   std::vector<std::string> fit, set, deck_vars;
   std::vector<std::string> t10_norms = {"e50b"}, progenies = {"linear"}, inherited = {"discount"};
   int seeds = 3, budget = 30, jobs = 0, design = -1;
-  double xtol = 0.01, weight_largest = 0.1, weight_broken = 1.0;
+  double xtol = 0.01, weight_largest = 0.1, weight_broken = 1.0, weight_above = 1.0, weight_eta = 1.0;
   std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts,
-              deck = "input/impact_plate/in.impact_plate", root;
+              deck = "input/impact_plate/in.impact_plate", rotary_deck = "input/rotary_impact/in.rotary_impact",
+              root, preset = "recommended";
   std::vector<std::string> formats = {"png", "svg"};
   bool no_plots = false;
 };
@@ -57,7 +59,7 @@ std::string default_liggghts() {
 // The runs of a batch on a shared pool of `jobs` worker threads, one liggghts-crush process each.
 class ParallelRunner {
  public:
-  ParallelRunner(const dem::PlateRunner &runner, int jobs)
+  ParallelRunner(const dem::TesterRunner &runner, int jobs)
       : runner_(runner), pool_(static_cast<std::size_t>(jobs)) {}
   ~ParallelRunner() { pool_.join(); }
   std::vector<dem::RunResult> operator()(const std::vector<dem::RunRequest> &requests,
@@ -84,7 +86,7 @@ class ParallelRunner {
   }
 
  private:
-  const dem::PlateRunner &runner_;
+  const dem::TesterRunner &runner_;
   boost::asio::thread_pool pool_;
 };
 
@@ -105,7 +107,7 @@ struct DemInputs {
   Parameters base;
   std::vector<dem::FreeParameter> free;
   std::vector<dem::Variant> variants;
-  dem::PlateDeck deck;
+  dem::TesterDecks deck;
 };
 
 // --set NAME=VALUE: the parameters held (the free ones start from them).
@@ -150,7 +152,7 @@ DemInputs read_dem_inputs(const DemOptions &o) {
           throw std::invalid_argument("--fit " + f + ": " + in.free[i].name + " is given twice");
     }
     in.variants = dem::variants(o.t10_norms, o.progenies, o.inherited);
-    for (const std::string &v : o.deck_vars) in.deck.vars.push_back(dem::parse_deck_var(v));
+    for (const std::string &v : o.deck_vars) in.deck.vars.push_back(dem::parse_scene_deck_var(v));
     in.deck.size = crush::parse_size_definition(o.size);
   } catch (const std::invalid_argument &e) {
     throw InputError(e.what());
@@ -162,21 +164,28 @@ DemInputs read_dem_inputs(const DemOptions &o) {
           "here are linear, "
           "gaudin-schumann");
   in.deck.liggghts = o.liggghts.empty() ? default_liggghts() : o.liggghts;
-  in.deck.deck = o.deck;
+  in.deck.plate = o.deck;
+  in.deck.rotary = o.rotary_deck;
+  in.deck.preset = o.preset;
   in.deck.root = o.root.empty() ? crush::deck_root() : o.root;
   return in;
 }
 
 void print_plan(const DemOptions &o, const DemInputs &in, int jobs) {
+  int rotary = 0;
+  for (const dem::Experiment &e : in.experiments) rotary += e.scene == dem::Scene::rotary;
   std::cout << "crush-calibrate dem: " << in.experiments.size() << " experiment(s) from "
-            << o.experiments << ", " << o.seeds << " seed(s) each, " << in.variants.size()
+            << o.experiments << " (" << in.experiments.size() - rotary << " plate, " << rotary
+            << " rotary; preset " << o.preset << "), " << o.seeds << " seed(s) each, " << in.variants.size()
             << " variant(s), up to " << o.budget << " candidates each, " << jobs
             << " parallel run(s); runs cached under " << o.out << "/runs\n";
   std::cout << "  objective J: weighted mean of squared differences of % passing (simulated mean "
                "over seeds minus measured)"
             << " at every sieve"
             << (o.weight_largest > 0 ? ", largest fragment (% of measured)" : "")
-            << (o.weight_broken > 0 ? ", fraction broken (%)" : "") << "; %^2\n";
+            << (o.weight_broken > 0 ? ", fraction broken (%)" : "")
+            << (o.weight_above > 0 ? ", mass above a size (%)" : "")
+            << (o.weight_eta > 0 ? ", eta (100 eta)" : "") << ", each experiment by its weight; %^2\n";
   std::cout << "  free: " << (in.free.empty() ? "none" : "") << std::flush;
   for (std::size_t i = 0; i < in.free.size(); ++i)
     std::cout << (i ? ", " : "") << in.free[i].name << " in [" << g(in.free[i].low) << ", "
@@ -274,7 +283,7 @@ dem::FitOptions fit_options(const DemOptions &o, const DemInputs &in) {
   options.design = o.design;
   options.xtol = o.xtol;
   options.algorithm = o.algorithm;
-  options.weights = {o.weight_largest, o.weight_broken};
+  options.weights = {o.weight_largest, o.weight_broken, o.weight_above, o.weight_eta};
   return options;
 }
 
@@ -327,6 +336,11 @@ void report_residuals(const DemOptions &o, const std::vector<dem::Experiment> &e
     if (x.fraction_broken)
       report << "    " << x.name << ": fraction broken " << g4(best.simulated[e].fraction_broken)
              << " simulated, " << g4(*x.fraction_broken) << " measured\n";
+    if (x.above_percent)
+      report << "    " << x.name << ": mass above " << g4(*x.above_mm) << " mm " << g4(best.simulated[e].above_percent)
+             << " % simulated, " << g4(*x.above_percent) << " % measured\n";
+    if (x.eta)
+      report << "    " << x.name << ": eta " << g4(best.simulated[e].eta) << " simulated, " << g4(*x.eta) << " measured\n";
   }
 }
 
@@ -420,9 +434,8 @@ nlohmann::json write_variants(const DemOptions &o, const DemInputs &in,
             o.experiments,
         f.variant.label() + ": J = " + g4(f.objective) + " %^2 with " +
             values_text(in.free, f.values),
-        "Include right after input/common/breakage.in (equal-style variables are replaced; "
-        "t10_norm and",
-        "inherited are index variables and count only when defined before input/common/feed.in)."};
+        "For any deck: -var breakage_file THIS_FILE (read after input/common/breakage.in; "
+        "docs/calibrating.md)."};
     write_text_atomically(o.out + "/breakage_" + f.variant.tag() + ".in",
                           dem::breakage_include(f.parameters, f.variant, header));
     if (i == order[0]) {
@@ -447,18 +460,24 @@ void write_simulated(const DemOptions &o, const DemInputs &in, const dem::Fit &b
                     best.variant.label() + "\n# " + values_text(in.free, best.values) + "; set: ";
   for (const std::string &kv : o.set) csv += kv + " ";
   csv +=
-      "\nexperiment,shape,mass_kg,speed_m_per_s,sieve_mm,passing_percent,weight,largest_mm,"
-      "fraction_broken\n";
+      "\nexperiment,scene,shape,mass_kg,speed_m_per_s,rpm,sieve_mm,passing_percent,weight,largest_mm,"
+      "fraction_broken,above_mm,above_percent,eta,experiment_weight\n";
   for (std::size_t e = 0; e < in.experiments.size(); ++e) {
     const dem::Experiment &x = in.experiments[e];
+    const dem::Simulated &sim = best.simulated[e];
     const double mass = x.mass_kg > 0.0 ? x.mass_kg : dem::shape_mass(x.shape);
+    const bool plate = x.scene == dem::Scene::plate;
     for (std::size_t k = 0; k < x.sieves.size(); ++k) {
       const bool first = k == 0;
-      csv += x.name + "," + (x.shape ? std::to_string(x.shape) : x.stl) + "," + g(mass) + "," +
-             g(x.speed) + "," + g(x.sieves[k].size_mm) + "," +
-             format("%.4f", best.simulated[e].passing[k]) + "," + g(x.sieves[k].weight) + "," +
-             (first ? g(best.simulated[e].largest_mm) : "") + "," +
-             (first ? g(best.simulated[e].fraction_broken) : "") + "\n";
+      // The measures of the experiment on its first row (η and the mass above a size where the
+      // template asks for them).
+      const auto once = [&](const std::string &text) { return first ? text : std::string(); };
+      csv += x.name + "," + dem::to_string(x.scene) + "," + (x.shape ? std::to_string(x.shape) : x.stl) + "," + g(mass) + "," +
+             (plate ? g(x.speed) : "") + "," + (plate ? "" : g(x.rpm)) + "," + g(x.sieves[k].size_mm) + "," +
+             format("%.4f", sim.passing[k]) + "," + g(x.sieves[k].weight) + "," + once(g(sim.largest_mm)) + "," +
+             once(g(sim.fraction_broken)) + "," + once(x.above_mm ? g(*x.above_mm) : "") + "," +
+             once(x.above_mm ? format("%.4f", sim.above_percent) : "") + "," + once(x.eta ? format("%.4f", sim.eta) : "") + "," +
+             once(g(x.weight)) + "\n";
     }
   }
   write_text_atomically(o.write_simulated, csv);
@@ -481,6 +500,8 @@ void write_dem_outputs(const DemOptions &o, const DemInputs &in,
       "plus largest "
       "fragment (% of measured) and fraction broken (%) terms; %^2";
   j["deck"] = o.deck;
+  j["rotary_deck"] = o.rotary_deck;
+  j["preset"] = o.preset;
   j["deck_vars"] = o.deck_vars;
   std::vector<std::string> figures;
   j["variants"] = write_variants(o, in, results, order, figures);
@@ -499,9 +520,9 @@ void run_dem(const DemOptions &o) {
     throw InputError("dem: --out DIR is required (the runs are cached under DIR/runs)");
   const DemInputs in = read_dem_inputs(o);
   std::filesystem::create_directories(o.out);
-  std::unique_ptr<dem::PlateRunner> plate;
+  std::unique_ptr<dem::TesterRunner> plate;
   try {
-    plate = std::make_unique<dem::PlateRunner>(in.deck, in.experiments, o.out);
+    plate = std::make_unique<dem::TesterRunner>(in.deck, in.experiments, o.out);
   } catch (const std::invalid_argument &e) {
     throw InputError(e.what());
   }
@@ -550,6 +571,13 @@ void add_search_options(CLI::App *dc, DemOptions *demo) {
                  "weight of the fraction-broken term (when measured)")
       ->check(CLI::NonNegativeNumber)
       ->capture_default_str();
+  dc->add_option("--weight-above", demo->weight_above,
+                 "weight of the mass-%-above-a-size term (when measured)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
+  dc->add_option("--weight-eta", demo->weight_eta, "weight of the eta term, 100 (eta_sim - eta) (when measured)")
+      ->check(CLI::NonNegativeNumber)
+      ->capture_default_str();
 }
 
 }  // namespace
@@ -590,10 +618,15 @@ void setup_dem(CLI::App &app) {
       ->check(CLI::IsMember({"d_sieve", "d_eq"}))
       ->capture_default_str();
   dc->add_option("--deck-var", demo->deck_vars,
-                 "NAME=VALUE: a further -var of the plate deck (e.g. min_size=3e-3); repeatable");
+                 "[plate:|rotary:]NAME=VALUE: a further -var of every deck, or of one scene's (e.g. min_size=3e-3, "
+                 "rotary:fast=1); repeatable");
+  dc->add_option("--preset", demo->preset, "the decks' settings preset (input/common/preset.in, docs/settings.md)")
+      ->check(CLI::IsMember({"recommended", "full"}))
+      ->capture_default_str();
   dc->add_option("--liggghts", demo->liggghts,
                  "the liggghts-crush executable (default: beside crush-calibrate)");
-  dc->add_option("--deck", demo->deck, "the deck, relative to --root")->capture_default_str();
+  dc->add_option("--deck", demo->deck, "the plate deck, relative to --root")->capture_default_str();
+  dc->add_option("--rotary-deck", demo->rotary_deck, "the rotary tester's deck, relative to --root")->capture_default_str();
   dc->add_option("--root", demo->root,
                  "folder the deck runs in, with input/ (default: $CRUSH_ROOT, else the installed "
                  "share/liggghts-crush, "

@@ -475,10 +475,8 @@ std::string breakage_in(const LabOptions &o, const Parameters &strength, bool fi
   for (const std::string &f : {o.strength, o.t10, o.repeated})
     if (!f.empty()) in += "#   " + f + "\n";
   in +=
-      "# Include right after input/common/breakage.in (equal-style variables are replaced; "
-      "t10_norm is\n"
-      "# an index variable and counts only when defined before input/common/feed.in), or use it in "
-      "its place.\n";
+      "# For any deck: -var breakage_file THIS_FILE (read after input/common/breakage.in; "
+      "docs/calibrating.md).\n";
   const auto var = [](const std::string &name, double value) {
     char line[120];
     std::snprintf(line, sizeof line, "variable %-15s equal %.8g", name.c_str(), value);
