@@ -5,6 +5,10 @@ target_link_libraries(progeny_accuracy PRIVATE crush_model crush_warnings)
 add_executable(split_fill split_fill.cpp)
 target_link_libraries(split_fill PRIVATE crush_model crush_warnings)
 
+# Lower bound on the inscribed spheres a clump needs for a surface distance (NLopt).
+add_executable(clump_bound clump_bound.cpp)
+target_link_libraries(clump_bound PRIVATE crush_model nlopt::nlopt_cxx crush_warnings)
+
 add_executable(breakage_event breakage_event.cpp)
 target_link_libraries(breakage_event PRIVATE crush_model CLI11::CLI11 crush_warnings)
 

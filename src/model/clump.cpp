@@ -1,8 +1,9 @@
 #include "model/clump.h"
 
-#include <functional>
+#include <nlopt.hpp>
 
 #include <algorithm>
+#include <functional>
 #include <map>
 #include <queue>
 #include <utility>
@@ -119,6 +120,240 @@ Eigen::Vector3d towards_medial_axis(const ConvexPolyhedron &cell, Eigen::Vector3
   const double r0 = std::min(r[a], r[b]);
   x += step_until_tie(along, -faces[a].plane.normal.dot(along), r0, c) * along;
   return x;
+}
+
+// Lowers the count of a set cover by two-for-one exchanges: two picks whose exclusive elements
+// (those no other pick covers) one candidate covers all of are replaced by it, until no pair is
+// or the count is down to `goal`. holds: a bit set of `words` words per candidate; must: the
+// elements to cover.
+void merge_pairs(std::vector<size_t> &chosen, const std::vector<std::uint64_t> &holds,
+                 const std::vector<std::uint64_t> &must, size_t words, size_t candidates, size_t goal) {
+  const auto bit = [](const std::uint64_t *set, size_t e) { return (set[e / 64] >> (e % 64)) & 1u; };
+  std::vector<int> count(64 * words, 0);
+  const auto tally = [&](size_t c, int by) {
+    for (size_t w = 0; w < words; ++w)
+      for (std::uint64_t m = holds[c * words + w] & must[w]; m != 0; m &= m - 1)
+        count[64 * w + static_cast<size_t>(__builtin_ctzll(m))] += by;
+  };
+  for (const size_t c : chosen) tally(c, 1);
+  std::vector<std::uint64_t> exclusive(words);
+  bool merged = true;
+  while (merged && chosen.size() > goal) {
+    merged = false;
+    for (size_t i = 0; i < chosen.size() && !merged; ++i)
+      for (size_t j = i + 1; j < chosen.size() && !merged; ++j) {
+        const std::uint64_t *a = &holds[chosen[i] * words], *b = &holds[chosen[j] * words];
+        for (size_t w = 0; w < words; ++w) {
+          exclusive[w] = 0;
+          for (std::uint64_t m = (a[w] | b[w]) & must[w]; m != 0; m &= m - 1) {
+            const size_t e = 64 * w + static_cast<size_t>(__builtin_ctzll(m));
+            if (count[e] == static_cast<int>(bit(a, e) + bit(b, e))) exclusive[w] |= m & (~m + 1);
+          }
+        }
+        for (size_t c = 0; c < candidates && !merged; ++c) {
+          bool holds_all = true;
+          for (size_t w = 0; w < words && holds_all; ++w) holds_all = (exclusive[w] & ~holds[c * words + w]) == 0;
+          if (!holds_all) continue;
+          tally(chosen[i], -1);
+          tally(chosen[j], -1);
+          tally(c, 1);
+          chosen[i] = c;
+          chosen.erase(chosen.begin() + static_cast<std::ptrdiff_t>(j));
+          merged = true;
+        }
+      }
+  }
+}
+
+// Moves the spheres one at a time over two sweeps to bring the surface points closer to the
+// clump: sphere i's centre c, within size/20 of where it is along each axis, minimises the soft
+// maximum Σ_t exp(β·(min(g_t, |x_t − c| − r(c))/G − 1)), β = 30, over the points, g_t the gap of
+// point t to the other spheres, G the largest gap at the sweep's start and r(c) the radius
+// allowed at c (radius_at; a centre without room is refused). Only the points the move can
+// change enter the sum (|Δ(|x − c| − r)| ≤ 2|Δc|). NLopt's Nelder–Mead, at most 150 evaluations
+// a sphere. Keeps the spheres of the sweep with the smallest largest gap over the points.
+void reach_further(std::vector<Sphere> &spheres, const std::vector<Eigen::Vector3d> &points,
+                   const std::function<double(const Eigen::Vector3d &)> &radius_at, double size) {
+  constexpr double beta = 30.0;
+  const double reach = 0.05 * size;  // how far a centre may move along each axis in one step
+  const size_t n = points.size();
+  std::vector<double> gap(spheres.size() * n);  // row i: |x_t − c_i| − r_i
+  const auto fill_row = [&](size_t i) {
+    for (size_t t = 0; t < n; ++t) gap[i * n + t] = (points[t] - spheres[i].centre).norm() - spheres[i].radius;
+  };
+  const auto largest = [&] {
+    double worst = 0.0;
+    for (size_t t = 0; t < n; ++t) {
+      double g = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < spheres.size(); ++i) g = std::min(g, gap[i * n + t]);
+      worst = std::max(worst, g);
+    }
+    return worst;
+  };
+  for (size_t i = 0; i < spheres.size(); ++i) fill_row(i);
+  double best_largest = largest();
+  std::vector<Sphere> best = spheres;
+  std::vector<size_t> near;
+  std::vector<double> others;
+  for (int sweep = 0; sweep < 2; ++sweep) {
+    const double scale = largest();
+    if (!(scale > 0.0)) break;  // every point reached
+    for (size_t i = 0; i < spheres.size(); ++i) {
+      near.clear();
+      others.clear();
+      for (size_t t = 0; t < n; ++t) {
+        double g = std::numeric_limits<double>::infinity();
+        for (size_t j = 0; j < spheres.size(); ++j)
+          if (j != i) g = std::min(g, gap[j * n + t]);
+        if (gap[i * n + t] - 2.0 * std::sqrt(3.0) * reach < g) {
+          near.push_back(t);
+          others.push_back(g);
+        }
+      }
+      const auto soft_max = [&](const Eigen::Vector3d &c) {
+        const double r = radius_at(c);
+        if (!(r > 0.0)) return std::numeric_limits<double>::max();
+        double sum = 0.0;
+        for (size_t k = 0; k < near.size(); ++k)
+          sum += std::exp(beta * (std::min(others[k], (points[near[k]] - c).norm() - r) / scale - 1.0));
+        return sum;
+      };
+      const Eigen::Vector3d &c0 = spheres[i].centre;
+      nlopt::opt optimiser(nlopt::LN_NELDERMEAD, 3);
+      optimiser.set_min_objective(
+          [](const std::vector<double> &x, std::vector<double> &, void *data) {
+            return (*static_cast<decltype(soft_max) *>(data))(Eigen::Vector3d(x[0], x[1], x[2]));
+          },
+          const_cast<void *>(static_cast<const void *>(&soft_max)));
+      optimiser.set_lower_bounds({c0.x() - reach, c0.y() - reach, c0.z() - reach});
+      optimiser.set_upper_bounds({c0.x() + reach, c0.y() + reach, c0.z() + reach});
+      optimiser.set_initial_step(0.01 * size);
+      optimiser.set_xtol_abs(1e-4 * size);
+      optimiser.set_maxeval(150);
+      std::vector<double> x = {c0.x(), c0.y(), c0.z()};
+      const double before = soft_max(c0);
+      double after = before;
+      try {
+        optimiser.optimize(x, after);
+      } catch (const std::exception &) {
+        continue;  // NLopt's roundoff stop: keep the sphere where it is
+      }
+      const Eigen::Vector3d c(x[0], x[1], x[2]);
+      if (after < before && radius_at(c) > 0.0) {
+        spheres[i] = {c, radius_at(c)};
+        fill_row(i);
+      }
+    }
+    if (const double now = largest(); now < best_largest) {
+      best_largest = now;
+      best = spheres;
+    }
+  }
+  spheres = best;
+}
+
+// The polyhedron's vertices, points at most size/per_size apart along its edges (size its
+// volume-equivalent diameter) and `face_points` spread over its faces.
+std::vector<Eigen::Vector3d> surface_points(const ConvexPolyhedron &cell, double per_size, int face_points) {
+  const std::vector<Eigen::Vector3d> &vertices = cell.vertices();
+  std::vector<Eigen::Vector3d> points(vertices.begin(), vertices.end());
+  const double size = cell.equivalent_diameter();
+  for (const Face &f : cell.faces())
+    for (size_t i = 0; i < f.vertices.size(); ++i) {
+      const int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
+      if (a > b) continue;  // each edge once: its other face walks it from b to a
+      const Eigen::Vector3d &x = vertices[static_cast<size_t>(a)], &y = vertices[static_cast<size_t>(b)];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(per_size * (y - x).norm() / size)));
+      for (int k = 1; k < pieces; ++k) points.push_back(x + (y - x) * (static_cast<double>(k) / pieces));
+    }
+  for (const Eigen::Vector3d &x : surface_sample_points(cell, face_points)) points.push_back(x);
+  return points;
+}
+
+// The surface clump's spheres moved to lower its largest gap (fill_surface): reach_further over the
+// vertices, points at most size/64 apart along the edges and max(256, 32·n) over the faces, in
+// three rounds; after each, points of a denser check (size/256 along the edges, 500·n over the
+// faces, 4000 to 20000) within 20 % of its largest gap join the set. Then four relocations: the
+// sphere whose loss the others make up best goes to the candidate within 0.6·G of the check's
+// worst point (G its largest gap) that brings the most points beyond 0.7·G within 0.6·G, the
+// clump is refined again and kept when G falls. The best clump by the check is the result.
+void polish(const ConvexPolyhedron &cell, int n_spheres, const std::vector<Sphere> &candidates,
+            const std::function<double(const Eigen::Vector3d &)> &radius_at, std::vector<Sphere> &spheres) {
+  const double size = cell.equivalent_diameter();
+  std::vector<Eigen::Vector3d> points = surface_points(cell, 64, std::max(256, 32 * n_spheres));
+  const std::vector<Eigen::Vector3d> check = surface_points(cell, 256, std::clamp(500 * n_spheres, 4000, 20000));
+  const auto largest_gap = [&](const std::vector<Sphere> &clump, std::vector<double> &gaps) {
+    gaps.assign(check.size(), std::numeric_limits<double>::infinity());
+    for (size_t t = 0; t < check.size(); ++t)
+      for (const Sphere &s : clump) gaps[t] = std::min(gaps[t], (check[t] - s.centre).norm() - s.radius);
+    return *std::max_element(gaps.begin(), gaps.end());
+  };
+  // The check's points within 20 % of its largest gap join the refinement's (at most 256, the farthest).
+  const auto add_worst = [&](const std::vector<double> &gaps, double gap) {
+    std::vector<size_t> far;
+    for (size_t t = 0; t < check.size(); ++t)
+      if (gaps[t] > 0.8 * gap) far.push_back(t);
+    const size_t keep = std::min<size_t>(far.size(), 256);
+    std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(keep), far.end(),
+                     [&](size_t a, size_t b) { return gaps[a] > gaps[b]; });
+    for (size_t k = 0; k < keep; ++k) points.push_back(check[far[k]]);
+  };
+  std::vector<double> gaps;
+  double best_gap = largest_gap(spheres, gaps);
+  std::vector<Sphere> best = spheres;
+  for (int round = 0; round < 3; ++round) {
+    reach_further(spheres, points, radius_at, size);
+    const double gap = largest_gap(spheres, gaps);
+    if (gap < best_gap) {
+      best_gap = gap;
+      best = spheres;
+    }
+    add_worst(gaps, gap);
+  }
+  spheres = best;
+  // Relocations.
+  for (int attempt = 0; attempt < 4 && spheres.size() > 1; ++attempt) {
+    const double gap = largest_gap(spheres, gaps);
+    std::vector<double> first(check.size(), std::numeric_limits<double>::infinity()), second = first;
+    std::vector<size_t> owner(check.size(), 0);
+    for (size_t t = 0; t < check.size(); ++t)
+      for (size_t i = 0; i < spheres.size(); ++i) {
+        const double g = (check[t] - spheres[i].centre).norm() - spheres[i].radius;
+        if (g < first[t]) {
+          second[t] = first[t];
+          first[t] = g;
+          owner[t] = i;
+        } else if (g < second[t]) {
+          second[t] = g;
+        }
+      }
+    std::vector<double> loss(spheres.size(), 0.0);
+    for (size_t t = 0; t < check.size(); ++t)
+      for (size_t i = 0; i < spheres.size(); ++i) loss[i] = std::max(loss[i], owner[t] == i ? second[t] : first[t]);
+    const size_t dropped = static_cast<size_t>(std::min_element(loss.begin(), loss.end()) - loss.begin());
+    const size_t worst = static_cast<size_t>(std::max_element(gaps.begin(), gaps.end()) - gaps.begin());
+    std::vector<size_t> near_largest;
+    for (size_t t = 0; t < check.size(); ++t)
+      if (gaps[t] > 0.7 * gap) near_largest.push_back(t);
+    const Sphere *pick = nullptr;
+    size_t pick_holds = 0;
+    for (const Sphere &c : candidates) {
+      if ((check[worst] - c.centre).norm() - c.radius > 0.6 * gap) continue;
+      size_t holds_near = 0;
+      for (const size_t t : near_largest) holds_near += (check[t] - c.centre).norm() - c.radius <= 0.6 * gap;
+      if (pick == nullptr || holds_near > pick_holds || (holds_near == pick_holds && c.radius > pick->radius)) {
+        pick = &c;
+        pick_holds = holds_near;
+      }
+    }
+    if (pick == nullptr) break;
+    std::vector<Sphere> trial = spheres;
+    trial[dropped] = *pick;
+    reach_further(trial, points, radius_at, size);
+    const double trial_gap = largest_gap(trial, gaps);
+    add_worst(gaps, trial_gap);
+    if (trial_gap < gap) spheres = trial;
+  }
 }
 
 }  // namespace
@@ -379,6 +614,7 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
       for (size_t w = 0; w < words && redundant; ++w) redundant = (must[w] & ~others[w]) == 0;
       if (redundant) chosen.erase(chosen.begin() + static_cast<std::ptrdiff_t>(k));
     }
+    merge_pairs(chosen, holds, must, words, candidates.size(), static_cast<size_t>(budget));
     return static_cast<int>(chosen.size()) <= budget;
   };
   float high = 0.0f;
@@ -399,6 +635,8 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
     }
   }
   for (const size_t c : best_chosen) spheres.push_back(candidates[c]);
+
+  polish(cell, n_spheres, candidates, radius_at, spheres);
   return spheres;
 }
 

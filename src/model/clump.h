@@ -41,10 +41,13 @@ std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
 // along each target's inward bisector (the negative sum of its faces' normals) at depths size·2⁻ᵏ,
 // k = 2..9, and on the medial axis, each with the largest radius the cell (and room(x)) allows.
 // A target is covered when it lies within g of a sphere beyond the least any candidate reaches;
-// g is the smallest, found by bisection, whose cover (picks that others make redundant dropped)
-// needs no more spheres than are left. Radii are shrunk like fill()'s, so every sphere lies
-// strictly inside. Deterministic; returns at most n_spheres spheres (none when no point has room).
-// Throws std::runtime_error for n_spheres < 1.
+// g is the smallest, found by bisection, whose cover (picks that others make redundant dropped,
+// pairs of picks that one candidate can stand for merged) needs no more spheres than are left.
+// Then the spheres are moved, one at a time, to lower a soft maximum of the gaps over a dense set
+// of surface points (NLopt's Nelder–Mead), and the sphere the others miss least relocated to the
+// worst point, kept when the largest gap falls. Radii are those the cell (and room(x)) allow at
+// the centre, shrunk like fill()'s, so every sphere lies strictly inside. Deterministic; returns at
+// most n_spheres spheres (none when no point has room). Throws std::runtime_error for n_spheres < 1.
 std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
                                  const std::function<double(const Eigen::Vector3d &)> &room = nullptr);
 

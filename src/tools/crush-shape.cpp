@@ -66,7 +66,7 @@ std::string fidelity_row(const std::string &body, crush::ClumpMethod method, int
   return row;
 }
 
-// The fidelity table: the seven particles at 20, 40 and 80 spheres, and the cells of a typical
+// The fidelity table: the seven particles at 8, 20, 40 and 50 spheres, and the cells of a typical
 // split of particle 5 (12 cells, volumes 1:2:...:12, the small ones at its lowest vertex, seed 1)
 // at 8, 20 and 50, both methods. fidelity.csv has a row per body, fidelity.md the summary.
 void fidelity_table(const std::string &out_dir) {
@@ -120,7 +120,7 @@ void fidelity_table(const std::string &out_dir) {
   for (int k = 1; k <= 7; ++k) {
     const crush::ConvexPolyhedron p = crush::generate_shape(crush::spec_particle(k)).polyhedron;
     for (const crush::ClumpMethod method : methods)
-      for (const int n : {20, 40, 80}) {
+      for (const int n : {8, 20, 40, 50}) {
         double seconds = 0.0;
         const std::vector<crush::Sphere> s = timed(method, p, n, seconds);
         const crush::ClumpFidelity f = crush::clump_fidelity(p, s);

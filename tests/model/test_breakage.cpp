@@ -217,6 +217,7 @@ TEST(Breakage, SurfaceClumpsKeepTheRoomAndTheCellsMassAndInertia) {
     }
     const MassProperties cell = f.shape.mass_properties(density);
     EXPECT_NEAR(f.mass, cell.mass, 1e-12 * f.mass);
+    EXPECT_LT(cell.centroid.norm(), 1e-9 * size);  // the body's centre is its cell's centroid
     EXPECT_TRUE(f.moments.isApprox(cell.principal_moments, 1e-9));
   }
   EXPECT_NEAR(outcome_mass(out), body.mass, 1e-12 * body.mass);

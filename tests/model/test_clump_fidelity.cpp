@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 #include "model/shape_generator.h"
 
@@ -84,16 +85,18 @@ TEST(ClumpFidelity, AClumpReachingOutOfThePolyhedronIsMeasuredBothWays) {
   EXPECT_THROW(clump_fidelity(cube, {}), std::runtime_error);
 }
 
-// The seven particles (docs/model.md §4): the surface-reaching clump stays strictly inside, keeps
-// every surface point within 7.5 % of the size at 40 spheres (4.3 to 7.4 % measured: the goal of
-// 5 % needs about 80 spheres for the sharp-edged and the flat ones) and well below the volume
-// cover at the same count.
+// The seven particles (docs/model.md §4) at 40 spheres: the surface-reaching clump stays strictly
+// inside and brings every surface point of particles 3–6 within the goal of 5 % of the size; the
+// flat particle 1 and the sharp-edged 7 stay within 6.5 %, particle 2 within 5.5 % (no 40 inscribed
+// spheres can bring particle 7 within 5 %: bench/clump_bound finds 41 surface points no sphere
+// reaches two of). It stays well below the volume cover at the same count.
 TEST(ClumpFidelity, SurfaceClumpOfTheSevenParticles) {
   FidelityOptions options;
   options.volume_points = 2000;
   options.surface_points = 4000;
   options.sphere_points = 100;
   options.orientations = 1000;
+  const double allowed[] = {0.065, 0.055, 0.05, 0.05, 0.05, 0.05, 0.065};
   for (int k = 1; k <= 7; ++k) {
     const ConvexPolyhedron p = generate_shape(spec_particle(k)).polyhedron;
     const std::vector<Sphere> surface = fill_surface(p, 40);
@@ -102,24 +105,26 @@ TEST(ClumpFidelity, SurfaceClumpOfTheSevenParticles) {
     for (const Sphere &s : surface) EXPECT_GT(p.inscribed_radius(s.centre), s.radius) << "particle " << k;
     const ClumpFidelity f = clump_fidelity(p, surface, options);
     const ClumpFidelity cover = clump_fidelity(p, fill(p, 40), options);
-    EXPECT_LE(f.polyhedron_to_clump, 0.075 * f.size) << "particle " << k;
-    EXPECT_LE(f.polyhedron_to_clump, 0.9 * cover.polyhedron_to_clump) << "particle " << k;
-    EXPECT_LE(f.contact_distance_error_max, 0.07 * f.size) << "particle " << k;
+    EXPECT_LE(f.polyhedron_to_clump, allowed[k - 1] * f.size) << "particle " << k;
+    EXPECT_LE(f.polyhedron_to_clump, 0.8 * cover.polyhedron_to_clump) << "particle " << k;
+    EXPECT_LE(f.contact_distance_error_max, 0.06 * f.size) << "particle " << k;
     EXPECT_LT(f.contact_distance_error_max, cover.contact_distance_error_max) << "particle " << k;
     EXPECT_GT(f.volume_covered, 0.8) << "particle " << k;
   }
 }
 
-TEST(ClumpFidelity, SurfaceClumpOfTheSevenParticlesMeetsTheGoalAt80Spheres) {
+// The goal of 5 % for the three particles that need more than 40 spheres, at the counts that reach
+// it (docs/model.md §3.10).
+TEST(ClumpFidelity, SurfaceClumpMeetsTheGoalForEveryParticleAtItsCount) {
   FidelityOptions options;
   options.volume_points = 500;
   options.surface_points = 4000;
   options.sphere_points = 50;
   options.orientations = 0;
-  for (int k = 1; k <= 7; ++k) {
+  for (const auto &[k, n] : {std::pair{1, 52}, std::pair{2, 44}, std::pair{7, 60}}) {
     const ConvexPolyhedron p = generate_shape(spec_particle(k)).polyhedron;
-    const ClumpFidelity f = clump_fidelity(p, fill_surface(p, 80), options);
-    EXPECT_LE(f.polyhedron_to_clump, 0.05 * f.size) << "particle " << k;
+    const ClumpFidelity f = clump_fidelity(p, fill_surface(p, n), options);
+    EXPECT_LE(f.polyhedron_to_clump, 0.05 * f.size) << "particle " << k << " at " << n << " spheres";
   }
 }
 
