@@ -478,7 +478,7 @@ RunResult run_result(const Ledger &ledger, const Experiment &experiment, SizeDef
     const std::vector<Piece> pieces = ledger_pieces(ledger, size);
     double total = 0.0;
     for (const Piece &p : pieces) total += p.mass_kg;
-    r.above_percent = 100.0 - percent_passing(pieces, *experiment.above_mm, total);
+    r.above_percent = std::max(0.0, 100.0 - percent_passing(pieces, *experiment.above_mm, total));
   }
   return r;
 }

@@ -52,13 +52,17 @@ set_tests_properties(calibrate.dem.synthetic_A calibrate.dem.variant_found PROPE
 # Both testers (docs/calibration.md, "DEM fit"): synthetic truth made with the plate and the
 # rotary deck at a coarse setting; A recovered from the rotary experiment alone, with the resume
 # (dem_rotary.sh), then from plate and rotary experiments fitted jointly (dem_joint.sh, in the
-# same folder: the rotary runs come from the cache). About 2 and 1.5 min on 2 cores.
+# same folder: the rotary runs come from the cache), and crush-calibrate validate on that fit
+# (dem_validate.sh: data made with the fitted parameters pass, data made with others fail, and
+# the figure draws the table). About 2.5, 1 and 1.5 min on 2 cores.
 set(DEM_BOTH ${CMAKE_CURRENT_BINARY_DIR}/dem_both)
 add_test(NAME calibrate.dem.rotary_A COMMAND ${CAL_DIR}/dem_rotary.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME calibrate.dem.joint_A COMMAND ${CAL_DIR}/dem_joint.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME calibrate.dem.validate COMMAND ${CAL_DIR}/dem_validate.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(calibrate.dem.rotary_A PROPERTIES FIXTURES_SETUP dem_both)
-set_tests_properties(calibrate.dem.joint_A PROPERTIES FIXTURES_REQUIRED dem_both)
-set_tests_properties(calibrate.dem.rotary_A calibrate.dem.joint_A PROPERTIES TIMEOUT 600 PROCESSORS 2)
+set_tests_properties(calibrate.dem.joint_A PROPERTIES FIXTURES_REQUIRED dem_both FIXTURES_SETUP dem_joint)
+set_tests_properties(calibrate.dem.validate PROPERTIES FIXTURES_REQUIRED "dem_both;dem_joint")
+set_tests_properties(calibrate.dem.rotary_A calibrate.dem.joint_A calibrate.dem.validate PROPERTIES TIMEOUT 600 PROCESSORS 2)
 set(CRUSH_BAD_DEM
     "dem_missing_column|dem_missing_column.csv:2: the header lacks the column passing_percent"
     "dem_passing_falls|dem_passing_falls.csv:3: field passing_percent: 20 at sieve 4.75 mm is below 30 at sieve 2.36 mm (line 2)"
@@ -105,3 +109,13 @@ foreach(entry ${CRUSH_BAD_DEM_OPTIONS})
            COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "${pattern}" dem --out ${CMAKE_CURRENT_BINARY_DIR}/dem_bad
                    --experiments ${DEM_TEMPLATE} ${option} ${value})
 endforeach()
+# crush-calibrate validate: a folder without a fit, and seeds the fit used, refused before any run.
+set(FAKE_FIT ${CMAKE_CURRENT_BINARY_DIR}/validate_fake_fit)
+file(WRITE ${FAKE_FIT}/fit.json "{\"seeds\": 3, \"preset\": \"recommended\", \"deck_vars\": []}\n")
+file(WRITE ${FAKE_FIT}/breakage.in "variable tav_A equal 30\n")
+add_test(NAME calibrate.input.validate_no_fit
+         COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--fit ${CMAKE_CURRENT_BINARY_DIR}/nowhere: no ${CMAKE_CURRENT_BINARY_DIR}/nowhere/fit.json. allowed is the --out folder of crush-calibrate dem"
+                 validate --experiments ${DEM_TEMPLATE} --fit ${CMAKE_CURRENT_BINARY_DIR}/nowhere --out ${CMAKE_CURRENT_BINARY_DIR}/validate_bad)
+add_test(NAME calibrate.input.validate_fit_seeds
+         COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--first-seed 2 --seeds 20: the fit used seeds 1..3. allowed are seeds the fit did not use"
+                 validate --experiments ${DEM_TEMPLATE} --fit ${FAKE_FIT} --first-seed 2 --out ${CMAKE_CURRENT_BINARY_DIR}/validate_bad)

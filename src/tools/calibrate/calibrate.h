@@ -20,9 +20,15 @@ struct InputError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A prediction outside the tolerance the user gave (validate): exit status 3.
+struct OutsideTolerance : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The sub-commands, each adding itself to the program's command line.
 void setup_lab(CLI::App &app);
 void setup_dem(CLI::App &app);
+void setup_validate(CLI::App &app);
 void setup_synth(CLI::App &app);
 
 // ---- laboratory tables (tables.cpp)

@@ -4,6 +4,7 @@
 // choice; the report, fit.json, breakage.in
 // files and the measured-vs-simulated figures.
 #include "tools/calibrate/calibrate.h"
+#include "tools/calibrate/parallel_runner.h"
 
 #include "calibration/calibration_dem.h"
 #include "calibration/plate_run.h"
@@ -11,9 +12,6 @@
 #include "model/deck_root.h"
 #include "model/ledger.h"
 #include "model/version.h"
-
-#include <boost/asio/post.hpp>
-#include <boost/asio/thread_pool.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -40,54 +38,13 @@ struct DemOptions {
   std::string experiments, out, write_simulated;
   std::vector<std::string> fit, set, deck_vars;
   std::vector<std::string> t10_norms = {"e50b"}, progenies = {"linear"}, inherited = {"discount"};
-  int seeds = 3, budget = 30, jobs = 0, design = -1;
+  int seeds = 3, first_seed = 1, budget = 30, jobs = 0, design = -1;
   double xtol = 0.01, weight_largest = 0.1, weight_broken = 1.0, weight_above = 1.0, weight_eta = 1.0;
   std::string algorithm = "LN_SBPLX", size = "d_sieve", liggghts,
               deck = "input/impact_plate/in.impact_plate", rotary_deck = "input/rotary_impact/in.rotary_impact",
               root, preset = "recommended";
   std::vector<std::string> formats = {"png", "svg"};
   bool no_plots = false;
-};
-
-// liggghts-crush beside this executable (both are built into the build folder).
-std::string default_liggghts() {
-  std::error_code error;
-  const auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? "liggghts-crush" : (self.parent_path() / "liggghts-crush").string();
-}
-
-// The runs of a batch on a shared pool of `jobs` worker threads, one liggghts-crush process each.
-class ParallelRunner {
- public:
-  ParallelRunner(const dem::TesterRunner &runner, int jobs)
-      : runner_(runner), pool_(static_cast<std::size_t>(jobs)) {}
-  ~ParallelRunner() { pool_.join(); }
-  std::vector<dem::RunResult> operator()(const std::vector<dem::RunRequest> &requests,
-                                         int &cached) {
-    std::vector<std::future<std::pair<dem::RunResult, bool>>> futures;
-    for (const dem::RunRequest &r : requests) {
-      auto task =
-          std::make_shared<std::packaged_task<std::pair<dem::RunResult, bool>()>>([this, r] {
-            bool was_cached = false;
-            dem::RunResult result = runner_.run(r, &was_cached);
-            return std::make_pair(result, was_cached);
-          });
-      futures.push_back(task->get_future());
-      boost::asio::post(pool_, [task] { (*task)(); });
-    }
-    std::vector<dem::RunResult> results;
-    cached = 0;
-    for (auto &f : futures) {
-      auto [result, was_cached] = f.get();  // rethrows a failed run
-      results.push_back(result);
-      cached += was_cached;
-    }
-    return results;
-  }
-
- private:
-  const dem::TesterRunner &runner_;
-  boost::asio::thread_pool pool_;
 };
 
 std::string values_text(const std::vector<dem::FreeParameter> &free,
@@ -279,6 +236,7 @@ dem::FitOptions fit_options(const DemOptions &o, const DemInputs &in) {
   options.base = in.base;
   options.free = in.free;
   options.seeds = o.seeds;
+  options.first_seed = o.first_seed;
   options.budget = o.budget;
   options.design = o.design;
   options.xtol = o.xtol;
@@ -455,8 +413,8 @@ nlohmann::json write_variants(const DemOptions &o, const DemInputs &in,
 
 // The best fit's simulated product as an experiments file (synthetic measurements).
 void write_simulated(const DemOptions &o, const DemInputs &in, const dem::Fit &best) {
-  std::string csv = "# simulated by crush-calibrate dem (mean over seeds 1.." +
-                    std::to_string(o.seeds) + ") from " + o.experiments + ", " +
+  std::string csv = "# simulated by crush-calibrate dem (mean over seeds " + std::to_string(o.first_seed) + ".." +
+                    std::to_string(o.first_seed + o.seeds - 1) + ") from " + o.experiments + ", " +
                     best.variant.label() + "\n# " + values_text(in.free, best.values) + "; set: ";
   for (const std::string &kv : o.set) csv += kv + " ";
   csv +=
@@ -470,11 +428,11 @@ void write_simulated(const DemOptions &o, const DemInputs &in, const dem::Fit &b
     for (std::size_t k = 0; k < x.sieves.size(); ++k) {
       const bool first = k == 0;
       // The measures of the experiment on its first row (η and the mass above a size where the
-      // template asks for them).
+      // template asks for them; no largest fragment when everything is fines).
       const auto once = [&](const std::string &text) { return first ? text : std::string(); };
       csv += x.name + "," + dem::to_string(x.scene) + "," + (x.shape ? std::to_string(x.shape) : x.stl) + "," + g(mass) + "," +
              (plate ? g(x.speed) : "") + "," + (plate ? "" : g(x.rpm)) + "," + g(x.sieves[k].size_mm) + "," +
-             format("%.4f", sim.passing[k]) + "," + g(x.sieves[k].weight) + "," + once(g(sim.largest_mm)) + "," +
+             format("%.4f", sim.passing[k]) + "," + g(x.sieves[k].weight) + "," + once(sim.largest_mm > 0.0 ? g(sim.largest_mm) : "") + "," +
              once(g(sim.fraction_broken)) + "," + once(x.above_mm ? g(*x.above_mm) : "") + "," +
              once(x.above_mm ? format("%.4f", sim.above_percent) : "") + "," + once(x.eta ? format("%.4f", sim.eta) : "") + "," +
              once(g(x.weight)) + "\n";
@@ -491,6 +449,7 @@ void write_dem_outputs(const DemOptions &o, const DemInputs &in,
   j["tool"] = std::string("crush-calibrate ") + crush::version() + " dem";
   j["experiments"] = o.experiments;
   j["seeds"] = o.seeds;
+  j["first_seed"] = o.first_seed;
   j["budget"] = o.budget;
   j["jobs"] = jobs;
   j["wall_time_s"] = wall;
@@ -502,6 +461,7 @@ void write_dem_outputs(const DemOptions &o, const DemInputs &in,
   j["deck"] = o.deck;
   j["rotary_deck"] = o.rotary_deck;
   j["preset"] = o.preset;
+  j["size"] = o.size;
   j["deck_vars"] = o.deck_vars;
   std::vector<std::string> figures;
   j["variants"] = write_variants(o, in, results, order, figures);
@@ -543,7 +503,11 @@ void run_dem(const DemOptions &o) {
 
 // The options of the search: seeds, budget, design, parallel runs, optimiser and weights.
 void add_search_options(CLI::App *dc, DemOptions *demo) {
-  dc->add_option("--seeds", demo->seeds, "seeds 1..N per experiment and candidate")
+  dc->add_option("--first-seed", demo->first_seed,
+                 "the first seed (seeds FIRST..FIRST+N-1; e.g. synthetic data with seeds a fit does not use)")
+      ->check(CLI::Range(1, 400))
+      ->capture_default_str();
+  dc->add_option("--seeds", demo->seeds, "seeds 1..N per experiment and candidate (from --first-seed)")
       ->check(CLI::Range(1, 400))
       ->capture_default_str();
   dc->add_option("--budget", demo->budget, "most candidates per variant")

@@ -8,6 +8,10 @@
 //          (several seeds per candidate, runs in parallel processes, cached), for every discrete
 //          model choice given; writes the best fit, residuals per sieve, measured-vs-simulated
 //          curves and breakage.in files. (dem_command.cpp)
+//   validate  predicts experiments with a dem fit's parameters and seeds the fit did not use: per
+//          point the mean prediction error with its 95 % interval and the measured value's
+//          percentile among the runs; exit status 3 when a point lies outside --tolerance.
+//          (validate_command.cpp)
 //   synth  writes synthetic laboratory data drawn from given parameters (examples, tests).
 //          (synth_command.cpp)
 #include "tools/calibrate/calibrate.h"
@@ -22,11 +26,15 @@ int main(int argc, char **argv) {
   app.require_subcommand(1);
   crush::calibrate::setup_lab(app);
   crush::calibrate::setup_dem(app);
+  crush::calibrate::setup_validate(app);
   crush::calibrate::setup_synth(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError &e) {
     return app.exit(e);
+  } catch (const crush::calibrate::OutsideTolerance &e) {
+    std::cerr << "crush-calibrate: " << e.what() << "\n";
+    return 3;
   } catch (const std::exception &e) {
     std::cerr << "crush-calibrate: error: " << e.what() << "\n";
     return 1;
