@@ -2,6 +2,7 @@
 
 #include "model/arguments.h"
 #include "model/csv.h"
+#include "model/progeny.h"
 #include "model/text.h"
 
 #include <Eigen/Dense>
@@ -13,6 +14,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -328,7 +330,25 @@ const std::vector<std::string> &parameter_names() {
 }
 
 namespace {
+
+// beta_alpha_N / beta_beta_N: α or β of the row n = N of the beta table (nullptr for other names).
+double *beta_field(Parameters &p, const std::string &name) {
+  static const std::regex pattern("beta_(alpha|beta)_([0-9.eE+]+)");
+  std::smatch m;
+  if (!std::regex_match(name, m, pattern)) return nullptr;
+  const std::optional<double> n = args::parse_real(m.str(2));
+  std::string rows;
+  for (tavares::BetaRow &row : p.beta_table) {
+    if (n && row.n == *n) return m.str(1) == "alpha" ? &row.alpha : &row.beta;
+    rows += (rows.empty() ? "" : ", ") + number(row.n);
+  }
+  throw std::invalid_argument("parameter '" + name + "': " +
+                              (rows.empty() ? std::string("no beta table; give --beta-table FILE (rows 'n alpha beta', docs/model.md §3.5)")
+                                            : "the beta table has no row n = " + m.str(2) + "; allowed are its rows n = " + rows));
+}
+
 double *parameter_field(Parameters &p, const std::string &name) {
+  if (double *beta = beta_field(p, name)) return beta;
   if (name == "e_inf") return &p.e_inf;
   if (name == "d0") return &p.d0;
   if (name == "phi") return &p.phi;
@@ -339,7 +359,8 @@ double *parameter_field(Parameters &p, const std::string &name) {
   if (name == "b_prime") return &p.b_prime;
   std::string allowed;
   for (const std::string &n : parameter_names()) allowed += (allowed.empty() ? "" : ", ") + n;
-  throw std::invalid_argument("unknown parameter '" + name + "'; allowed are " + allowed);
+  throw std::invalid_argument("unknown parameter '" + name + "'; allowed are " + allowed +
+                              ", beta_alpha_N, beta_beta_N (alpha, beta of the row n = N of --beta-table)");
 }
 }  // namespace
 
@@ -360,13 +381,29 @@ double FreeParameter::to_unit(double value) const {
   return std::clamp(u, 0.0, 1.0);
 }
 
-FreeParameter parse_free_parameter(const std::string &text) {
+namespace {
+
+// t10 values at which a beta table's curve must hold (t_n not increasing with n): the range the
+// breakage events give, from a chip to a shattered body.
+constexpr double kBetaCheckT10[] = {0.5, 1, 2, 5, 10, 20, 30, 50, 70, 90, 100};
+
+// Throws std::invalid_argument from the progeny curve when the beta table gives t_n increasing
+// with n at one of those t10.
+void check_beta_curves(const std::vector<tavares::BetaRow> &table) {
+  for (const double t10 : kBetaCheckT10) static_cast<void>(tavares::ProgenyCurve(tavares::ProgenyFamily::beta, t10, table));
+}
+
+}  // namespace
+
+FreeParameter parse_free_parameter(const std::string &text) { return parse_free_parameter(text, Parameters{}); }
+
+FreeParameter parse_free_parameter(const std::string &text, const Parameters &base) {
   const std::string allowed = "allowed is NAME=LOW:HIGH or NAME=LOW:HIGH:START with LOW < HIGH";
   const auto eq = text.find('=');
   if (eq == std::string::npos) throw std::invalid_argument("--fit " + text + ": " + allowed);
   FreeParameter f;
   f.name = text.substr(0, eq);
-  Parameters probe;
+  Parameters probe = base;
   try {
     parameter_value(probe, f.name);
   } catch (const std::invalid_argument &e) {
@@ -383,12 +420,18 @@ FreeParameter parse_free_parameter(const std::string &text) {
   if (values.size() < 2 || values.size() > 3 || !(values[0] < values[1])) throw std::invalid_argument("--fit " + text + ": " + allowed);
   f.low = values[0];
   f.high = values[1];
-  // Both ends must be values the model accepts.
+  // Both ends must be values the model accepts (a beta table's: α, β > 0 and, at every t10 of
+  // kBetaCheckT10, t_n not increasing with n).
+  const bool beta = f.name.rfind("beta_", 0) == 0;
   for (const double v : {f.low, f.high}) {
-    Parameters p;
+    Parameters p = base;
     set_parameter(p, f.name, v);
     try {
       p.validate();
+      if (beta) {
+        tavares::validate_beta_table(p.beta_table);
+        check_beta_curves(p.beta_table);
+      }
     } catch (const std::invalid_argument &e) {
       throw std::invalid_argument("--fit " + text + ": the interval's end " + number(v) + " is refused: " + e.what());
     }
@@ -400,6 +443,16 @@ FreeParameter parse_free_parameter(const std::string &text) {
   }
   f.log_scale = f.low > 0.0 && f.high / f.low >= 4.0;
   return f;
+}
+
+std::string beta_table_text(const std::vector<tavares::BetaRow> &table) {
+  std::string text = "# n alpha beta: t_n = 100 I_{t10/100}(alpha, beta) (docs/model.md §3.5)\n";
+  for (const tavares::BetaRow &row : table) {
+    char line[120];
+    std::snprintf(line, sizeof line, "%.10g %.10g %.10g\n", row.n, row.alpha, row.beta);
+    text += line;
+  }
+  return text;
 }
 
 std::string to_string(tavares::InheritedEnergy inherited) {
@@ -432,7 +485,8 @@ std::vector<Variant> variants(const std::vector<std::string> &t10_norms, const s
   return all;
 }
 
-std::string breakage_include(const Parameters &p, const Variant &variant, const std::vector<std::string> &header) {
+std::string breakage_include(const Parameters &p, const Variant &variant, const std::vector<std::string> &header,
+                             const std::string &beta_table) {
   std::string text;
   for (const std::string &h : header) text += "# " + h + "\n";
   const auto var = [](const std::string &name, double value, const std::string &comment) {
@@ -451,6 +505,10 @@ std::string breakage_include(const Parameters &p, const Variant &variant, const 
   text += "variable t10_norm        index " + tavares::to_string(variant.t10_norm) + "\n";
   text += "variable progeny         index " + tavares::to_string(variant.progeny) + "\n";
   text += "variable inherited       index " + dem::to_string(variant.inherited) + "\n";
+  if (variant.progeny == tavares::ProgenyFamily::beta) {
+    if (beta_table.empty()) throw std::logic_error("breakage_include: progeny beta needs the beta table's file");
+    text += "variable beta_table      index " + beta_table + "\n";
+  }
   return text;
 }
 

@@ -93,7 +93,14 @@ struct FreeParameter {
 
 // "NAME=LOW:HIGH" or "NAME=LOW:HIGH:START"; throws std::invalid_argument naming the text, the
 // name and what is allowed (a known name, LOW < HIGH inside the parameter's range, START inside).
+// NAME is one of parameter_names() or the progeny's shape: beta_alpha_N, beta_beta_N, α or β of
+// the row n = N of the base's beta table (docs/model.md §3.5), whose ends must also keep t_n from
+// increasing with n over t10 from 0.5 to 100 %. Without a base: the limestone values.
 FreeParameter parse_free_parameter(const std::string &text);
+FreeParameter parse_free_parameter(const std::string &text, const tavares::Parameters &base);
+
+// A beta table as the fix reads it (rows "n alpha beta").
+std::string beta_table_text(const std::vector<tavares::BetaRow> &table);
 
 // One combination of the discrete model choices the breakage fix offers.
 struct Variant {
@@ -114,8 +121,10 @@ std::vector<Variant> variants(const std::vector<std::string> &t10_norms,
 // the tav_* equal-style variables and the t10_norm, progeny and inherited index variables (which
 // count only when defined before input/common/feed.in; a feed.in without `progeny ${progeny}` on
 // its fix line ignores progeny, see plate_run.h). `header` lines are written first as comments.
+// With progeny beta, `beta_table` is the file of p's beta table (beta_table_text), named by the
+// beta_table index variable.
 std::string breakage_include(const tavares::Parameters &p, const Variant &variant,
-                             const std::vector<std::string> &header = {});
+                             const std::vector<std::string> &header = {}, const std::string &beta_table = "");
 
 // ---- runs and the objective -----------------------------------------------------------------
 

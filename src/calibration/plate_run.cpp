@@ -66,7 +66,7 @@ std::pair<std::string, std::string> parse_deck_var(const std::string &text) {
     throw std::invalid_argument("--deck-var " + text + ": allowed is NAME=VALUE (a -var of the plate deck, e.g. min_size=3e-3)");
   const std::string name = text.substr(0, eq);
   for (const std::string reserved : {"speed", "rpm", "shape", "shape_file", "particle_stl", "seed", "out", "t10_norm", "inherited",
-                                     "progeny", "preset", "breakage_file"})
+                                     "progeny", "preset", "breakage_file", "beta_table"})
     if (name == reserved)
       throw std::invalid_argument("--deck-var " + text + ": " + name +
                                   " is set by crush-calibrate itself (from the experiments file, the seeds, the variants, "
@@ -171,7 +171,9 @@ std::string TesterRunner::key(const RunRequest &r) const {
   k += "seed " + std::to_string(r.seed) + "\nmass " + number_text(e.mass_kg) + "\n";
   for (const auto &[n, v] : particle_vars_.at(r.experiment)) k += "var " + n + " " + (n == "shape_file" || n == "particle_stl" ? text_hash(read_text(v)) : v) + "\n";
   for (const auto &[n, v] : deck_vars(e)) k += "var " + n + " " + v + "\n";
-  k += breakage_include(r.parameters, r.variant);
+  const bool beta = r.variant.progeny == tavares::ProgenyFamily::beta;
+  k += breakage_include(r.parameters, r.variant, {}, beta ? "beta_table.txt" : "");
+  if (beta) k += beta_table_text(r.parameters.beta_table);
   if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) k += "feed " + text_hash(feed_text_) + "\n";
   return k;
 }
@@ -191,10 +193,13 @@ RunResult TesterRunner::run(const RunRequest &r, bool *cached) const {
     fs::remove_all(dir);
     fs::create_directories(dir);
     write_text_atomically(dir + "/key.txt", k);
+    const bool beta = r.variant.progeny == tavares::ProgenyFamily::beta;
+    if (beta) write_text_atomically(dir + "/beta_table.txt", beta_table_text(r.parameters.beta_table));
     write_text_atomically(dir + "/breakage.in",
                           breakage_include(r.parameters, r.variant,
                                            {"Breakage parameters of one candidate of crush-calibrate dem (docs/calibration.md)",
-                                            r.variant.label()}));
+                                            r.variant.label()},
+                                           beta ? dir + "/beta_table.txt" : ""));
     std::string deck_text = deck_text_.at(e.scene);
     if (r.variant.progeny != tavares::ProgenyFamily::linear && !feed_passes_progeny_) {
       static const std::regex feed_include(R"((^|\n)([ \t]*include[ \t]+)(\$\{crush_root\}/)?input/common/feed\.in)");

@@ -37,6 +37,12 @@ std::pair<tavares::Parameters, Variant> read_breakage_include(const std::string 
       else if (name == "t10_norm") v.t10_norm = tavares::parse_t10_normalisation(value);
       else if (name == "progeny") v.progeny = tavares::parse_progeny_family(value);
       else if (name == "inherited") v.inherited = tavares::parse_inherited_energy(value);
+      else if (name == "beta_table") {
+        std::ifstream table(value);
+        std::stringstream text;
+        text << table.rdbuf();
+        p.beta_table = tavares::parse_beta_table(text.str(), value);
+      }
     } catch (const std::invalid_argument &e) {
       throw std::invalid_argument(path + ":" + std::to_string(number) + ": " + e.what());
     }

@@ -14,6 +14,8 @@
 //                                                             src/model/restart_seal.h);
 //                                                             defines NAME_given = 0 or 1
 //           folder                                            a folder this process can write into
+//           file                                              none, or a file this process can read;
+//                                                             defines NAME_given
 //           breakage_file                                     none, or a file of breakage variables
 //                                                             (src/model/breakage_file.h) that the
 //                                                             deck then includes; defines NAME_given
@@ -42,6 +44,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -68,7 +71,7 @@ using crush::args::Range;
 
 const char *const kUsage =
     "use crush/check WHO NAME real [min X|above X] [max X|below X] [unit U] | integer [min A] [max B] | "
-    "choice WORD... | restart | folder | breakage_file | output";
+    "choice WORD... | restart | folder | file | breakage_file | output";
 
 void check_real(const std::string &name, const std::string &value, const std::vector<std::string> &words) {
   Range range = Range::any();
@@ -100,6 +103,13 @@ void check_integer(const std::string &name, const std::string &value, const std:
 
 std::string g_restart_deck;
 
+// NAME_given = 0 or 1, as the restart, file and breakage_file rules define it.
+void define_given(LAMMPS_NS::LAMMPS *lmp, const std::string &name, bool given) {
+  std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
+  char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
+  lmp->input->variable->set(3, set);
+}
+
 // none, or an intact restart file of liggghts-crush written by the deck `who`; NAME_given says which.
 void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::string &name, const std::string &value) {
   const bool given = value != "none";
@@ -118,9 +128,15 @@ void check_restart(LAMMPS_NS::LAMMPS *lmp, const std::string &who, const std::st
                                   (deck.empty() ? std::string("(none named)") : deck) + ", not " + who +
                                   "; allowed is none or a restart file of this deck");
   }
-  std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
-  char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
-  lmp->input->variable->set(3, set);
+  define_given(lmp, name, given);
+}
+
+// none, or a file that can be read; NAME_given says which.
+void check_file(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const std::string &value) {
+  const bool given = value != "none";
+  if (given && !std::ifstream(value))
+    throw std::invalid_argument("keyword " + name + ": cannot read '" + value + "'; allowed is none or a file that can be read");
+  define_given(lmp, name, given);
 }
 
 // none, or a file of breakage variables (checked line by line); NAME_given says which.
@@ -133,9 +149,7 @@ void check_breakage_file(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const 
       throw std::invalid_argument("keyword " + name + ": " + e.what());
     }
   }
-  std::string words[3] = {name + "_given", "equal", given ? "1" : "0"};
-  char *set[3] = {words[0].data(), words[1].data(), words[2].data()};
-  lmp->input->variable->set(3, set);
+  define_given(lmp, name, given);
 }
 
 // A folder that exists and can be written into (the decks create `out` first).
@@ -194,6 +208,7 @@ void check(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
     else if (rule == "restart") check_restart(lmp, who, name, value);
     else if (rule == "folder") check_folder(name, value);
     else if (rule == "breakage_file") check_breakage_file(lmp, name, value);
+    else if (rule == "file") check_file(lmp, name, value);
     else if (rule == "output") check_output(lmp, name, value);
     else throw std::logic_error("unknown rule " + rule + "; " + kUsage);
   } catch (const std::invalid_argument &e) {

@@ -21,7 +21,7 @@ std::string joined(const std::vector<std::string> &words) {
 const std::map<std::string, std::vector<std::string>> &index_words() {
   static const std::map<std::string, std::vector<std::string>> words = {
       {"t10_norm", {"e50b", "fracture", "dimensional"}},
-      {"progeny", {"linear", "gaudin-schumann"}},
+      {"progeny", {"linear", "gaudin-schumann", "beta"}},
       {"inherited", {"discount", "count"}},
   };
   return words;
@@ -40,7 +40,7 @@ const std::vector<std::string> &breakage_file_equal_names() {
 }
 
 const std::vector<std::string> &breakage_file_index_names() {
-  static const std::vector<std::string> names = {"t10_norm", "progeny", "inherited"};
+  static const std::vector<std::string> names = {"t10_norm", "progeny", "inherited", "beta_table"};
   return names;
 }
 
@@ -71,6 +71,13 @@ void check_breakage_file(const std::string &path) {
     } else if (contains(breakage_file_index_names(), name)) {
       if (style != "index")
         throw std::invalid_argument(where + "variable " + name + " is style '" + style + "'; allowed is index (as input/common/feed.in defines it)");
+      if (name == "beta_table") {
+        if (!std::ifstream(value))
+          throw std::invalid_argument(where + "variable beta_table: cannot read '" + value +
+                                      "'; allowed is a file of rows 'n alpha beta' (docs/model.md §3.5)");
+        ++variables;
+        continue;
+      }
       const std::vector<std::string> &choices = index_words().at(name);
       if (!contains(choices, value))
         throw std::invalid_argument(where + "variable " + name + ": '" + value + "' is not allowed; allowed are " + joined(choices));

@@ -5,7 +5,8 @@
 //   blank lines and '#' comments;
 //   variable tav_NAME equal NUMBER   (the equal-style parameters of input/common/breakage.in);
 //   variable t10_norm|progeny|inherited index WORD   (the index variables of input/common/feed.in,
-//   which count because the decks include feed.in after breakage.in).
+//   which count because the decks include feed.in after breakage.in);
+//   variable beta_table index FILE   (the t_n table of progeny beta, a file that can be read).
 #ifndef CRUSH_MODEL_BREAKAGE_FILE_H
 #define CRUSH_MODEL_BREAKAGE_FILE_H
 

@@ -55,6 +55,11 @@ set_tests_properties(calibrate.dem.synthetic_A calibrate.dem.variant_found PROPE
 # same folder: the rotary runs come from the cache), and crush-calibrate validate on that fit
 # (dem_validate.sh: data made with the fitted parameters pass, data made with others fail, and
 # the figure draws the table). About 2.5, 1 and 1.5 min on 2 cores.
+# The progeny's shape fitted: alpha of a beta table's row recovered from plate data (dem_beta.sh,
+# about 30 s on 2 cores).
+add_test(NAME calibrate.dem.beta_shape COMMAND ${CAL_DIR}/dem_beta.sh ${CALIBRATE} ${CMAKE_CURRENT_BINARY_DIR}/dem_beta
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(calibrate.dem.beta_shape PROPERTIES TIMEOUT 600 PROCESSORS 2)
 set(DEM_BOTH ${CMAKE_CURRENT_BINARY_DIR}/dem_both)
 add_test(NAME calibrate.dem.rotary_A COMMAND ${CAL_DIR}/dem_rotary.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 add_test(NAME calibrate.dem.joint_A COMMAND ${CAL_DIR}/dem_joint.sh ${CALIBRATE} ${DEM_BOTH} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -98,7 +103,7 @@ set(CRUSH_BAD_DEM_OPTIONS
     "fit_range|--fit A=20:120: the interval's end 120 is refused: tavares: A = 120 is not allowed|--fit|A=20:120"
     "set_unknown|--set foo=1: allowed is KEY=VALUE with KEY one of e_inf|--set|foo=1"
     "deck_var_reserved|--deck-var seed=3: seed is set by crush-calibrate itself|--deck-var|seed=3"
-    "progeny_beta|--progeny beta: the plate deck cannot pass a beta_table|--progeny|beta")
+    "progeny_beta|--progeny beta: needs --beta-table FILE|--progeny|beta")
 foreach(entry ${CRUSH_BAD_DEM_OPTIONS})
   string(REPLACE "|" ";" fields "${entry}")
   list(GET fields 0 name)
@@ -119,3 +124,14 @@ add_test(NAME calibrate.input.validate_no_fit
 add_test(NAME calibrate.input.validate_fit_seeds
          COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--first-seed 2 --seeds 20: the fit used seeds 1..3. allowed are seeds the fit did not use"
                  validate --experiments ${DEM_TEMPLATE} --fit ${FAKE_FIT} --first-seed 2 --out ${CMAKE_CURRENT_BINARY_DIR}/validate_bad)
+# The beta table's parameters: an interval whose end makes t_n grow with n, and a fit of them
+# without progeny beta, refused before any run.
+set(BETA_TRUTH ${CAL_DIR}/dem/beta_truth.txt)
+add_test(NAME calibrate.input.dem_fit_beta_monotone
+         COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--fit beta_alpha_2=0.2:0.9: the interval's end 0.9 is refused: tavares: beta table gives t_n"
+                 dem --out ${CMAKE_CURRENT_BINARY_DIR}/dem_bad --experiments ${DEM_TEMPLATE} --progeny beta --beta-table ${BETA_TRUTH}
+                 --fit beta_alpha_2=0.2:0.9)
+add_test(NAME calibrate.input.dem_fit_beta_without_beta
+         COMMAND ${CAL_DIR}/expect_error.sh ${CALIBRATE} "--fit beta_alpha_2: the beta table's parameters act only with --progeny beta"
+                 dem --out ${CMAKE_CURRENT_BINARY_DIR}/dem_bad --experiments ${DEM_TEMPLATE} --beta-table ${BETA_TRUTH}
+                 --fit beta_alpha_2=0.2:0.6)

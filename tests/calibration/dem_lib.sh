@@ -1,5 +1,5 @@
-# Helpers of the DEM fit tests of both testers (sourced by dem_rotary.sh, dem_joint.sh,
-# dem_validate.sh): the coarse decks and the numbers read back from the outputs.
+# Helpers of the DEM fit tests (sourced by dem_rotary.sh, dem_joint.sh, dem_validate.sh,
+# dem_beta.sh): the coarse decks and the numbers read back from the outputs.
 set -euo pipefail
 # Coarse decks (docs/calibration.md "Runs, cache and resume"): fragments below 4 mm are fines,
 # 3-sphere fragment clumps, the timestep at 0.3 of the critical time; the plate stops 0.1 ms after
@@ -8,6 +8,9 @@ coarse=(--deck-var dump_dt=1 --deck-var series_dt=1e-2 --deck-var min_size=4e-3 
         --deck-var feed_spheres=8 --deck-var single_sphere_size=8e-3 --deck-var dt_fraction=0.3
         --deck-var plate:settle=1e-4 --deck-var rotary:fast=1 --deck-var rotary:settle=5e-3
         --deck-var rotary:progress_dt=0.02)
+# The plate-only coarse deck of dem.sh and dem_variants.sh: fragments below 3 mm are fines.
+plate_coarse=(--deck-var dump_dt=1 --deck-var series_dt=1e-3 --deck-var settle=1e-4 --deck-var min_size=3e-3
+              --deck-var spheres=4 --deck-var feed_spheres=10 --deck-var single_sphere_size=6e-3)
 # fitted_A DIR: tav_A of DIR/breakage.in
 fitted_A() { awk '$2 == "tav_A" { print $4 }' "$1/breakage.in"; }
 # near_A REPORT: "LOW HIGH", the candidates' A within the seeds' scatter of the best

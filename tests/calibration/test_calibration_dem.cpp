@@ -180,6 +180,43 @@ TEST(CalibrationDemDeck, ProgenyOnTheFixLineAndDeckVariablesPerScene) {
   EXPECT_EQ(text_hash("a"), "af63dc4c8601ec8c");  // FNV-1a 64 of "a"
 }
 
+// The progeny's shape as fit parameters: α and β of a beta table's rows, their bounds checked by
+// the model and by the curve (t_n must not increase with n), and the table written for the fix.
+TEST(CalibrationDemParameters, BetaTableRowsAreFitParameters) {
+  tavares::Parameters base;
+  base.beta_table = {{2.0, 0.5, 1.0}, {4.0, 0.8, 1.0}, {25.0, 1.5, 1.0}};  // t_n = 100 (t10/100)^alpha
+  const FreeParameter a2 = parse_free_parameter("beta_alpha_2=0.2:0.75:0.5", base);
+  EXPECT_EQ(a2.name, "beta_alpha_2");
+  set_parameter(base, "beta_alpha_2", 0.3);
+  EXPECT_DOUBLE_EQ(base.beta_table[0].alpha, 0.3);
+  EXPECT_DOUBLE_EQ(parameter_value(base, "beta_beta_25"), 1.0);
+  const auto refusal = [&](const std::string &text) {
+    try {
+      parse_free_parameter(text, base);
+    } catch (const std::invalid_argument &e) {
+      return std::string(e.what());
+    }
+    return std::string("no refusal");
+  };
+  // alpha_2 above alpha_4 = 0.8 puts t_2 below t_4: the curve would fall with size
+  EXPECT_NE(refusal("beta_alpha_2=0.2:0.9").find("--fit beta_alpha_2=0.2:0.9: the interval's end 0.9 is refused: tavares: beta table gives t_n"),
+            std::string::npos);
+  EXPECT_NE(refusal("beta_alpha_2=-1:0.5").find("the interval's end -1 is refused"), std::string::npos);
+  EXPECT_NE(refusal("beta_alpha_3=0.2:0.5").find("the beta table has no row n = 3; allowed are its rows n = 2, 4, 25"), std::string::npos);
+  EXPECT_NE(refusal("beta_beta_2=1:2").find("no refusal"), std::string::npos);  // beta 1..2 keeps t_2 >= t_4 here
+  EXPECT_THROW(parse_free_parameter("beta_alpha_2=0.2:0.5"), std::invalid_argument);  // no table without a base
+  Variant v;
+  v.progeny = tavares::ProgenyFamily::beta;
+  const std::string text = breakage_include(base, v, {}, "/r/beta_table.txt");
+  EXPECT_NE(text.find("variable progeny         index beta\n"), std::string::npos);
+  EXPECT_NE(text.find("variable beta_table      index /r/beta_table.txt\n"), std::string::npos);
+  EXPECT_THROW(breakage_include(base, v), std::logic_error);  // beta needs its table's file
+  const std::vector<tavares::BetaRow> back = tavares::parse_beta_table(beta_table_text(base.beta_table), "t");
+  ASSERT_EQ(back.size(), 3u);
+  EXPECT_DOUBLE_EQ(back[0].alpha, 0.3);
+  EXPECT_DOUBLE_EQ(back[2].n, 25.0);
+}
+
 TEST(CalibrationDemObjective, WeightedMeanOfSquaredResiduals) {
   Experiment e;
   e.sieves = {{1.0, 10.0, 1.0, 2}, {4.0, 50.0, 3.0, 3}};

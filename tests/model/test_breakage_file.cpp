@@ -48,7 +48,10 @@ TEST(BreakageFile, EachBadLineIsNamedWithWhatIsAllowed) {
   EXPECT_NE(refusal("name", "variable tav_a equal 30\n").find(":1: variable 'tav_a' is not a breakage variable"), std::string::npos);
   EXPECT_NE(refusal("style", "variable tav_A index 30\n").find(":1: variable tav_A is style 'index'; allowed is equal"), std::string::npos);
   EXPECT_NE(refusal("value", "variable tav_A equal 30%\n").find(":1: variable tav_A: '30%' is not a number"), std::string::npos);
-  EXPECT_NE(refusal("word", "variable progeny index beta\n").find(":1: variable progeny: 'beta' is not allowed; allowed are linear, gaudin-schumann"),
+  EXPECT_NE(refusal("word", "variable progeny index cubic\n").find(":1: variable progeny: 'cubic' is not allowed; allowed are linear, gaudin-schumann, beta"),
+            std::string::npos);
+  EXPECT_NE(refusal("table", "variable progeny index beta\nvariable beta_table index /nonexistent/t.txt\n")
+                .find(":2: variable beta_table: cannot read '/nonexistent/t.txt'"),
             std::string::npos);
   EXPECT_NE(refusal("istyle", "variable inherited equal 1\n").find("variable inherited is style 'equal'; allowed is index"), std::string::npos);
   EXPECT_NE(refusal("empty", "# nothing\n\n").find("sets no breakage variable"), std::string::npos);

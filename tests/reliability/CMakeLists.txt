@@ -76,6 +76,8 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
   "stl_dented|-var particle_stl ${BAD_STL}/dented.stl|crush/stl: STL file ${BAD_STL}/dented.stl is not convex: the mesh holds 6.667e-07 m^3, its convex hull 1.333e-06 m^3 (the particle, the hull, is 100 % heavier). allowed is a convex shape, or -var hull yes to run its convex hull"
   "stl_cut|-var particle_stl ${BAD_STL}/cut.stl|crush/stl: STL file ${BAD_STL}/cut.stl is cut short: no 'endsolid' after its last facet"
   "hull_word|-var hull maybe|particle.in: variable hull: 'maybe' is not allowed. allowed are yes, no"
+  "beta_table_none|-var progeny beta|feed.in: variable beta_table: none is not allowed with progeny beta. allowed is a file of rows"
+  "beta_table_missing|-var progeny beta -var beta_table nowhere.txt|feed.in: variable beta_table: cannot read 'nowhere.txt'. allowed is none or a file that can be read"
   "single_sphere_size_metres|-var single_sphere_size 4|feed.in: variable single_sphere_size: 4 is not allowed. allowed is < 0.185336 m"
   "min_size_metres|-var min_size 2|feed.in: variable min_size: 2 is not allowed. allowed is < 0.185336 m"
   "stl_millimetres|-var particle_stl ${BAD_STL}/tetra_mm.stl|particle.in: variable particle_stl: ${BAD_STL}/tetra_mm.stl makes a particle of d_eq 13.6557 m. allowed is d_eq < 0.15 m (half the width of the simulation box, 0.3 m). an STL in millimetres where metres belong is 1000 times too large"
@@ -88,7 +90,7 @@ crush_bad_deck_table(plate input/impact_plate/in.impact_plate
 # line that is no breakage variable are refused, naming the variable, the file and the line.
 set(BAD_BREAKAGE ${CMAKE_CURRENT_BINARY_DIR}/breakage)
 file(WRITE ${BAD_BREAKAGE}/typo.in "# fitted\nvariable tav_a equal 30\n")
-file(WRITE ${BAD_BREAKAGE}/word.in "variable progeny index beta\n")
+file(WRITE ${BAD_BREAKAGE}/word.in "variable progeny index cubic\n")
 foreach(deck plate|input/impact_plate/in.impact_plate rotary|input/rotary_impact/in.rotary_impact stream|input/stream/in.stream)
   string(REPLACE "|" ";" deck "${deck}")
   list(GET deck 0 prefix)
@@ -96,7 +98,7 @@ foreach(deck plate|input/impact_plate/in.impact_plate rotary|input/rotary_impact
   crush_bad_deck_table(${prefix}.breakage_file ${file}
     "missing|-var breakage_file nowhere/fit.in|breakage.in: variable breakage_file: cannot read 'nowhere/fit.in'. allowed is none or a file of breakage variables"
     "typo|-var breakage_file ${BAD_BREAKAGE}/typo.in|breakage.in: variable breakage_file: ${BAD_BREAKAGE}/typo.in:2: variable 'tav_a' is not a breakage variable. allowed are '#' comments"
-    "word|-var breakage_file ${BAD_BREAKAGE}/word.in|breakage.in: variable breakage_file: ${BAD_BREAKAGE}/word.in:1: variable progeny: 'beta' is not allowed. allowed are linear, gaudin-schumann")
+    "word|-var breakage_file ${BAD_BREAKAGE}/word.in|breakage.in: variable breakage_file: ${BAD_BREAKAGE}/word.in:1: variable progeny: 'cubic' is not allowed. allowed are linear, gaudin-schumann, beta")
 endforeach()
 
 # hull yes: the dented particle runs as its convex hull, with a warning naming both volumes.

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <future>
 #include <iostream>
 #include <limits>
@@ -45,6 +46,7 @@ struct DemOptions {
               root, preset = "recommended";
   std::vector<std::string> formats = {"png", "svg"};
   bool no_plots = false;
+  std::string beta_table;  // the t_n table of progeny beta (its rows' α, β may be fitted)
 };
 
 std::string values_text(const std::vector<dem::FreeParameter> &free,
@@ -68,8 +70,9 @@ struct DemInputs {
 };
 
 // --set NAME=VALUE: the parameters held (the free ones start from them).
-Parameters parse_dem_set(const std::vector<std::string> &set) {
+Parameters parse_dem_set(const std::vector<std::string> &set, const std::vector<crush::tavares::BetaRow> &beta_table) {
   Parameters base;
+  base.beta_table = beta_table;
   for (const std::string &kv : set) {
     const auto eq = kv.find('=');
     try {
@@ -82,7 +85,7 @@ Parameters parse_dem_set(const std::vector<std::string> &set) {
       for (const std::string &n : dem::parameter_names())
         allowed += (allowed.empty() ? "" : ", ") + n;
       throw InputError("--set " + kv + ": allowed is KEY=VALUE with KEY one of " + allowed +
-                       " and VALUE a number");
+                       " (or beta_alpha_N, beta_beta_N of a --beta-table row) and VALUE a number");
     }
   }
   try {
@@ -100,10 +103,22 @@ DemInputs read_dem_inputs(const DemOptions &o) {
   } catch (const std::invalid_argument &e) {
     throw InputError(e.what());
   }
-  in.base = parse_dem_set(o.set);
+  std::vector<crush::tavares::BetaRow> beta_table;
+  if (!o.beta_table.empty()) {
+    std::ifstream file(o.beta_table);
+    if (!file) throw InputError("--beta-table " + o.beta_table + ": cannot read the file");
+    std::stringstream text;
+    text << file.rdbuf();
+    try {
+      beta_table = crush::tavares::parse_beta_table(text.str(), o.beta_table);
+    } catch (const std::invalid_argument &e) {
+      throw InputError("--beta-table " + o.beta_table + ": " + e.what());
+    }
+  }
+  in.base = parse_dem_set(o.set, beta_table);
   try {
     for (const std::string &f : o.fit) {
-      in.free.push_back(dem::parse_free_parameter(f));
+      in.free.push_back(dem::parse_free_parameter(f, in.base));
       for (std::size_t i = 0; i + 1 < in.free.size(); ++i)
         if (in.free[i].name == in.free.back().name)
           throw std::invalid_argument("--fit " + f + ": " + in.free[i].name + " is given twice");
@@ -115,11 +130,16 @@ DemInputs read_dem_inputs(const DemOptions &o) {
     throw InputError(e.what());
   }
   for (const dem::Variant &v : in.variants)
-    if (v.progeny == crush::tavares::ProgenyFamily::beta)
+    if (v.progeny == crush::tavares::ProgenyFamily::beta && beta_table.empty())
       throw InputError(
-          "--progeny beta: the plate deck cannot pass a beta_table to the breakage fix; allowed "
-          "here are linear, "
-          "gaudin-schumann");
+          "--progeny beta: needs --beta-table FILE, the rows 'n alpha beta' of the family's t_n "
+          "(docs/model.md §3.5; their alpha and beta may be fitted as beta_alpha_N, beta_beta_N)");
+  for (const dem::FreeParameter &f : in.free)
+    if (f.name.rfind("beta_", 0) == 0 &&
+        std::none_of(in.variants.begin(), in.variants.end(),
+                     [](const dem::Variant &v) { return v.progeny == crush::tavares::ProgenyFamily::beta; }))
+      throw InputError("--fit " + f.name + ": the beta table's parameters act only with --progeny beta; allowed is --progeny "
+                       "with beta among its families");
   in.deck.liggghts = o.liggghts.empty() ? default_liggghts() : o.liggghts;
   in.deck.plate = o.deck;
   in.deck.rotary = o.rotary_deck;
@@ -394,13 +414,19 @@ nlohmann::json write_variants(const DemOptions &o, const DemInputs &in,
             values_text(in.free, f.values),
         "For any deck: -var breakage_file THIS_FILE (read after input/common/breakage.in; "
         "docs/calibrating.md)."};
+    // progeny beta: the table with the fitted rows beside the breakage files that name it
+    std::string table;
+    if (f.variant.progeny == crush::tavares::ProgenyFamily::beta) {
+      table = std::filesystem::absolute(o.out + "/beta_table_" + f.variant.tag() + ".txt").string();
+      write_text_atomically(table, dem::beta_table_text(f.parameters.beta_table));
+    }
     write_text_atomically(o.out + "/breakage_" + f.variant.tag() + ".in",
-                          dem::breakage_include(f.parameters, f.variant, header));
+                          dem::breakage_include(f.parameters, f.variant, header, table));
     if (i == order[0]) {
       header.insert(header.begin() + 1,
                     "the best of " + std::to_string(results.size()) + " variant(s)");
       write_text_atomically(o.out + "/breakage.in",
-                            dem::breakage_include(f.parameters, f.variant, header));
+                            dem::breakage_include(f.parameters, f.variant, header, table));
     }
     if (o.no_plots) continue;
     const Figure figure = passing_figure(f, in.experiments);
@@ -559,8 +585,8 @@ void setup_dem(CLI::App &app) {
       ->required();
   dc->add_option(
       "--fit", demo->fit,
-      "NAME=LOW:HIGH[:START]: fit NAME (e_inf, d0, phi, sigma2, emax_ratio, gamma, A, b_prime) "
-      "within [LOW, HIGH]; repeatable");
+      "NAME=LOW:HIGH[:START]: fit NAME (e_inf, d0, phi, sigma2, emax_ratio, gamma, A, b_prime, or "
+      "beta_alpha_N, beta_beta_N of the --beta-table row n = N) within [LOW, HIGH]; repeatable");
   dc->add_option("--set", demo->set,
                  "NAME=VALUE: hold a parameter at VALUE (default: the limestone values of "
                  "docs/model.md); repeatable");
@@ -572,6 +598,9 @@ void setup_dem(CLI::App &app) {
       ->delimiter(',')
       ->check(CLI::IsMember({"linear", "gaudin-schumann", "beta"}))
       ->capture_default_str();
+  dc->add_option("--beta-table", demo->beta_table,
+                 "FILE: the t_n table of --progeny beta, rows 'n alpha beta' (docs/model.md §3.5); its alpha and beta "
+                 "may be fitted as beta_alpha_N, beta_beta_N");
   dc->add_option("--inherited", demo->inherited,
                  "inherited contact energy choices to compare (comma-separated)")
       ->delimiter(',')
