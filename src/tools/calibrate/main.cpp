@@ -4,8 +4,9 @@
 //          breakage; prints the values with 95 % intervals and the goodness of fit, and writes
 //          fit.json, a breakage.in for the decks and plots of data against model (gnuplot).
 //          (lab_command.cpp)
-//   dem    fits breakage parameters to the user's impact tests by running the impact plate deck
-//          (several seeds per candidate, runs in parallel processes, cached), for every discrete
+//   dem    fits breakage parameters to the user's impact tests by running the impact plate and
+//          rotary tester decks, jointly when both are given (several seeds per candidate, runs in
+//          parallel processes, cached), for every discrete
 //          model choice given; writes the best fit, residuals per sieve, measured-vs-simulated
 //          curves and breakage.in files. (dem_command.cpp)
 //   validate  predicts experiments with a dem fit's parameters and seeds the fit did not use: per
