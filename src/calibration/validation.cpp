@@ -72,13 +72,16 @@ PointCheck point(const std::string &experiment, const std::string &measure, doub
   c.runs = static_cast<int>(values.size());
   for (const double x : values) c.predicted += x;
   c.predicted /= std::max<std::size_t>(values.size(), 1);  // summed first: equal runs give their value exactly
+  // Values within rounding of each other (a sieve every piece passes gives 100 − 1e-14) are equal:
+  // they tie with the measured value and do not scatter.
+  const auto equal = [](double a, double b) { return std::abs(a - b) <= 1e-9 * std::max(1.0, std::abs(b)); };
   double below = 0.0;
   for (const double x : values) {
-    if (values.size() > 1) c.sd += (x - c.predicted) * (x - c.predicted) / (values.size() - 1);
-    below += x < measured ? 1.0 : x == measured ? 0.5 : 0.0;
+    if (values.size() > 1 && !equal(x, c.predicted)) c.sd += (x - c.predicted) * (x - c.predicted) / (values.size() - 1);
+    below += equal(x, measured) ? 0.5 : x < measured ? 1.0 : 0.0;
   }
   c.sd = std::sqrt(c.sd);
-  c.error = c.predicted - measured;
+  c.error = equal(c.predicted, measured) ? 0.0 : c.predicted - measured;
   if (values.size() > 1) {
     const boost::math::students_t t(static_cast<double>(values.size() - 1));
     c.half_width = boost::math::quantile(t, 0.975) * c.sd / std::sqrt(static_cast<double>(values.size()));

@@ -84,6 +84,13 @@ TEST(CalibrationValidation, PointsGiveErrorIntervalPercentileAndVerdict) {
   const std::vector<PointCheck> small = check_points({e}, {runs}, 0.25, 1.0);
   EXPECT_DOUBLE_EQ(small[0].allowed, 1.0);
   EXPECT_TRUE(small[0].within);
+  // Every piece passes: 100 − 1e-14 from the sum of the masses ties with a measured 100.
+  e.sieves = {{13.2, 100.0, 1.0, 2}};
+  for (RunResult &r : runs) r.passing = {100.0 - 1e-14};
+  const std::vector<PointCheck> all = check_points({e}, {runs}, 0.25, 1.0);
+  EXPECT_DOUBLE_EQ(all[0].percentile, 50.0);
+  EXPECT_EQ(all[0].sd, 0.0);
+  EXPECT_EQ(all[0].error, 0.0);
   EXPECT_THROW(check_points({e}, {{}}, 0.25, 1.0), std::invalid_argument);
 }
 
