@@ -204,20 +204,26 @@ class ExperimentsReader {
   }
 
  private:
-  // Fields of the experiment: the same text on every row of it (optional numbers may be left
-  // empty on all but one row).
+  // Fields of the experiment: the same text on every row of it (optional ones may be left empty on
+  // all but one row; an experiment whose first row has no scene is a plate experiment).
   void check_same_per_experiment(const RowReader &r, std::size_t experiment, const std::map<std::string, std::string> &row) {
     for (const std::string &key : experiment_fields()) {
       if (!row.count(key)) continue;
-      const std::string &text = row.at(key);
       const auto seen = first_.find({experiment, key});
+      const bool first_scene = key == "scene" && seen == first_.end() && row.at(key).empty();
+      const std::string &text = first_scene ? plate_word() : row.at(key);
       if (seen == first_.end()) {
-        if (!text.empty() || key == "shape" || key == "scene") first_[{experiment, key}] = {text, r.line};
+        if (!text.empty() || key == "shape") first_[{experiment, key}] = {text, r.line};
       } else if (!text.empty() && text != seen->second.first) {
         r.fail(key, "'" + text + "' differs from '" + seen->second.first + "' on line " + std::to_string(seen->second.second) +
                         " of experiment " + row.at("experiment") + "; allowed is one value per experiment");
       }
     }
+  }
+
+  static const std::string &plate_word() {
+    static const std::string word = "plate";
+    return word;
   }
 
   // The scene (empty: plate) and its speed: speed_m_per_s for the plate, rpm for the rotary tester.

@@ -112,6 +112,10 @@ TEST(CalibrationDemExperiments, RotaryErrorsNameLineAndField) {
   EXPECT_NE(error_of(h + "r,Rotary,7,,900,2.36,30\n").find(":2: field scene: 'Rotary' is not allowed; allowed are plate"), std::string::npos);
   EXPECT_NE(error_of(h + "r,rotary,7,,900,2.36,30\nr,rotary,7,,1000,4.75,40\n").find(":3: field rpm: '1000' differs from '900' on line 2"),
             std::string::npos);
+  // a first row without scene is a plate row: a later "rotary" contradicts it, a later "plate" does not
+  EXPECT_NE(error_of(h + "r,,7,20,,2.36,30\nr,rotary,7,,,4.75,40\n").find(":3: field scene: 'rotary' differs from 'plate' on line 2"),
+            std::string::npos);
+  EXPECT_EQ(error_of(h + "p,,5,20,,2.36,30\np,plate,5,,,4.75,40\n"), "no error");
   EXPECT_NE(error_of(h + "r,rotary,7,,900,2.36,10\nr,rotary,7,,900,4.75,20\nr,rotary,7,,900,3.35,15\n")
                 .find(":4: field sieve_mm: 3.35 mm after 4.75 mm (line 3) breaks the increasing order"),
             std::string::npos);
