@@ -23,6 +23,7 @@
 #include "tri_mesh.h"
 #include "update.h"
 
+#include "liggghts/private_access.h"
 #include "model/contact_law.h"
 
 namespace crush::glue {
@@ -121,15 +122,27 @@ void ContactFollowingStep::neighbours_built() {
 void ContactFollowingStep::read_mesh_lists() {
   lists_read_ = true;
   near_.clear();
+  moving_.assign(meshes_.size(), 0);
+  gap_pad_.assign(meshes_.size(), 0.0);
   const int nlocal = lmp_->atom->nlocal;
   for (size_t m = 0; m < meshes_.size(); ++m) {
     LAMMPS_NS::FixNeighlistMesh *list = meshes_[m]->meshNeighlist();
     if (!list || list->getTotalNumContacts() == 0) continue;
     LAMMPS_NS::TriMesh *mesh = meshes_[m]->triMesh();
+    moving_[m] = mesh->isMoving() || mesh->isDeforming();
+    // LIGGGHTS resolves a contact within the mesh's precision of the true distance (its
+    // barycentric tolerance), so two exact gaps may differ by twice that beyond the motion.
+    gap_pad_[m] = 1e-7 + 10.0 * mesh_precision(mesh);
     const int n = mesh->sizeLocal() + mesh->sizeGhost();
     for (int t = 0; t < n; ++t)
       for (const int i : list->get_contact_list(t))
-        if (i < nlocal) near_.push_back({static_cast<int>(m), t, i});
+        if (i < nlocal) {
+          NearElement near;
+          near.mesh = static_cast<int>(m);
+          near.element = t;
+          near.atom = i;
+          near_.push_back(near);
+        }
   }
   fastest_mesh_ = fastest_mesh_node();
 }
@@ -163,26 +176,74 @@ void ContactFollowingStep::approach_of_pairs(Approach &approach) const {
 }
 
 // Mesh elements in the meshes' lists: gaps now, closing at most at the atom's speed plus the
-// element's fastest node.
-void ContactFollowingStep::approach_of_meshes(Approach &approach) const {
+// element's fastest node. An atom already touching something needs no gap, and an element whose
+// time to contact is surely beyond the atom's horizon (the bound on its step that does not depend
+// on mesh elements) cannot change the step: its gap is bounded from below by the last exact gap
+// minus how far the atom and the element's nodes have moved since, and computed again only when
+// that bound comes within the horizon. The step is the same as with every gap computed exactly.
+void ContactFollowingStep::approach_of_meshes(Approach &approach, const std::vector<double> &horizon) {
   LAMMPS_NS::Atom *atom = lmp_->atom;
-  for (const NearElement &near : near_) {
-    LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
+  std::vector<NodeVelocity *> velocities(meshes_.size(), nullptr);
+  for (size_t m = 0; m < meshes_.size(); ++m)
+    velocities[m] = meshes_[m]->triMesh()->prop().getElementProperty<NodeVelocity>("v");
+  const double ahead = settings_.lookahead;
+  const int n = static_cast<int>(approach.touching.size());
+  for (NearElement &near : near_) {
     const int i = near.atom;
+    if (i < n && approach.touching[i]) continue;
+    LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
+    double wall_speed = 0.0;
+    if (NodeVelocity *nodes = velocities[near.mesh])
+      for (int k = 0; k < 3; ++k) wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[k]));
+    const double closing = norm3(atom->v[i]) + wall_speed;
+    double x_nodes[3][3];
+    for (int k = 0; k < 3; ++k) mesh->node(near.element, k, x_nodes[k]);
+    if (near.floor > 0.0 && i < n) {
+      const double *x = atom->x[i];
+      const double d[3] = {x[0] - near.x_ref[0], x[1] - near.x_ref[1], x[2] - near.x_ref[2]};
+      double moved = norm3(d);
+      if (moving_[near.mesh]) {
+        double nodes_moved = 0.0;
+        for (int k = 0; k < 3; ++k) {
+          const double e[3] = {x_nodes[k][0] - near.nodes_ref[k][0], x_nodes[k][1] - near.nodes_ref[k][1],
+                               x_nodes[k][2] - near.nodes_ref[k][2]};
+          nodes_moved = std::max(nodes_moved, norm3(e));
+        }
+        moved += nodes_moved;
+      }
+      const double lower = near.floor - moved;
+      if (lower > 0.0 && lower / closing / ahead > horizon[i]) continue;
+    }
     double point[3], bary[3];
     int sign = 0;
     const double gap = mesh->resolveTriSphereContactBary(i, near.element, atom->radius[i],
                                                          atom->x[i], point, bary, sign, false);
+    near.floor = gap - gap_pad_[near.mesh] * (1.0 + std::abs(gap));
+    for (int k = 0; k < 3; ++k) {
+      near.x_ref[k] = atom->x[i][k];
+      for (int j = 0; j < 3; ++j) near.nodes_ref[j][k] = x_nodes[j][k];
+    }
     if (gap <= 0.0) {
       approach.touch(i);
       continue;
     }
-    double wall_speed = 0.0;
-    if (auto *nodes = mesh->prop().getElementProperty<NodeVelocity>("v"))
-      for (int n = 0; n < 3; ++n)
-        wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[n]));
-    approach.closer(i, gap / (norm3(atom->v[i]) + wall_speed));
+    approach.closer(i, gap / closing);
   }
+}
+
+// fraction·t_c of owned atom i, taken again only when its mass, density, radius or type changed.
+double ContactFollowingStep::contact_step(int i) {
+  LAMMPS_NS::Atom *atom = lmp_->atom;
+  if (static_cast<int>(contact_steps_.size()) <= i) contact_steps_.resize(atom->nmax);
+  StepOf &s = contact_steps_[i];
+  const double mass = atom->rmass[i], density = atom->density[i], radius = atom->radius[i];
+  const int type = atom->type[i];
+  if (mass != s.mass || density != s.density || radius != s.radius || type != s.type) {
+    // The size as the contact model takes it (no cube root for a plain sphere).
+    const double size = contact::body_size(mass, density, radius);
+    s = {settings_.fraction * table_.critical_time(mass, size, type), mass, density, radius, type};
+  }
+  return s.step;
 }
 
 double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &in_contact,
@@ -197,34 +258,40 @@ double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &
   for (int i = 0; i < nlocal && i < static_cast<int>(in_contact.size()); ++i)
     if (in_contact[i]) approach.touch(i);
   approach_of_pairs(approach);
-  approach_of_meshes(approach);
 
   double fastest_atom = 0.0, fastest = 0.0;
   for (int i = 0; i < nlocal; ++i) fastest_atom = std::max(fastest_atom, norm3(v[i]));
   MPI_Allreduce(&fastest_atom, &fastest, 1, MPI_DOUBLE, MPI_MAX, lmp_->world);
   fastest = std::max(fastest, fastest_mesh_);
 
+  // Per free atom: its speed and the bound on its step from anything but the listed mesh
+  // elements (the skin bound), capped by the ceiling; before the first build, every atom takes
+  // its contact step and the gaps are not needed.
   const double half_skin = 0.5 * lmp_->neighbor->skin;
   const bool built = static_cast<int>(x_built_.size()) == 3 * nlocal;
+  std::vector<double> speed(nlocal), unlisted(nlocal), horizon(nlocal, -1.0);
+  for (int i = 0; i < nlocal; ++i) {
+    speed[i] = norm3(v[i]);
+    if (!built || approach.touching[i]) continue;
+    const double *x0 = &x_built_[3 * i];
+    const double d0[3] = {x[i][0] - x0[0], x[i][1] - x0[1], x[i][2] - x0[2]};
+    unlisted[i] = std::max(0.0, half_skin - norm3(d0)) / (ahead * (speed[i] + fastest));
+    horizon[i] = std::min(unlisted[i], ceiling);
+  }
+  if (built) approach_of_meshes(approach, horizon);
+
   double step = ceiling;
   int skin_bound_sets_it = 0;
   for (int i = 0; i < nlocal; ++i) {
-    // The size as the contact model takes it (no cube root for a plain sphere).
-    const double size = contact::body_size(atom->rmass[i], atom->density[i], atom->radius[i]);
-    const double t_c = table_.critical_time(atom->rmass[i], size, atom->type[i]);
-    const double contact_step = settings_.fraction * t_c;
+    const double contact_step = this->contact_step(i);
     if (approach.touching[i] || !built) {
       step = std::min(step, contact_step);
       continue;
     }
-    const double speed = norm3(v[i]);
-    const double *x0 = &x_built_[3 * i];
-    const double d0[3] = {x[i][0] - x0[0], x[i][1] - x0[1], x[i][2] - x0[2]};
     const double listed = approach.time_to_contact[i] / ahead;
-    const double unlisted = std::max(0.0, half_skin - norm3(d0)) / (ahead * (speed + fastest));
-    if (unlisted < std::min(listed, ceiling)) skin_bound_sets_it = 1;
-    double limit = std::min(listed, unlisted);
-    if (speed > 0.0) limit = std::min(limit, settings_.travel * atom->radius[i] / speed);
+    if (unlisted[i] < std::min(listed, ceiling)) skin_bound_sets_it = 1;
+    double limit = std::min(listed, unlisted[i]);
+    if (speed[i] > 0.0) limit = std::min(limit, settings_.travel * atom->radius[i] / speed[i]);
     step = std::min(step, std::max(contact_step, limit));
   }
   int any = 0;

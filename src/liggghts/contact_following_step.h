@@ -66,8 +66,14 @@ class ContactFollowingStep {
   const CriticalTimeTable &table() const { return table_; }
 
  private:
+  // An owned atom listed near a mesh element, with what the last exact gap said: the gap lay
+  // above `floor` with the atom at x_ref and the element's nodes at nodes_ref (floor -inf: no
+  // gap taken yet since the build).
   struct NearElement {
     int mesh = 0, element = 0, atom = 0;
+    double floor = -std::numeric_limits<double>::infinity();
+    double x_ref[3] = {0.0, 0.0, 0.0};
+    double nodes_ref[3][3] = {};
   };
   static constexpr double kNoContact = std::numeric_limits<double>::infinity();
   // Per owned atom: in contact (or overlapping a listed partner), and the shortest time to a
@@ -85,7 +91,8 @@ class ContactFollowingStep {
     }
   };
   void approach_of_pairs(Approach &approach) const;
-  void approach_of_meshes(Approach &approach) const;
+  void approach_of_meshes(Approach &approach, const std::vector<double> &horizon);
+  double contact_step(int i);
   void gather_meshes();
   void read_mesh_lists();
   double fastest_mesh_node() const;
@@ -96,6 +103,14 @@ class ContactFollowingStep {
   std::vector<LAMMPS_NS::FixMeshSurface *> meshes_;
   std::vector<double> x_built_;        // per owned atom, 3 each: position at the last build
   std::vector<NearElement> near_;      // owned atoms in the meshes' neighbour lists
+  std::vector<char> moving_;           // per mesh: its nodes may move between builds
+  std::vector<double> gap_pad_;        // per mesh: what the gap may lose to the mesh's tolerances
+  // Per owned atom: fraction·t_c and the mass, density, radius and type it was taken for.
+  struct StepOf {
+    double step = 0.0, mass = -1.0, density = 0.0, radius = 0.0;
+    int type = 0;
+  };
+  std::vector<StepOf> contact_steps_;
   double fastest_mesh_ = 0.0;          // fastest mesh node at the last build, m/s
   bool lists_read_ = false;            // near_ and fastest_mesh_ are of the last build
 };

@@ -40,7 +40,7 @@ FixCrushContact::DtAction dt_action_of(const std::string &word) {
 }  // namespace
 
 FixCrushContact::FixCrushContact(LAMMPS *lmp, int narg, char **arg)
-    : Fix(lmp, narg, arg), follower_(lmp, {}) {
+    : Fix(lmp, narg, arg), follower_(lmp, {}), wall_trim_(lmp) {
   try {
     read_arguments(std::vector<std::string>(arg + 3, arg + narg));
   } catch (const std::invalid_argument &e) {
@@ -104,8 +104,13 @@ FixCrushContact::~FixCrushContact() {
 }
 
 int FixCrushContact::setmask() {
-  return FixConst::PRE_FORCE | FixConst::END_OF_STEP | FixConst::POST_INTEGRATE;
+  return FixConst::PRE_FORCE | FixConst::POST_FORCE | FixConst::FINAL_INTEGRATE | FixConst::END_OF_STEP |
+         FixConst::POST_INTEGRATE;
 }
+
+// Around the mesh walls' force pass (they come after this fix in the post_force order).
+void FixCrushContact::post_force(int) { wall_trim_.trim(); }
+void FixCrushContact::final_integrate() { wall_trim_.restore(); }
 
 // The first half of the velocity update has applied the contact forces of the last force pass:
 // their work on the bodies at the velocities now (docs/model.md §8).
@@ -140,6 +145,7 @@ void FixCrushContact::init() {
     error->all(FLERR, "fix crush/contact needs per-atom mass and density (atom_style sphere or granular)");
   if (update->dt != adapted_dt_) deck_dt_ = update->dt;  // a timestep command since we last set it
   if (update->dt != judged_dt_) lightest_mass_ = -1.0;    // judge the new timestep at setup
+  wall_trim_.init();
   if (dt_action_ == DtAction::follow) follower_.init("fix crush/contact");
   multisphere_ = static_cast<FixMultisphere *>(modify->find_fix_style("multisphere", 0));
 }

@@ -48,6 +48,9 @@
 // below `travel` (default 0.1) of their radius; never above the deck's dt. A lighter fragment
 // announced by fix breakage/tavares lowers the step at once, as with adapt. Mesh walls only.
 // dt_fraction above 0.2 warns: the stiffest unloading then spans fewer than four steps.
+// Defined before the mesh walls (as the shared decks do), the fix also takes the meshes no atom
+// is listed near out of their force pass for the step (crush::glue::WallMeshTrim: the same forces
+// to the bit, without a visit to each of their triangles).
 #ifndef CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 #define CRUSH_LIGGGHTS_FIX_CRUSH_CONTACT_H
 
@@ -58,6 +61,7 @@
 #include "fix.h"
 
 #include "liggghts/contact_following_step.h"
+#include "liggghts/wall_mesh_trim.h"
 
 namespace LAMMPS_NS {
 
@@ -69,6 +73,8 @@ class FixCrushContact : public Fix {
   void init() override;
   void setup_pre_force(int vflag) override;
   void post_integrate() override;
+  void post_force(int vflag) override;
+  void final_integrate() override;
   void end_of_step() override;
   void pre_force(int vflag) override;
   double compute_vector(int n) override;
@@ -214,6 +220,7 @@ class FixCrushContact : public Fix {
   double travel_ = 0.1;       // follow: largest displacement per step / sphere radius
   double dt_ceiling_ = 1.0;   // follow: largest step / the deck's timestep
   crush::glue::ContactFollowingStep follower_;
+  crush::glue::WallMeshTrim wall_trim_;
   void follow_contacts();
 };
 

@@ -1,7 +1,8 @@
 // The only file that reaches into LIGGGHTS's private members.
 //
 // Modify::fix_map is private and Input::command_map is protected; so are the variable names and
-// the random generators of Variable (crush/run_scope). The explicit-instantiation access idiom
+// the random generators of Variable (crush/run_scope), TriMesh::precision_trimesh and
+// FixWallGran::n_FixMesh_. The explicit-instantiation access idiom
 // below is the one legal way to name them from outside: access checks do not apply to the
 // template arguments of an explicit instantiation.
 #include "liggghts/private_access.h"
@@ -9,11 +10,13 @@
 #include <map>
 
 #include "fix.h"
+#include "fix_wall_gran.h"
 #include "input.h"
 #include "lammps.h"
 #include "modify.h"
 
 #include "random_mars.h"
+#include "tri_mesh.h"
 #include "variable.h"
 
 namespace crush::glue {
@@ -50,12 +53,23 @@ struct RandomAtomTag {
   friend type stolen(RandomAtomTag);
 };
 
+struct MeshPrecisionTag {
+  using type = double (LAMMPS_NS::TriMesh::*)();
+  friend type stolen(MeshPrecisionTag);
+};
+struct WallMeshCountTag {
+  using type = int LAMMPS_NS::FixWallGran::*;
+  friend type stolen(WallMeshCountTag);
+};
+
 template struct MemberThief<FixMapTag, &LAMMPS_NS::Modify::fix_map>;
 template struct MemberThief<CommandMapTag, &LAMMPS_NS::Input::command_map>;
 template struct MemberThief<VariableCountTag, &LAMMPS_NS::Variable::nvar>;
 template struct MemberThief<VariableNamesTag, &LAMMPS_NS::Variable::names>;
 template struct MemberThief<RandomEqualTag, &LAMMPS_NS::Variable::randomequal>;
 template struct MemberThief<RandomAtomTag, &LAMMPS_NS::Variable::randomatom>;
+template struct MemberThief<MeshPrecisionTag, &LAMMPS_NS::TriMesh::precision_trimesh>;
+template struct MemberThief<WallMeshCountTag, &LAMMPS_NS::FixWallGran::n_FixMesh_>;
 
 }  // namespace
 
@@ -86,5 +100,9 @@ void reset_variable_random(LAMMPS_NS::LAMMPS *lmp) {
     (v->*member) = nullptr;
   }
 }
+
+double mesh_precision(LAMMPS_NS::TriMesh *mesh) { return (mesh->*stolen(MeshPrecisionTag{}))(); }
+
+int &wall_mesh_count(LAMMPS_NS::FixWallGran *wall) { return wall->*stolen(WallMeshCountTag{}); }
 
 }  // namespace crush::glue
