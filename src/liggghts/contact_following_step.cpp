@@ -123,6 +123,7 @@ void ContactFollowingStep::read_mesh_lists() {
   lists_read_ = true;
   near_.clear();
   moving_.assign(meshes_.size(), 0);
+  velocities_.assign(meshes_.size(), nullptr);
   gap_pad_.assign(meshes_.size(), 0.0);
   const int nlocal = lmp_->atom->nlocal;
   for (size_t m = 0; m < meshes_.size(); ++m) {
@@ -130,6 +131,7 @@ void ContactFollowingStep::read_mesh_lists() {
     if (!list || list->getTotalNumContacts() == 0) continue;
     LAMMPS_NS::TriMesh *mesh = meshes_[m]->triMesh();
     moving_[m] = mesh->isMoving() || mesh->isDeforming();
+    velocities_[m] = mesh->prop().getElementProperty<NodeVelocity>("v");
     // LIGGGHTS resolves a contact within the mesh's precision of the true distance (its
     // barycentric tolerance), so two exact gaps may differ by twice that beyond the motion.
     gap_pad_[m] = 1e-7 + 10.0 * mesh_precision(mesh);
@@ -183,9 +185,6 @@ void ContactFollowingStep::approach_of_pairs(Approach &approach) const {
 // that bound comes within the horizon. The step is the same as with every gap computed exactly.
 void ContactFollowingStep::approach_of_meshes(Approach &approach, const std::vector<double> &horizon) {
   LAMMPS_NS::Atom *atom = lmp_->atom;
-  std::vector<NodeVelocity *> velocities(meshes_.size(), nullptr);
-  for (size_t m = 0; m < meshes_.size(); ++m)
-    velocities[m] = meshes_[m]->triMesh()->prop().getElementProperty<NodeVelocity>("v");
   const double ahead = settings_.lookahead;
   const int n = static_cast<int>(approach.touching.size());
   for (NearElement &near : near_) {
@@ -193,7 +192,7 @@ void ContactFollowingStep::approach_of_meshes(Approach &approach, const std::vec
     if (i < n && approach.touching[i]) continue;
     LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
     double wall_speed = 0.0;
-    if (NodeVelocity *nodes = velocities[near.mesh])
+    if (NodeVelocity *nodes = velocities_[near.mesh])
       for (int k = 0; k < 3; ++k) wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[k]));
     const double closing = norm3(atom->v[i]) + wall_speed;
     double x_nodes[3][3];

@@ -26,6 +26,8 @@
 
 namespace LAMMPS_NS {
 class FixMeshSurface;
+template <typename T, int NUM_VEC, int LEN_VEC>
+class MultiVectorContainer;
 }
 
 namespace crush::glue {
@@ -104,6 +106,7 @@ class ContactFollowingStep {
   std::vector<double> x_built_;        // per owned atom, 3 each: position at the last build
   std::vector<NearElement> near_;      // owned atoms in the meshes' neighbour lists
   std::vector<char> moving_;           // per mesh: its nodes may move between builds
+  std::vector<LAMMPS_NS::MultiVectorContainer<double, 3, 3> *> velocities_;  // per mesh: node velocities, if any
   std::vector<double> gap_pad_;        // per mesh: what the gap may lose to the mesh's tolerances
   // Per owned atom: fraction·t_c and the mass, density, radius and type it was taken for.
   struct StepOf {
