@@ -122,6 +122,7 @@ void ContactFollowingStep::neighbours_built() {
 void ContactFollowingStep::read_mesh_lists() {
   lists_read_ = true;
   near_.clear();
+  static_elements_.clear();
   moving_.assign(meshes_.size(), 0);
   velocities_.assign(meshes_.size(), nullptr);
   gap_pad_.assign(meshes_.size(), 0.0);
@@ -136,15 +137,24 @@ void ContactFollowingStep::read_mesh_lists() {
     // barycentric tolerance), so two exact gaps may differ by twice that beyond the motion.
     gap_pad_[m] = 1e-7 + 10.0 * mesh_precision(mesh);
     const int n = mesh->sizeLocal() + mesh->sizeGhost();
-    for (int t = 0; t < n; ++t)
+    for (int t = 0; t < n; ++t) {
+      bool listed = false;
       for (const int i : list->get_contact_list(t))
         if (i < nlocal) {
-          NearElement near;
-          near.mesh = static_cast<int>(m);
-          near.element = t;
-          near.atom = i;
-          near_.push_back(near);
+          near_.push_back({static_cast<int>(m), t, i});
+          listed = true;
         }
+      if (listed && !moving_[m]) static_elements_.push_back({static_cast<int>(m), t, -1});
+    }
+  }
+  std::stable_sort(near_.begin(), near_.end(),
+                   [](const NearElement &a, const NearElement &b) { return a.atom < b.atom; });
+  atom_elements_.assign(nlocal, AtomElements{});
+  for (int k = 0; k < static_cast<int>(near_.size()); ++k) {
+    AtomElements &a = atom_elements_[near_[k].atom];
+    if (a.count == 0) a.first = k;
+    ++a.count;
+    a.near_moving = a.near_moving || moving_[near_[k].mesh];
   }
   fastest_mesh_ = fastest_mesh_node();
 }
@@ -178,55 +188,52 @@ void ContactFollowingStep::approach_of_pairs(Approach &approach) const {
 }
 
 // Mesh elements in the meshes' lists: gaps now, closing at most at the atom's speed plus the
-// element's fastest node. An atom already touching something needs no gap, and an element whose
-// time to contact is surely beyond the atom's horizon (the bound on its step that does not depend
-// on mesh elements) cannot change the step: its gap is bounded from below by the last exact gap
-// minus how far the atom and the element's nodes have moved since, and computed again only when
-// that bound comes within the horizon. The step is the same as with every gap computed exactly.
-void ContactFollowingStep::approach_of_meshes(Approach &approach, const std::vector<double> &horizon) {
+// element's fastest node. The step is the same as with every gap taken exactly, but fewer are
+// taken: an atom already touching something needs none, and the listed elements of an atom cannot
+// change the step while their time to contact is surely beyond the atom's horizon (the bound on
+// its step from everything but them): their gaps lie above the last exact ones less the atom's
+// displacement since (static meshes), closing at most at the atom's speed plus the fastest listed
+// node, and are taken again only when that bound comes within the horizon.
+void ContactFollowingStep::approach_of_meshes(Approach &approach, const std::vector<double> &speed,
+                                              const std::vector<double> &horizon) {
   LAMMPS_NS::Atom *atom = lmp_->atom;
   const double ahead = settings_.lookahead;
-  const int n = static_cast<int>(approach.touching.size());
-  for (NearElement &near : near_) {
-    const int i = near.atom;
-    if (i < n && approach.touching[i]) continue;
-    LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
-    double wall_speed = 0.0;
-    if (NodeVelocity *nodes = velocities_[near.mesh])
-      for (int k = 0; k < 3; ++k) wall_speed = std::max(wall_speed, norm3((*nodes)(near.element)[k]));
-    const double closing = norm3(atom->v[i]) + wall_speed;
-    double x_nodes[3][3];
-    for (int k = 0; k < 3; ++k) mesh->node(near.element, k, x_nodes[k]);
-    if (near.floor > 0.0 && i < n) {
-      const double *x = atom->x[i];
-      const double d[3] = {x[0] - near.x_ref[0], x[1] - near.x_ref[1], x[2] - near.x_ref[2]};
-      double moved = norm3(d);
-      if (moving_[near.mesh]) {
-        double nodes_moved = 0.0;
-        for (int k = 0; k < 3; ++k) {
-          const double e[3] = {x_nodes[k][0] - near.nodes_ref[k][0], x_nodes[k][1] - near.nodes_ref[k][1],
-                               x_nodes[k][2] - near.nodes_ref[k][2]};
-          nodes_moved = std::max(nodes_moved, norm3(e));
-        }
-        moved += nodes_moved;
+  const int n = std::min(static_cast<int>(approach.touching.size()), static_cast<int>(atom_elements_.size()));
+  const auto wall_speed = [&](const NearElement &e) {
+    double fastest = 0.0;
+    if (NodeVelocity *nodes = velocities_[e.mesh])
+      for (int k = 0; k < 3; ++k) fastest = std::max(fastest, norm3((*nodes)(e.element)[k]));
+    return fastest;
+  };
+  double fastest_static = 0.0;
+  for (const NearElement &e : static_elements_) fastest_static = std::max(fastest_static, wall_speed(e));
+  for (int i = 0; i < n; ++i) {
+    AtomElements &a = atom_elements_[i];
+    if (a.count == 0 || approach.touching[i]) continue;
+    const double *x = atom->x[i];
+    if (!a.near_moving && a.floor > 0.0) {
+      // A time beyond the horizon after the divisions by the closing speed and `ahead`, with a
+      // margin far above their rounding.
+      const double beyond = horizon[i] * ahead * (speed[i] + fastest_static) * (1.0 + 1e-9);
+      const double d[3] = {x[0] - a.x_ref[0], x[1] - a.x_ref[1], x[2] - a.x_ref[2]};
+      if (a.floor - norm3(d) > beyond) continue;
+    }
+    a.floor = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3; ++k) a.x_ref[k] = x[k];
+    for (int p = a.first; p < a.first + a.count; ++p) {
+      const NearElement &near = near_[p];
+      LAMMPS_NS::TriMesh *mesh = meshes_[near.mesh]->triMesh();
+      double point[3], bary[3];
+      int sign = 0;
+      const double gap = mesh->resolveTriSphereContactBary(i, near.element, atom->radius[i],
+                                                           atom->x[i], point, bary, sign, false);
+      a.floor = std::min(a.floor, gap - gap_pad_[near.mesh] * (1.0 + std::abs(gap)));
+      if (gap <= 0.0) {
+        approach.touch(i);
+        continue;
       }
-      const double lower = near.floor - moved;
-      if (lower > 0.0 && lower / closing / ahead > horizon[i]) continue;
+      approach.closer(i, gap / (norm3(atom->v[i]) + wall_speed(near)));
     }
-    double point[3], bary[3];
-    int sign = 0;
-    const double gap = mesh->resolveTriSphereContactBary(i, near.element, atom->radius[i],
-                                                         atom->x[i], point, bary, sign, false);
-    near.floor = gap - gap_pad_[near.mesh] * (1.0 + std::abs(gap));
-    for (int k = 0; k < 3; ++k) {
-      near.x_ref[k] = atom->x[i][k];
-      for (int j = 0; j < 3; ++j) near.nodes_ref[j][k] = x_nodes[j][k];
-    }
-    if (gap <= 0.0) {
-      approach.touch(i);
-      continue;
-    }
-    approach.closer(i, gap / closing);
   }
 }
 
@@ -277,7 +284,7 @@ double ContactFollowingStep::next_step(double ceiling, const std::vector<char> &
     unlisted[i] = std::max(0.0, half_skin - norm3(d0)) / (ahead * (speed[i] + fastest));
     horizon[i] = std::min(unlisted[i], ceiling);
   }
-  if (built) approach_of_meshes(approach, horizon);
+  if (built) approach_of_meshes(approach, speed, horizon);
 
   double step = ceiling;
   int skin_bound_sets_it = 0;

@@ -68,14 +68,17 @@ class ContactFollowingStep {
   const CriticalTimeTable &table() const { return table_; }
 
  private:
-  // An owned atom listed near a mesh element, with what the last exact gap said: the gap lay
-  // above `floor` with the atom at x_ref and the element's nodes at nodes_ref (floor -inf: no
-  // gap taken yet since the build).
   struct NearElement {
     int mesh = 0, element = 0, atom = 0;
+  };
+  // The listed elements of one owned atom (near_[first, first + count), sorted by atom), and what
+  // their last exact gaps said: all above `floor` with the atom at x_ref (floor -inf: not taken
+  // since the build). An atom listed near a moving mesh is always taken exactly.
+  struct AtomElements {
+    int first = 0, count = 0;
+    bool near_moving = false;
     double floor = -std::numeric_limits<double>::infinity();
     double x_ref[3] = {0.0, 0.0, 0.0};
-    double nodes_ref[3][3] = {};
   };
   static constexpr double kNoContact = std::numeric_limits<double>::infinity();
   // Per owned atom: in contact (or overlapping a listed partner), and the shortest time to a
@@ -93,7 +96,8 @@ class ContactFollowingStep {
     }
   };
   void approach_of_pairs(Approach &approach) const;
-  void approach_of_meshes(Approach &approach, const std::vector<double> &horizon);
+  void approach_of_meshes(Approach &approach, const std::vector<double> &speed,
+                          const std::vector<double> &horizon);
   double contact_step(int i);
   void gather_meshes();
   void read_mesh_lists();
@@ -104,7 +108,9 @@ class ContactFollowingStep {
   CriticalTimeTable table_;
   std::vector<LAMMPS_NS::FixMeshSurface *> meshes_;
   std::vector<double> x_built_;        // per owned atom, 3 each: position at the last build
-  std::vector<NearElement> near_;      // owned atoms in the meshes' neighbour lists
+  std::vector<NearElement> near_;      // owned atoms in the meshes' neighbour lists, by atom
+  std::vector<AtomElements> atom_elements_;  // per owned atom
+  std::vector<NearElement> static_elements_;  // the listed elements of static meshes, once each
   std::vector<char> moving_;           // per mesh: its nodes may move between builds
   std::vector<LAMMPS_NS::MultiVectorContainer<double, 3, 3> *> velocities_;  // per mesh: node velocities, if any
   std::vector<double> gap_pad_;        // per mesh: what the gap may lose to the mesh's tolerances
