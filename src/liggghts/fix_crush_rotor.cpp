@@ -268,14 +268,22 @@ double FixCrushRotor::current_omega() {
   return omega_;
 }
 
-// Wall velocity of every node (owned and ghost elements): omega x (node - origin).
-void FixCrushRotor::set_wall_velocity(double omega) {
+// The mesh's per-node velocity "v", made if missing; looked up by name once per run, not per step.
+void FixCrushRotor::find_wall_velocity() {
   TriMesh *mesh = tri_mesh();
   auto *v = mesh->prop().getElementProperty<NodeVelocity>("v");
   if (!v) {
     mesh->prop().addElementProperty<NodeVelocity>("v", "comm_exchange_borders", "frame_invariant", "restart_no");
     v = mesh->prop().getElementProperty<NodeVelocity>("v");
   }
+  triangles_ = mesh;
+  node_velocity_ = v;
+}
+
+// Wall velocity of every node (owned and ghost elements): omega x (node - origin).
+void FixCrushRotor::set_wall_velocity(double omega) {
+  TriMesh *mesh = triangles_;
+  NodeVelocity *v = node_velocity_;
   double ***velocity = v->begin();
   const int n = std::min(mesh->size(), v->size()), nodes = mesh->numNodes();
   const double w[3] = {omega * axis_[0], omega * axis_[1], omega * axis_[2]};
@@ -297,6 +305,7 @@ void FixCrushRotor::setup(int) {
   if (first) measure_mesh();
   update_allowed_lag();
   angle_at_build_ = schedule_->mesh_angle();
+  find_wall_velocity();
   set_wall_velocity(current_omega());
   if (first && comm->me == 0) {
     const double step = std::abs(omega_) * schedule_->reach() * update->dt;

@@ -45,6 +45,9 @@
 
 namespace LAMMPS_NS {
 
+template <typename T, int NUM_VEC, int LEN_VEC>
+class MultiVectorContainer;
+
 class FixCrushRotor : public Fix {
  public:
   FixCrushRotor(LAMMPS *lmp, int narg, char **arg);
@@ -68,11 +71,14 @@ class FixCrushRotor : public Fix {
   double smallest_radius() const;
   bool body_can_reach() const;
   double current_omega();
+  void find_wall_velocity();
   void set_wall_velocity(double omega);
   void update_allowed_lag();
 
   std::string mesh_id_;
   class FixMesh *fix_mesh_ = nullptr;
+  class TriMesh *triangles_ = nullptr;  // fix_mesh_'s mesh and its node velocities "v", found at
+  MultiVectorContainer<double, 3, 3> *node_velocity_ = nullptr;  // setup (each run)
   double origin_[3] = {0.0, 0.0, 0.0};
   double axis_[3] = {0.0, 0.0, 1.0};
   double omega_ = 0.0;
