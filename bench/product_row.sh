@@ -1,4 +1,4 @@
-# Sourced by the benchmark scripts (bench/main_cost.sh): the rows of a samples table for
+# Sourced by bench/main_cost.sh and bench/speed_error.sh: the rows of a samples table for
 # bench/compare_settings, one per run folder, from its ledger (crush-post product) and screen.
 # product_header SIEVES: the header row; product_row POST SIEVES SETTING SEED DIR: the run's row
 # (its cpu.txt, the last "step N" of its screen.txt, eta, t10, largest, count, dissipated energy,

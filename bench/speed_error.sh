@@ -118,29 +118,20 @@ for seed in $seeds; do
   done
 done | xargs -0 -r -n 3 -P "$jobs" bash -c 'run_one "$0" "$1" "$2"'
 
-# One row per finished run: wall, steps, product measures, passing at the sieves.
+# One row per finished run: CPU, steps, product measures, passing at the sieves
+# (bench/product_row.sh).
+# shellcheck source=bench/product_row.sh
+source "$root/bench/product_row.sh"
 sieves=0.85,1.18,1.7,2.36,3.35,4.75,6.7,9.5,13.2,16
 mkdir -p "$results"
 samples=$results/${scene}_samples.csv
 {
-  printf "setting,seed,cpu_s,steps,eta,t10_percent,largest_mm,count,e_dissipated_J_per_kg"
-  for s in ${sieves//,/ }; do printf ",passing_%s" "$s"; done
-  printf "\n"
+  product_header "$sieves"
   for n in "${selected[@]}"; do
     for seed in $seeds; do
       dir=$runs/$scene/$n/seed$seed
       [[ -f $dir/ledger.csv && ( -f $dir/cpu.txt || -f $dir/reused ) ]] || continue
-      "$build/crush-post" product "$dir/ledger.csv" --sieves $sieves --json "$dir/product.json" \
-          --sieve-csv "$dir/sieves.csv" > /dev/null
-      steps=$(grep -so "step [0-9]*" "$dir/screen.txt" | tail -1 | cut -d" " -f2 || true)
-      printf "%s,%s,%s,%s" "$n" "$seed" "$(cat "$dir/cpu.txt" 2> /dev/null)" "${steps:-}"
-      for key in eta t10_percent largest_mm count e_dissipated_J_per_kg; do
-        v=$(grep -E "^  \"$key\":" "$dir/product.json" | sed -E 's/.*: *([^,]*),?$/\1/')
-        [[ $v == null ]] && v=""
-        printf ",%s" "$v"
-      done
-      awk -F, 'NR > 1 { printf ",%s", $2 }' "$dir/sieves.csv"
-      printf "\n"
+      product_row "$build/crush-post" "$sieves" "$n" "$seed" "$dir"
     done
   done
 } > "$samples.tmp"
