@@ -576,7 +576,7 @@ void setup_dem(CLI::App &app) {
   auto demo = std::make_shared<DemOptions>();
   CLI::App *dc = app.add_subcommand("dem",
                                     "fit breakage parameters to impact tests by running the impact "
-                                    "plate deck (docs/calibration.md)");
+                                    "plate or the rotary tester deck (docs/calibration.md)");
   dc->add_option("--experiments", demo->experiments,
                  "CSV, one row per sieve of an experiment: " + dem::experiment_columns())
       ->required();
