@@ -80,11 +80,25 @@ std::optional<std::string> BatchGroup::parameter(const std::string &key) const {
 
 std::vector<std::string> batch_measure_names(const std::vector<double> &sieves_mm) {
   std::vector<std::string> names = {"eta", "t10_percent", "largest_mm", "mean_mm", "count",
-                                    "fines_mass_kg", "e_dissipated_J_per_kg"};
+                                    "fines_mass_kg", "e_dissipated_J_per_kg", "impact_speed_m_s",
+                                    "impact_angle_deg", "cycles_before_breakage"};
   std::vector<double> sieves = sieves_mm;
   std::sort(sieves.begin(), sieves.end());
   for (double s : sieves) names.push_back(passing_name(s));
   return names;
+}
+
+FirstImpact run_first_impact(const Ledger &ledger, const std::string &ledger_path) {
+  const std::filesystem::path events = std::filesystem::path(ledger_path).parent_path() / "events.csv";
+  if (!std::filesystem::exists(events)) return {};
+  double radius = 0.0;
+  if (const auto r = ledger.header.find("impact_radius")) {
+    const std::optional<double> value = args::parse_real(*r);
+    if (!value || *value < 0.0)
+      throw std::runtime_error(ledger_path + ": impact_radius = '" + *r + "' must be a length >= 0 m");
+    radius = *value;
+  }
+  return first_impact(read_events(events.string()), radius);
 }
 
 std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, const ProductOptions &options,
@@ -96,6 +110,7 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
   ignored.insert("failed");
   ignored.insert("retired");  // counts of bodies taken out (retire_below/retire_rest): results, not parameters
   ignored.insert("lost");
+  ignored.insert("impact_radius");  // where the first impact is looked for: a measure's setting
   std::map<std::vector<std::pair<std::string, std::string>>, BatchGroup> groups;
   for (const std::string &path : find_ledgers(dirs)) {
     const Ledger ledger = read_run_ledger(path);
@@ -109,6 +124,7 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
     g.seeds.push_back(ledger.header.seed);
     g.products.push_back(compute_product(ledger, options));
     g.pieces.push_back(ledger_pieces(ledger, options.size));
+    g.impacts.push_back(run_first_impact(ledger, path));
   }
   std::vector<BatchGroup> out;
   for (auto &[key, g] : groups) {
@@ -124,6 +140,11 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
       if (p.e_dissipated) values["e_dissipated_J_per_kg"].push_back(*p.e_dissipated);
       else all_energy = false;
       for (const SievePassing &s : p.passing) values[passing_name(s.sieve_mm)].push_back(s.percent);
+    }
+    for (const FirstImpact &f : g.impacts) {  // the runs whose log has them
+      if (f.speed) values["impact_speed_m_s"].push_back(*f.speed);
+      if (f.angle_deg) values["impact_angle_deg"].push_back(*f.angle_deg);
+      if (f.cycles_before_breakage) values["cycles_before_breakage"].push_back(*f.cycles_before_breakage);
     }
     if (!all_energy) values.erase("e_dissipated_J_per_kg");
     for (const auto &[name, v] : values) g.measures[name] = statistic(v);

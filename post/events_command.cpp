@@ -59,6 +59,15 @@ std::string provenance_text(const Provenance &p, double jump_factor) {
                 p.none, p.loaded_over_e_c, p.inherited_mean);
 }
 
+std::string first_impact_text(const FirstImpact &f) {
+  std::string text = f.speed ? format("first wall impact beyond impact_radius: %.4g m/s at %.3g deg to the normal "
+                                      "(t %.4g s, generation %d)\n", *f.speed, *f.angle_deg, *f.time, *f.generation)
+                             : std::string("first wall impact beyond impact_radius: none in the event log\n");
+  if (f.cycles_before_breakage)
+    text += format("loading cycles of the first broken body before the one that broke it: %d\n", *f.cycles_before_breakage);
+  return text;
+}
+
 void setup_events(CLI::App &app) {
   struct Options {
     std::string events, json, csv;

@@ -2,6 +2,7 @@
 #ifndef CRUSH_POST_POST_H
 #define CRUSH_POST_POST_H
 
+#include "model/first_impact.h"
 #include "model/product.h"
 #include "calibration/process.h"
 
@@ -69,6 +70,10 @@ struct Provenance {
 };
 Provenance provenance(const std::vector<BreakageEvent> &events, double jump_factor);
 std::string provenance_text(const Provenance &p, double jump_factor);
+// The first impact of a run (crush::first_impact) from the events.csv beside its ledger, beyond
+// the radius its header names (impact_radius, m; 0 without one); empty without an event log.
+FirstImpact run_first_impact(const Ledger &ledger, const std::string &ledger_path);
+std::string first_impact_text(const FirstImpact &f);
 
 // batch: runs grouped by parameter set (all header keys but seed, time, feed_mass, feed_size,
 // e_dissipated and ignored ones), each measure as mean and 95 % confidence interval.
@@ -85,6 +90,7 @@ struct BatchGroup {
   std::vector<long long> seeds;
   std::vector<Product> products;
   std::vector<std::vector<Piece>> pieces;     // per run: fragments and fines rows, sizes in mm
+  std::vector<FirstImpact> impacts;           // per run, from its events.csv (empty without one)
   std::map<std::string, std::vector<double>> values;  // per measure, one value per run
   std::map<std::string, Statistic> measures;  // eta, t10_percent, largest_mm, ... passing_<s>
   int runs = 0;

@@ -119,7 +119,8 @@ void setup_product(CLI::App &app) {
     std::vector<OutputFile> outputs;
     std::string table;
     for (const std::string &path : o->ledgers) {
-      const Product p = compute_product(read_run_ledger(path), options);
+      const Ledger ledger = read_run_ledger(path);
+      const Product p = compute_product(ledger, options);
       table += (table.empty() ? "" : "\n") + product_table(p, path);
       nlohmann::json product = product_json(p, path);
       const std::filesystem::path events = std::filesystem::path(path).parent_path() / "events.csv";
@@ -129,6 +130,13 @@ void setup_product(CLI::App &app) {
         product["breakage_events"] = from.breakage;
         product["jump_events"] = from.jumps;
         product["jump_factor"] = o->jump_factor;
+        const FirstImpact first = run_first_impact(ledger, path);
+        if (first.cycles_before_breakage || first.speed) table += first_impact_text(first);
+        if (first.speed) {
+          product["impact_speed_m_s"] = *first.speed;
+          product["impact_angle_deg"] = *first.angle_deg;
+        }
+        if (first.cycles_before_breakage) product["cycles_before_breakage"] = *first.cycles_before_breakage;
       }
       const std::string json = product.dump(2) + "\n";
       if (!o->json.empty()) outputs.push_back({o->json, json});

@@ -785,6 +785,13 @@ void FixBreakageTavares::break_bodies(
   next_reneighbor = update->ntimestep + 1;
 }
 
+// The onsets of the loading cycles that began this step: each body's velocity and contacts now.
+void FixBreakageTavares::note_onsets(const std::vector<long long> &ids,
+                                     const std::map<long long, crush::tavares::BodyContact> &contacts) {
+  for (const auto &[id, owned] : gather_bodies(ids))
+    population_.note_onset(id, owned.pose.velocity, contacts.at(id), clock_);
+}
+
 void FixBreakageTavares::end_of_step() {
   const Stopwatch watch{busy_seconds_};
   clock_ += update->dt;
@@ -795,13 +802,15 @@ void FixBreakageTavares::end_of_step() {
   if (!contact_ || population_.bodies().empty()) return;
   auto contacts = gather_contacts();
   const int damaged_before = population_.damage_events();
-  const std::vector<long long> breaking =
-      population_.follow_cycles(contacts, update->ntimestep, clock_, breakage_);
+  const auto cycles = population_.follow_cycles(contacts, update->ntimestep, clock_, breakage_);
   if (population_.damage_events() != damaged_before) fill_per_atom();  // damage in the dumps
-  if (!breaking.empty()) {
-    gather_held_contacts(breaking, contacts);
-    break_bodies(breaking, contacts);
-  }
+  std::vector<long long> touched = cycles.started;
+  touched.insert(touched.end(), cycles.breaking.begin(), cycles.breaking.end());
+  std::sort(touched.begin(), touched.end());
+  touched.erase(std::unique(touched.begin(), touched.end()), touched.end());
+  if (!touched.empty()) gather_held_contacts(touched, contacts);
+  if (!cycles.started.empty()) note_onsets(cycles.started, contacts);
+  if (!cycles.breaking.empty()) break_bodies(cycles.breaking, contacts);
   choose_retirements();
   if (ledger_every_ > 0 && update->ntimestep % ledger_every_ == 0) write_outputs();
 }

@@ -111,6 +111,8 @@ class FixBreakageTavares : public Fix {
   std::map<long long, crush::tavares::BodyContact> gather_contacts();
   void gather_held_contacts(const std::vector<long long> &ids,
                             std::map<long long, crush::tavares::BodyContact> &contacts);
+  void note_onsets(const std::vector<long long> &ids,
+                   const std::map<long long, crush::tavares::BodyContact> &contacts);
   std::map<long long, OwnedBody> gather_bodies(const std::vector<long long> &ids);
   void adopt_plain_spheres();
   void break_bodies(const std::vector<long long> &ids,

@@ -3,6 +3,7 @@
 #include "model/csv.h"
 #include "model/text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -341,8 +342,23 @@ const std::vector<std::string> &event_columns() {
   static const std::vector<std::string> columns = {
       "time", "step",          "kind",         "id",     "generation", "size",      "e_c",
       "energy_before", "energy_after", "damage", "t10",        "fragments", "fines_mass",
-      "e_loaded", "e_jump", "e_inherited", "wall_contacts", "body_contacts"};
+      "e_loaded", "e_jump", "e_inherited", "wall_contacts", "body_contacts",
+      "cycle", "onset_time", "onset_speed", "onset_angle", "onset_x", "onset_y", "onset_z",
+      "onset_wall"};
   return columns;
+}
+
+CycleOnset CycleOnset::at(double time, const Eigen::Vector3d &velocity, const Eigen::Vector3d &point,
+                          const Eigen::Vector3d &normal, bool wall) {
+  CycleOnset onset;
+  onset.time = time;
+  onset.speed = velocity.norm();
+  const double scale = onset.speed * normal.norm();
+  if (scale > 0.0)
+    onset.angle_deg = std::acos(std::clamp(velocity.dot(normal) / scale, -1.0, 1.0)) * 180.0 / M_PI;
+  onset.point = point;
+  onset.wall = wall;
+  return onset;
 }
 
 void write_events(const std::string &path, const std::vector<BreakageEvent> &events) {
@@ -355,22 +371,22 @@ void write_events(const std::string &path, const std::vector<BreakageEvent> &eve
                   format_double(e.energy_after), format_double(e.damage), format_double(e.t10),
                   std::to_string(e.fragments), format_double(e.fines_mass),
                   format_double(e.e_loaded), format_double(e.e_jump), format_double(e.e_inherited),
-                  std::to_string(e.wall_contacts), std::to_string(e.body_contacts)}) +
+                  std::to_string(e.wall_contacts), std::to_string(e.body_contacts),
+                  std::to_string(e.cycle), e.onset.known() ? format_double(e.onset.time) : "",
+                  format_double(e.onset.speed), format_double(e.onset.angle_deg),
+                  format_double(e.onset.point.x()), format_double(e.onset.point.y()),
+                  format_double(e.onset.point.z()), e.onset.wall ? "1" : "0"}) +
             "\n";
   write_text_atomically(path, text);
 }
 
 std::vector<BreakageEvent> read_events(const std::string &path) {
   std::ifstream in = open_for_reading(path, "event log");
-  // Version 1 logs have the first 13 columns only.
-  const std::streampos start = in.tellg();
-  std::string first;
-  const bool version_1 = std::getline(in, first) && first.rfind("# crush-events v1", 0) == 0 &&
-                         (first.size() == 17 || first[17] == ' ' || first[17] == '\r');
-  in.seekg(start);
-  read_version_line(in, path, "events", version_1 ? 1 : kEventsVersion);
+  // Version 1 logs have the first 13 columns only, version 2 the first 18 (no cycle onsets).
+  const int version = read_version_line(in, path, "events", kEventsVersion, 1).first;
+  const bool version_1 = version == 1;
   std::vector<std::string> columns = event_columns();
-  if (version_1) columns.resize(13);
+  if (version < 3) columns.resize(version_1 ? 13 : 18);
   expect_columns(in, Place{path, 2}, columns);
   std::vector<BreakageEvent> events;
   for_each_row(in, path, columns, [&](const Place &at, const std::vector<std::string> &f) {
@@ -404,6 +420,23 @@ std::vector<BreakageEvent> read_events(const std::string &path) {
       if (bodies < 0 || bodies > 1000000) fail(at, "body_contacts = " + f[17] + " must be >= 0");
       e.wall_contacts = static_cast<int>(walls);
       e.body_contacts = static_cast<int>(bodies);
+    }
+    if (version >= 3) {
+      const long long cycle = parse_integer(f[18], at, "cycle");
+      if (cycle < 0 || cycle > 1000000000) fail(at, "cycle = " + f[18] + " must be >= 0");
+      e.cycle = static_cast<int>(cycle);
+      // An empty onset_time: the cycle's onset is not known (it began before a restart from an
+      // older state record).
+      if (!f[19].empty()) e.onset.time = parse_double(f[19], at, "onset_time");
+      e.onset.speed = parse_double(f[20], at, "onset_speed");
+      e.onset.angle_deg = parse_double(f[21], at, "onset_angle");
+      if (e.onset.speed < 0.0) fail(at, "onset_speed = " + f[20] + " must be >= 0");
+      if (e.onset.angle_deg < 0.0 || e.onset.angle_deg > 180.0)
+        fail(at, "onset_angle = " + f[21] + " must be in [0, 180]");
+      e.onset.point = Eigen::Vector3d(parse_double(f[22], at, "onset_x"), parse_double(f[23], at, "onset_y"),
+                                      parse_double(f[24], at, "onset_z"));
+      if (f[25] != "0" && f[25] != "1") fail(at, "onset_wall = '" + f[25] + "', allowed: 0, 1");
+      e.onset.wall = f[25] == "1";
     }
     if (e.size <= 0.0) fail(at, "size = " + f[5] + " must be > 0");
     if (e.fines_mass < 0.0) fail(at, "fines_mass = " + f[12] + " must be >= 0");

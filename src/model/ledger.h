@@ -1,5 +1,6 @@
-// The files a run writes (docs/model.md §9): the fragment ledger (ledger.csv v2, v1 read too),
-// the body polyhedra (shapes.csv v1) and the damage/breakage event log (events.csv v1). This is the
+// The files a run writes (docs/model.md §9): the fragment ledger (ledger.csv v3, v1 and v2 read
+// too), the body polyhedra (shapes.csv v1) and the damage/breakage event log (events.csv v3, v1
+// and v2 read too). This is the
 // one reader and writer of these formats, shared by the breakage fix and crush-post. Writers replace
 // the file atomically (temporary file, then rename); readers validate the version, the columns, every
 // number and the mass balance, and throw std::runtime_error naming file:line.
@@ -8,6 +9,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cmath>
+#include <limits>
 #include <map>
 #include <optional>
 #include <string>
@@ -19,7 +22,7 @@ namespace crush {
 constexpr int kLedgerVersion = 3;        // written; v2 = v1 + min_size, v3 = v2 + status (both required)
 constexpr int kOldestLedgerVersion = 1;  // read: v1 files have no min_size
 constexpr int kShapesVersion = 1;
-constexpr int kEventsVersion = 2;  // v1 (without the cycle's provenance) is read too
+constexpr int kEventsVersion = 3;  // v1 (without the cycle's provenance) and v2 (without its onset) are read too
 constexpr double kLedgerMassTolerance = 1e-9;  // allowed relative mismatch of sum(mass) and feed_mass
 
 // Header line: "# crush-ledger v3 status=<running|complete> feed_mass=<kg> feed_size=<m> seed=<n>
@@ -93,6 +96,25 @@ BodyShapes read_shapes(const std::string &path);
 // events.csv v1: "# crush-events v1", then the column row, one row per damage or breakage event.
 enum class EventKind { damage, breakage };
 
+// The step a loading cycle began (its e_c first reached e_min): the body's speed then (lab frame:
+// against a wall at rest, like the anvils or the plate, the impact speed), the angle between its
+// velocity and the normal of its contact of largest force (from the body toward the partner, in
+// degrees: 0 head-on, 90 grazing), that contact's point, and whether the partner is a wall. time
+// is NaN where unknown (logs older than v3).
+struct CycleOnset {
+  double time = std::numeric_limits<double>::quiet_NaN();  // s
+  double speed = 0.0;      // m/s
+  double angle_deg = 0.0;  // degrees
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  bool wall = false;
+
+  static CycleOnset at(double time, const Eigen::Vector3d &velocity, const Eigen::Vector3d &point,
+                       const Eigen::Vector3d &normal, bool wall);
+  bool known() const { return !std::isnan(time); }
+  // Horizontal distance of the contact point from the z axis (the rotor axis of the rotary decks), m.
+  double radius() const { return std::hypot(point.x(), point.y()); }
+};
+
 struct BreakageEvent {
   double time = 0.0;  // s
   long long step = 0;
@@ -116,6 +138,10 @@ struct BreakageEvent {
   double e_inherited = 0.0;
   int wall_contacts = 0;
   int body_contacts = 0;
+  // How the cycle began (docs/model.md §3.1): its number among the body's loading cycles (1 for
+  // the first; 0 in logs older than v3) and its onset.
+  int cycle = 0;
+  CycleOnset onset;
 };
 
 // An event whose e_c rose by more than `factor` times the body's fracture energy in one step

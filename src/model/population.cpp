@@ -81,9 +81,9 @@ long long Population::adopt_sphere(double radius, double mass) {
   return id;
 }
 
-std::vector<long long> Population::follow_cycles(const std::map<long long, BodyContact> &contacts,
-                                                 long long step, double time, bool breakable) {
-  std::vector<long long> breaking;
+Population::CycleStep Population::follow_cycles(const std::map<long long, BodyContact> &contacts,
+                                               long long step, double time, bool breakable) {
+  CycleStep out;
   using Verdict = LoadingCycle::Verdict;
   for (auto &[id, body] : bodies_) {
     if (body.fate != Fate::simulated) continue;
@@ -102,13 +102,37 @@ std::vector<long long> Population::follow_cycles(const std::map<long long, BodyC
       if (parameters_.inherited == InheritedEnergy::discount) body.cycle.inherit(e_c);
       body.newborn = false;
     }
-    switch (body.cycle.update(e_c, body.fracture_energy, parameters_.e_min, breakable)) {
-      case Verdict::breaks: breaking.push_back(id); break;
+    const bool was_loading = body.cycle.loading();
+    const Verdict verdict = body.cycle.update(e_c, body.fracture_energy, parameters_.e_min, breakable);
+    if (!was_loading && (body.cycle.loading() || verdict == Verdict::breaks)) {
+      ++body.cycles;
+      body.onset = CycleOnset{};
+      out.started.push_back(id);
+    }
+    switch (verdict) {
+      case Verdict::breaks: out.breaking.push_back(id); break;
       case Verdict::ended: damage(id, body, step, time); break;
       case Verdict::none: break;
     }
   }
-  return breaking;
+  return out;
+}
+
+void Population::note_onset(long long id, const Eigen::Vector3d &velocity, const BodyContact &contact,
+                            double time) {
+  const auto found = bodies_.find(id);
+  if (found == bodies_.end()) throw std::invalid_argument("body " + std::to_string(id) + " is not tracked");
+  // The contact of the largest force; among equal ones the first point in lexicographic order,
+  // whichever rank reported which.
+  const HeldContact *largest = nullptr;
+  for (const HeldContact &c : contact.held)
+    if (!largest || c.force > largest->force ||
+        (c.force == largest->force &&
+         std::lexicographical_compare(c.point.data(), c.point.data() + 3, largest->point.data(),
+                                      largest->point.data() + 3)))
+      largest = &c;
+  found->second.onset = largest ? CycleOnset::at(time, velocity, largest->point, largest->normal, largest->wall)
+                                : CycleOnset::at(time, velocity, contact.point, Eigen::Vector3d::Zero(), false);
 }
 
 BreakageEvent Population::new_event(EventKind kind, long long id, const Body &body, double e_c,
@@ -125,6 +149,8 @@ BreakageEvent Population::new_event(EventKind kind, long long id, const Body &bo
   event.e_loaded = body.cycle.loaded();
   event.e_jump = body.cycle.largest_rise();
   event.e_inherited = body.cycle.inherited();
+  event.cycle = body.cycles;
+  event.onset = body.onset;
   return event;
 }
 

@@ -47,6 +47,8 @@ struct Body {
   ConvexPolyhedron shape;         // body frame: principal axes, centroid at the origin
   std::vector<Sphere> clump;      // its spheres, body frame
   LoadingCycle cycle;
+  int cycles = 0;                 // loading cycles begun (the one on included)
+  CycleOnset onset;               // how the last one began
   bool newborn = true;            // its first contact energy still to be seen (fragments)
   long long birth_step = -1;      // step at which it was created in the simulation
   Fate fate = Fate::simulated;
@@ -123,9 +125,16 @@ class Population {
   long long adopt_sphere(double radius, double mass);
 
   // Follows every body's loading cycle with this step's contacts (bodies without an entry had
-  // none): damages bodies whose sub-critical cycle ended and returns the ids that break now.
-  std::vector<long long> follow_cycles(const std::map<long long, BodyContact> &contacts,
-                                       long long step, double time, bool breakable);
+  // none): damages bodies whose sub-critical cycle ended and returns the ids that break now and
+  // those whose cycle began now (note_onset wants them before they break).
+  struct CycleStep {
+    std::vector<long long> breaking, started;
+  };
+  CycleStep follow_cycles(const std::map<long long, BodyContact> &contacts, long long step,
+                          double time, bool breakable);
+  // The onset of a cycle that follow_cycles said began: the body's velocity now and its contacts
+  // of this step (BodyContact::held); the events of the cycle carry it (BreakageEvent::onset).
+  void note_onset(long long id, const Eigen::Vector3d &velocity, const BodyContact &contact, double time);
   // Breaks a body that follow_cycles named, at its pose now with its contacts of this step:
   // fragments and fines wait for the replacement; the fragments whose cells hold a contact go on
   // touching its partner. The impact point that gathers the small cells is the deepest point of

@@ -9,7 +9,7 @@ namespace crush::tavares {
 
 namespace {
 
-constexpr double kStateVersion = 5.0;
+constexpr double kStateVersion = 6.0;  // 6: the loading cycles' count and onsets
 
 struct Writer {
   std::vector<double> data;
@@ -52,14 +52,21 @@ struct Writer {
     for (double x : {r.orientation.w(), r.orientation.x(), r.orientation.y(), r.orientation.z()})
       put(x);
   }
+  void put(const CycleOnset &o) {  // a flag, not NaN, for an unknown onset: records compare equal
+    for (double x : {o.known() ? 1.0 : 0.0, o.known() ? o.time : 0.0, o.speed, o.angle_deg}) put(x);
+    put(o.point);
+    put(o.wall ? 1.0 : 0.0);
+  }
   void put(const BreakageEvent &e) {
     for (double x : {e.time, static_cast<double>(e.step),
                      e.kind == EventKind::breakage ? 1.0 : 0.0, static_cast<double>(e.id),
                      static_cast<double>(e.generation), e.size, e.e_c, e.energy_before,
                      e.energy_after, e.damage, e.t10, static_cast<double>(e.fragments),
                      e.fines_mass, e.e_loaded, e.e_jump, e.e_inherited,
-                     static_cast<double>(e.wall_contacts), static_cast<double>(e.body_contacts)})
+                     static_cast<double>(e.wall_contacts), static_cast<double>(e.body_contacts),
+                     static_cast<double>(e.cycle)})
       put(x);
+    put(e.onset);
   }
 };
 
@@ -130,6 +137,17 @@ struct Reader {
     row.orientation = Eigen::Quaterniond(w, x, y, z);
     return row;
   }
+  CycleOnset onset() {
+    CycleOnset o;
+    const bool known = get() != 0.0;
+    const double time = get();
+    if (known) o.time = time;
+    o.speed = get();
+    o.angle_deg = get();
+    o.point = vector();
+    o.wall = get() != 0.0;
+    return o;
+  }
   BreakageEvent event() {
     BreakageEvent e;
     e.time = get();
@@ -144,6 +162,8 @@ struct Reader {
     for (double *x : {&e.e_loaded, &e.e_jump, &e.e_inherited}) *x = get();
     e.wall_contacts = static_cast<int>(integer());
     e.body_contacts = static_cast<int>(integer());
+    e.cycle = static_cast<int>(integer());
+    e.onset = onset();
     return e;
   }
 };
@@ -167,8 +187,9 @@ std::vector<double> Population::serialise() const {
                      b.cycle.loading() ? 1.0 : 0.0, b.cycle.peak(), b.cycle.inherited(),
                      b.cycle.energy(), b.cycle.loaded(), b.cycle.largest_rise(),
                      b.newborn ? 1.0 : 0.0, static_cast<double>(b.birth_step),
-                     static_cast<double>(b.fate), b.slow ? 1.0 : 0.0})
+                     static_cast<double>(b.fate), b.slow ? 1.0 : 0.0, static_cast<double>(b.cycles)})
       w.put(x);
+    w.put(b.onset);
     w.put(b.last_pose);
     w.put(b.shape);
     w.put(b.clump);
@@ -239,6 +260,8 @@ void Population::restore(const std::vector<double> &state) {
       throw std::runtime_error("breakage state record is corrupt");
     b.fate = static_cast<Fate>(fate);
     b.slow = r.get() != 0.0;
+    b.cycles = static_cast<int>(r.integer());
+    b.onset = r.onset();
     b.last_pose = r.pose();
     b.shape = r.polyhedron();
     b.clump = r.spheres();

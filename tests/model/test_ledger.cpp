@@ -263,5 +263,40 @@ TEST(Events, WriteThenReadKeepsEveryField) {
   std::remove(path.c_str());
 }
 
+TEST(Events, CycleOnsetsRoundTripAndOlderLogsReadWithoutThem) {
+  BreakageEvent breakage{2e-3, 240, EventKind::breakage, 1, 0, 0.02, 300.0, 120.0, 0.0, 0.0, 25.0, 12, 1e-4};
+  breakage.cycle = 3;
+  breakage.onset = CycleOnset::at(1.9e-3, {0.0, 30.0, -40.0}, {0.4, -0.3, 0.01}, {0.0, 0.6, -0.8}, true);
+  EXPECT_DOUBLE_EQ(breakage.onset.speed, 50.0);
+  EXPECT_NEAR(breakage.onset.angle_deg, 0.0, 1e-6);  // velocity along the normal: head-on
+  EXPECT_DOUBLE_EQ(breakage.onset.radius(), 0.5);
+  BreakageEvent unknown = breakage;  // a cycle whose onset was not seen
+  unknown.onset = CycleOnset{};
+  const std::string path = temp_path("events_onset.csv");
+  write_events(path, {breakage, unknown});
+  const std::vector<BreakageEvent> back = read_events(path);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[0].cycle, 3);
+  EXPECT_EQ(back[0].onset.time, 1.9e-3);
+  EXPECT_EQ(back[0].onset.speed, 50.0);
+  EXPECT_EQ(back[0].onset.point, Eigen::Vector3d(0.4, -0.3, 0.01));
+  EXPECT_TRUE(back[0].onset.wall);
+  EXPECT_FALSE(back[1].onset.known());
+  // Against a normal at 60° the angle is 60°, and grazing 90°.
+  EXPECT_NEAR(CycleOnset::at(0.0, {1.0, 0.0, 0.0}, {}, {0.5, std::sqrt(0.75), 0.0}, false).angle_deg, 60.0, 1e-9);
+  EXPECT_NEAR(CycleOnset::at(0.0, {1.0, 0.0, 0.0}, {}, {0.0, 0.0, 1.0}, false).angle_deg, 90.0, 1e-9);
+  // A v2 log (18 columns) is read, without onsets.
+  std::ofstream(path) << "# crush-events v2\n"
+                      << "time,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,"
+                         "fines_mass,e_loaded,e_jump,e_inherited,wall_contacts,body_contacts\n"
+                      << "0.1,10,breakage,1,0,0.02,300,120,0,0,25,12,0.0001,300,5,0,1,0\n";
+  const std::vector<BreakageEvent> old = read_events(path);
+  ASSERT_EQ(old.size(), 1u);
+  EXPECT_EQ(old[0].cycle, 0);
+  EXPECT_FALSE(old[0].onset.known());
+  EXPECT_EQ(old[0].wall_contacts, 1);
+  std::remove(path.c_str());
+}
+
 }  // namespace
 }  // namespace crush

@@ -97,9 +97,9 @@ TEST(Population, SubCriticalCycleDamagesByTheTavaresLaw) {
   const double mass = pop.find(id)->mass, before = pop.find(id)->fracture_energy;
   const double peak = 0.6 * before;
   for (double e : {0.2 * peak, peak, 0.5 * peak})  // loading to the peak, unloading
-    EXPECT_TRUE(pop.follow_cycles(contact(id, e, mass), 1, 0.0, true).empty());
+    EXPECT_TRUE(pop.follow_cycles(contact(id, e, mass), 1, 0.0, true).breaking.empty());
   EXPECT_TRUE(pop.events().empty());  // the cycle has not ended yet
-  EXPECT_TRUE(pop.follow_cycles({}, 2, 1e-6, true).empty());
+  EXPECT_TRUE(pop.follow_cycles({}, 2, 1e-6, true).breaking.empty());
   ASSERT_EQ(pop.events().size(), 1u);
   const BreakageEvent &event = pop.events()[0];
   EXPECT_EQ(event.kind, EventKind::damage);
@@ -109,6 +109,65 @@ TEST(Population, SubCriticalCycleDamagesByTheTavaresLaw) {
   EXPECT_NEAR(d, std::pow(2.0 * g / (2.0 * g - 5.0 * d + 5.0) * 0.6, 2.0 * g / 5.0), 1e-12);
   EXPECT_NEAR(pop.find(id)->fracture_energy, before * (1.0 - d), 1e-9 * before);
   EXPECT_EQ(pop.damage_events(), 1);
+}
+
+// Each loading cycle is counted when its e_c reaches e_min, and its events carry the number and
+// the onset: a body moving at 3 m/s along (1, 0, -1)/√2 onto a floor (normal from the body
+// toward it -z) meets it at 45°.
+TEST(Population, EventsCarryTheNumberAndTheOnsetOfTheirCycle) {
+  Population pop = population();
+  const long long id = fed_body(pop);
+  const double mass = pop.find(id)->mass, strength = pop.find(id)->fracture_energy;
+  const double e_min = pop.parameters().e_min;
+  const Eigen::Vector3d velocity = 3.0 * Eigen::Vector3d(1.0, 0.0, -1.0).normalized();
+  auto touch = [&](double e) {
+    auto c = contact(id, e, mass, {0.3, 0.4, -0.006});
+    HeldContact held;
+    held.point = {0.3, 0.4, -0.006};
+    held.normal = -Eigen::Vector3d::UnitZ();
+    held.force = 5.0;
+    held.wall = true;
+    HeldContact weaker = held;
+    weaker.force = 1.0;
+    weaker.normal = Eigen::Vector3d::UnitX();
+    weaker.wall = false;
+    c[id].held = {weaker, held};
+    return c;
+  };
+  // Below e_min nothing begins; at e_min the first cycle does, once.
+  EXPECT_TRUE(pop.follow_cycles(touch(0.5 * e_min), 1, 1e-6, true).started.empty());
+  auto step = pop.follow_cycles(touch(2.0 * e_min), 2, 2e-6, true);
+  ASSERT_EQ(step.started, std::vector<long long>{id});
+  pop.note_onset(id, velocity, touch(2.0 * e_min).at(id), 2e-6);
+  EXPECT_TRUE(pop.follow_cycles(touch(0.3 * strength), 3, 3e-6, true).started.empty());
+  pop.follow_cycles({}, 4, 4e-6, true);  // the cycle ends: a damage event
+  ASSERT_EQ(pop.events().size(), 1u);
+  const BreakageEvent &damage = pop.events()[0];
+  EXPECT_EQ(damage.cycle, 1);
+  EXPECT_DOUBLE_EQ(damage.onset.time, 2e-6);
+  EXPECT_NEAR(damage.onset.speed, 3.0, 1e-12);
+  EXPECT_NEAR(damage.onset.angle_deg, 45.0, 1e-9);
+  EXPECT_TRUE(damage.onset.wall);
+  EXPECT_NEAR(damage.onset.radius(), 0.5, 1e-12);
+  // The second cycle breaks the body at its first step: it begins and breaks at once.
+  step = pop.follow_cycles(touch(1.5 * strength), 5, 5e-6, true);
+  EXPECT_EQ(step.started, std::vector<long long>{id});
+  EXPECT_EQ(step.breaking, std::vector<long long>{id});
+  const Eigen::Vector3d head_on = -7.0 * Eigen::Vector3d::UnitZ();
+  pop.note_onset(id, head_on, touch(1.5 * strength).at(id), 5e-6);
+  Pose pose;
+  pop.break_body(id, pose, touch(1.5 * strength).at(id), 5, 5e-6);
+  const BreakageEvent &breakage = pop.events().back();
+  EXPECT_EQ(breakage.kind, EventKind::breakage);
+  EXPECT_EQ(breakage.cycle, 2);
+  EXPECT_NEAR(breakage.onset.speed, 7.0, 1e-12);
+  EXPECT_NEAR(breakage.onset.angle_deg, 0.0, 1e-6);
+  // The state record keeps them.
+  Population copy = population();
+  copy.restore(pop.serialise());
+  EXPECT_EQ(copy.events().back().cycle, 2);
+  EXPECT_DOUBLE_EQ(copy.events().back().onset.speed, breakage.onset.speed);
+  EXPECT_DOUBLE_EQ(copy.events().front().onset.angle_deg, damage.onset.angle_deg);
 }
 
 TEST(Population, BreaksAboveItsFractureEnergyIntoFragmentsThatConserveMassAndMomentum) {
@@ -122,7 +181,7 @@ TEST(Population, BreaksAboveItsFractureEnergyIntoFragmentsThatConserveMassAndMom
   const Body parent = *pop.find(id);
   const double e_b = 1.01 * parent.fracture_energy;
   const auto contacts = contact(id, e_b, parent.mass, pose.centre + pose.rotation * Eigen::Vector3d(0.012, 0, 0));
-  const std::vector<long long> breaking = pop.follow_cycles(contacts, 5, 1e-5, true);
+  const std::vector<long long> breaking = pop.follow_cycles(contacts, 5, 1e-5, true).breaking;
   ASSERT_EQ(breaking, std::vector<long long>{id});
   const BreakageReport report = pop.break_body(id, pose, contacts.at(id), 5, 1e-5);
   EXPECT_EQ(pop.find(id), nullptr);
@@ -184,7 +243,7 @@ TEST(Population, ReplacementReportsMomentumAndEnergyThatTheSimulationChanged) {
   const long long id = fed_body(pop);
   const double mass = pop.find(id)->mass;
   const auto contacts = contact(id, 2.0 * pop.find(id)->fracture_energy, mass);
-  ASSERT_FALSE(pop.follow_cycles(contacts, 1, 0.0, true).empty());
+  ASSERT_FALSE(pop.follow_cycles(contacts, 1, 0.0, true).breaking.empty());
   Pose pose;
   pose.velocity = {10.0, 0.0, 0.0};
   pop.break_body(id, pose, contacts.at(id), 1, 0.0);
@@ -202,7 +261,7 @@ TEST(Population, BreakageOffKeepsBodiesWholeAndOnlyDamages) {
   Population pop = population();
   const long long id = fed_body(pop);
   const double mass = pop.find(id)->mass, strength = pop.find(id)->fracture_energy;
-  EXPECT_TRUE(pop.follow_cycles(contact(id, 1.5 * strength, mass), 1, 0.0, false).empty());
+  EXPECT_TRUE(pop.follow_cycles(contact(id, 1.5 * strength, mass), 1, 0.0, false).breaking.empty());
   pop.follow_cycles({}, 2, 0.0, false);
   EXPECT_NE(pop.find(id), nullptr);
   EXPECT_EQ(pop.breakage_events(), 0);
@@ -226,11 +285,11 @@ TEST(Population, InheritedEnergyCountsOnlyWhenAskedTo) {
     const long long fragment = plan.create.front().id;
     const Body &f = *pop.find(fragment);
     const double held = 1.2 * f.fracture_energy;  // at birth, above its strength
-    const auto breaking = pop.follow_cycles(contact(fragment, held, f.mass), 2, 0.0, true);
+    const auto breaking = pop.follow_cycles(contact(fragment, held, f.mass), 2, 0.0, true).breaking;
     const bool broke = std::find(breaking.begin(), breaking.end(), fragment) != breaking.end();
     EXPECT_EQ(broke, rule == InheritedEnergy::count);
     if (rule == InheritedEnergy::discount) {  // loading on from there counts
-      const auto later = pop.follow_cycles(contact(fragment, held + 1.01 * f.fracture_energy, f.mass), 3, 0.0, true);
+      const auto later = pop.follow_cycles(contact(fragment, held + 1.01 * f.fracture_energy, f.mass), 3, 0.0, true).breaking;
       EXPECT_NE(std::find(later.begin(), later.end(), fragment), later.end());
     }
   }
@@ -356,7 +415,7 @@ TEST(PopulationRetirement, RetiredBodiesStayInTheProductWhereTheyLeftAndTakeThei
   EXPECT_DOUBLE_EQ(pop.departed_kinetic_energy(), 2.0 * motion.kinetic_energy);
   EXPECT_NEAR(pop.departed_moment().z(), mass * -0.3, 1e-15);
   // A retired body is no longer loaded: its cycle is not followed.
-  EXPECT_TRUE(pop.follow_cycles(contact(a, 1e6, mass), 5, 0.0, true).empty());
+  EXPECT_TRUE(pop.follow_cycles(contact(a, 1e6, mass), 5, 0.0, true).breaking.empty());
   EXPECT_TRUE(pop.choose_retirements({{a, moving({0, 0, -1}, {0, 0, -1})}}, {-0.1, 0.0}).empty());
 
   const Ledger ledger = pop.ledger({}, 0.01, {});

@@ -32,4 +32,20 @@ awk -v speed="$speed" -v e="$e" -v sphere=$sphere "$by_name"'
         if (sphere && vz_sign < 0) { print "FAIL: no rebound"; exit 1 }
         if (sphere && abs(v_out / v_in - e) > 0.02) { print "FAIL: rebound ratio differs from e by more than 0.02"; exit 1 } }
 ' "$out/timeseries.txt"
+# A polyhedron's first loading cycle is the plate impact (events.csv, docs/model.md §3.1): its
+# onset speed is the impact speed within 1 %, head-on (within 1°: straight down onto the level
+# plate, whose normal from the body points down), with the plate; crush-post reports it.
+if ((!sphere)); then
+  awk -F, -v speed="$speed" '
+    function abs(x) { return x < 0 ? -x : x }
+    NR == 1 { if ($0 !~ /^# crush-events v3/) { print "FAIL: events.csv is not v3: " $0; exit 1 } next }
+    NR == 2 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+    $c["cycle"] == 1 && $c["generation"] == 0 { n++; s = $c["onset_speed"]; a = $c["onset_angle"]; w = $c["onset_wall"] }
+    END { if (n != 1) { print "FAIL: " n + 0 " events of the first cycle of the fed body"; exit 1 }
+          printf "first cycle: onset speed %.4f m/s (%+.3f %%), angle %.3f deg, wall %d\n", s, 100 * (s - speed) / speed, a, w
+          if (abs(s - speed) > 0.01 * speed || a > 1 || w != 1) { print "FAIL: not the plate impact"; exit 1 } }
+  ' "$out/events.csv"
+  "$(dirname "$exe")/crush-post" product "$out/ledger.csv" | grep -q "^first wall impact beyond impact_radius: " ||
+    { echo "FAIL: crush-post product reports no first impact"; exit 1; }
+fi
 echo "scene_impact_plate: pass"
