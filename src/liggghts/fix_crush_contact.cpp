@@ -109,7 +109,10 @@ int FixCrushContact::setmask() {
 }
 
 // Around the mesh walls' force pass (they come after this fix in the post_force order).
-void FixCrushContact::post_force(int) { wall_trim_.trim(); }
+void FixCrushContact::post_force(int) {
+  wall_trim_.trim();
+  verlet_step_ = -1;  // new forces: the offset is summed again when next asked for
+}
 void FixCrushContact::final_integrate() { wall_trim_.restore(); }
 
 // The first half of the velocity update has applied the contact forces of the last force pass:
@@ -161,6 +164,7 @@ void FixCrushContact::clear_step() {
 }
 
 void FixCrushContact::setup_pre_force(int) {
+  verlet_step_ = -1;
   clear_step();
   check_timestep(false);  // reports at the first run, after a timestep command, or a new lightest body
   if (dt_action_ == DtAction::follow) follower_.neighbours_built();
@@ -289,10 +293,13 @@ void FixCrushContact::apply_timestep(double dt) {
 }
 
 double FixCrushContact::compute_vector(int n) {
-  if (n == 14) {
-    double total = 0.0, local = verlet_offset();
-    MPI_Allreduce(&local, &total, 1, MPI_DOUBLE, MPI_SUM, world);
-    return total;
+  if (n == 14) {  // asked for by several outputs of a step: summed once a step
+    if (verlet_step_ != update->ntimestep) {
+      const double local = verlet_offset();
+      MPI_Allreduce(&local, &verlet_total_, 1, MPI_DOUBLE, MPI_SUM, world);
+      verlet_step_ = update->ntimestep;
+    }
+    return verlet_total_;
   }
   if (n == 2) return critical_time_;
   if (n == 3) return critical_time_ > 0.0 ? update->dt / critical_time_ : 0.0;

@@ -189,6 +189,8 @@ class FixCrushContact : public Fix {
   void apply_timestep(double dt);
   double lightest_body(double &density, int &type) const;
   double verlet_offset() const;
+  bigint verlet_step_ = -1;    // the step verlet_total_ was summed at
+  double verlet_total_ = 0.0;  // f_ID[15], all ranks
   class FixMultisphere *multisphere_ = nullptr;  // the deck's bodies, if it has any
   double step_dt_ = -1.0;                          // the timestep of this step's velocity update
 
