@@ -244,16 +244,25 @@ std::vector<Figure> batch_figures(const std::vector<BatchGroup> &groups, const s
   for (const BatchGroup &g : groups)
     for (const Product &p : g.products) feed_mm = std::max(feed_mm, p.feed_size_mm);
   if (feed_mm == 0.0) feed_mm = std::numeric_limits<double>::infinity();  // cases from a table: no feed size
+  const double unbounded = std::numeric_limits<double>::infinity();
+  // The first impact's measures (docs/model.md §7.7) where every case has them (events.csv v3).
   const std::vector<Measure> measures = {{"eta", "eta", "η", 0.0, 1.0},
                                          {"t10_percent", "t10", "t10 (%)", 0.0, 100.0},
-                                         {"largest_mm", "largest", "largest fragment (mm)", 0.0, feed_mm}};
+                                         {"largest_mm", "largest", "largest fragment (mm)", 0.0, feed_mm},
+                                         {"impact_speed_m_s", "impact_speed", "first impact speed (m/s)", 0.0, unbounded},
+                                         {"impact_angle_deg", "impact_angle", "first impact angle to the normal (deg)", 0.0, 180.0},
+                                         {"cycles_before_breakage", "cycles", "loading cycles before the first breakage", 0.0, unbounded}};
+  std::vector<std::string> keys_drawn;
+  for (const Measure &m : measures) keys_drawn.push_back(m.key);
   std::vector<Figure> figures;
   for (const std::string &axis : axes) {
     const std::vector<const BatchGroup *> rows = sorted_in_series(groups, axis);
     if (rows.empty()) continue;
     const std::vector<std::string> keys = series_keys(rows, axis);
-    const nlohmann::json trends = axis_trends(groups, axis, {"eta", "t10_percent", "largest_mm"}).json;
+    const nlohmann::json trends = axis_trends(groups, axis, keys_drawn).json;
     for (const Measure &m : measures) {
+      if (!std::all_of(rows.begin(), rows.end(), [&](const BatchGroup *g) { return g->measures.count(m.key) > 0; }))
+        continue;
       std::vector<std::string> series_names;
       std::vector<std::string> blocks;
       for (const BatchGroup *g : rows) {

@@ -216,51 +216,6 @@ TEST(PostBatch, MeanAndStudentConfidenceIntervalPerParameterSet) {
   EXPECT_FALSE(fs::exists(dir / "bad.json"));
 }
 
-// An events.csv v3 row: a cycle of body `id` beginning at onset_time with speed and angle, its
-// contact point at radius r in the x-y plane, with a wall or a body.
-std::string onset_row(const std::string &kind, double time, int id, int cycle, double onset_time, double speed,
-                      double angle, double r, bool wall) {
-  std::ostringstream row;
-  row << time << ",1," << kind << "," << id << ",0,0.02,100,200," << (kind == "damage" ? 150 : 0) << ","
-      << (kind == "damage" ? 0.1 : 0) << "," << (kind == "damage" ? 0 : 20) << ",0,0,100,5,0,1,0," << cycle << ","
-      << onset_time << "," << speed << "," << angle << "," << r << ",0,0.01," << (wall ? 1 : 0) << "\n";
-  return row.str();
-}
-
-// First impact beyond the header's impact_radius and cycles before breakage, per run and per
-// parameter set: the pipe contacts inside the radius and the body contact are passed over.
-TEST(PostBatch, FirstImpactBeyondTheRadiusAndCyclesBeforeBreakage) {
-  const fs::path dir = fresh_dir("batch_impact");
-  const std::string events_head =
-      "# crush-events v3\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,"
-      "fines_mass,e_loaded,e_jump,e_inherited,wall_contacts,body_contacts,cycle,onset_time,onset_speed,onset_angle,"
-      "onset_x,onset_y,onset_z,onset_wall\n";
-  const double speed[] = {30.0, 34.0};
-  for (int s = 0; s < 2; ++s) {
-    const fs::path run = dir / "runs" / ("s" + std::to_string(s));
-    write(run / "ledger.csv", ledger_with_eta(0.5, s + 1, "rpm=1000 V=0.92 C=25 impact_radius=0.2"));
-    // Cycles 1-2 in the pipe (r < 0.2 m), 3 a body contact beyond it, 4 the anvil (it breaks).
-    write(run / "events.csv", events_head + onset_row("damage", 0.01, 1, 1, 0.005, 5.0, 80.0, 0.05, true) +
-                                  onset_row("damage", 0.02, 1, 2, 0.015, 20.0, 70.0, 0.18, true) +
-                                  onset_row("damage", 0.03, 1, 3, 0.025, 29.0, 10.0, 0.40, false) +
-                                  onset_row("breakage", 0.041, 1, 4, 0.04, speed[s], 10.0 * (s + 1), 0.59, true));
-  }
-  const Result r = crush_post("batch " + (dir / "runs").string() + " --json " + (dir / "b.json").string(), dir);
-  ASSERT_EQ(r.status, 0) << r.err;
-  const nlohmann::json g = read_json(dir / "b.json")["groups"][0];
-  EXPECT_FALSE(g["parameters"].contains("impact_radius"));  // a setting of the measure, not of the run
-  EXPECT_NEAR(g["measures"]["impact_speed_m_s"]["mean"].get<double>(), 32.0, 1e-12);
-  EXPECT_NEAR(g["measures"]["impact_angle_deg"]["mean"].get<double>(), 15.0, 1e-12);
-  EXPECT_NEAR(g["measures"]["cycles_before_breakage"]["mean"].get<double>(), 3.0, 1e-12);
-  EXPECT_NEAR(g["measures"]["cycles_before_breakage"]["sd"].get<double>(), 0.0, 1e-12);
-  const Result one = crush_post("product " + (dir / "runs/s0/ledger.csv").string(), dir);
-  ASSERT_EQ(one.status, 0) << one.err;
-  EXPECT_NE(one.out.find("first wall impact beyond impact_radius: 30 m/s at 10 deg to the normal (t 0.04 s, generation 0)"),
-            std::string::npos) << one.out;
-  EXPECT_NE(one.out.find("loading cycles of the first broken body before the one that broke it: 3"), std::string::npos)
-      << one.out;
-}
-
 // The rows of a CSV table whose first line is its header: column name → values.
 std::map<std::string, std::vector<std::string>> csv_columns(const fs::path &path) {
   std::istringstream in(slurp(path));
@@ -609,6 +564,68 @@ std::map<std::string, std::vector<double>> numeric_columns(const fs::path &path)
     }
   }
   return columns;
+}
+
+// An events.csv v3 row: a cycle of body `id` beginning at onset_time with speed and angle, its
+// contact point at radius r in the x-y plane, with a wall or a body.
+std::string onset_row(const std::string &kind, double time, int id, int cycle, double onset_time, double speed,
+                      double angle, double r, bool wall) {
+  std::ostringstream row;
+  row << time << ",1," << kind << "," << id << ",0,0.02,100,200," << (kind == "damage" ? 150 : 0) << ","
+      << (kind == "damage" ? 0.1 : 0) << "," << (kind == "damage" ? 0 : 20) << ",0,0,100,5,0,1,0," << cycle << ","
+      << onset_time << "," << speed << "," << angle << "," << r << ",0,0.01," << (wall ? 1 : 0) << "\n";
+  return row.str();
+}
+
+// First impact beyond the header's impact_radius and cycles before breakage, per run and per
+// parameter set: the pipe contacts inside the radius and the body contact are passed over.
+TEST(PostBatch, FirstImpactBeyondTheRadiusAndCyclesBeforeBreakage) {
+  const fs::path dir = fresh_dir("batch_impact");
+  const std::string events_head =
+      "# crush-events v3\ntime,step,kind,id,generation,size,e_c,energy_before,energy_after,damage,t10,fragments,"
+      "fines_mass,e_loaded,e_jump,e_inherited,wall_contacts,body_contacts,cycle,onset_time,onset_speed,onset_angle,"
+      "onset_x,onset_y,onset_z,onset_wall\n";
+  const double speed[] = {30.0, 34.0};
+  for (int s = 0; s < 2; ++s) {
+    const fs::path run = dir / "runs" / ("s" + std::to_string(s));
+    write(run / "ledger.csv", ledger_with_eta(0.5, s + 1, "rpm=1000 V=0.92 C=25 impact_radius=0.2"));
+    // Cycles 1-2 in the pipe (r < 0.2 m), 3 a body contact beyond it, 4 the anvil (it breaks).
+    write(run / "events.csv", events_head + onset_row("damage", 0.01, 1, 1, 0.005, 5.0, 80.0, 0.05, true) +
+                                  onset_row("damage", 0.02, 1, 2, 0.015, 20.0, 70.0, 0.18, true) +
+                                  onset_row("damage", 0.03, 1, 3, 0.025, 29.0, 10.0, 0.40, false) +
+                                  onset_row("breakage", 0.041, 1, 4, 0.04, speed[s], 10.0 * (s + 1), 0.59, true));
+  }
+  const Result r = crush_post("batch " + (dir / "runs").string() + " --json " + (dir / "b.json").string(), dir);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json g = read_json(dir / "b.json")["groups"][0];
+  EXPECT_FALSE(g["parameters"].contains("impact_radius"));  // a setting of the measure, not of the run
+  EXPECT_NEAR(g["measures"]["impact_speed_m_s"]["mean"].get<double>(), 32.0, 1e-12);
+  EXPECT_NEAR(g["measures"]["impact_angle_deg"]["mean"].get<double>(), 15.0, 1e-12);
+  EXPECT_NEAR(g["measures"]["cycles_before_breakage"]["mean"].get<double>(), 3.0, 1e-12);
+  EXPECT_NEAR(g["measures"]["cycles_before_breakage"]["sd"].get<double>(), 0.0, 1e-12);
+  const Result one = crush_post("product " + (dir / "runs/s0/ledger.csv").string(), dir);
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("first wall impact beyond impact_radius: 30 m/s at 10 deg to the normal (t 0.04 s, generation 0)"),
+            std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("loading cycles of the first broken body before the one that broke it: 3"), std::string::npos)
+      << one.out;
+  // The figures against rpm draw the same means, and none for a log without onsets.
+  const Result plot = crush_post("plot --batch " + (dir / "runs").string() + " --out " + (dir / "figures").string(), dir);
+  ASSERT_EQ(plot.status, 0) << plot.err;
+  for (const auto &[stem, mean] : {std::pair<std::string, double>{"impact_speed", 32.0}, {"impact_angle", 15.0}, {"cycles", 3.0}}) {
+    const auto blocks = data_blocks(dir / "figures" / (stem + "_vs_rpm.dat"));
+    ASSERT_EQ(blocks.size(), 1u) << stem;
+    ASSERT_EQ(blocks[0].size(), 1u) << stem;
+    EXPECT_NEAR(blocks[0][0][1], mean, 1e-9) << stem;
+  }
+  fs::remove(dir / "runs/s1/events.csv");
+  std::ofstream(dir / "runs/s0/events.csv") << "# crush-events v2\ntime,step,kind,id,generation,size,e_c,energy_before,"
+                                               "energy_after,damage,t10,fragments,fines_mass,e_loaded,e_jump,e_inherited,"
+                                               "wall_contacts,body_contacts\n";
+  const Result older = crush_post("plot --batch " + (dir / "runs").string() + " --out " + (dir / "older").string(), dir);
+  ASSERT_EQ(older.status, 0) << older.err;
+  EXPECT_TRUE(fs::exists(dir / "older/eta_vs_rpm.dat"));
+  EXPECT_FALSE(fs::exists(dir / "older/impact_speed_vs_rpm.dat"));
 }
 
 // Every figure of `plot` and `plot --batch` draws what the tables of `product` and `batch` say:
