@@ -131,8 +131,8 @@ void Population::note_onset(long long id, const Eigen::Vector3d &velocity, const
          std::lexicographical_compare(c.point.data(), c.point.data() + 3, largest->point.data(),
                                       largest->point.data() + 3)))
       largest = &c;
-  found->second.onset = largest ? CycleOnset::at(time, velocity, largest->point, largest->normal, largest->wall)
-                                : CycleOnset::at(time, velocity, contact.point, Eigen::Vector3d::Zero(), false);
+  if (largest)  // else (no contact geometry) the onset stays unknown
+    found->second.onset = CycleOnset::at(time, velocity, largest->point, largest->normal, largest->wall);
 }
 
 BreakageEvent Population::new_event(EventKind kind, long long id, const Body &body, double e_c,
