@@ -154,6 +154,9 @@ running)
     kill -0 $pid 2> /dev/null || fail "the run ended early: $(tail -3 "$work/cut.screen")"
     sleep 0.05
   done
+  # Held where it is (stopped, still alive and holding its lock), so that a loaded machine cannot
+  # let it finish before the checks below.
+  kill -STOP $pid
   header=$(head -n1 "$out/ledger.csv")
   [[ $header == "# crush-ledger v3 status=running "* ]] || fail "ledger of a running run: $header"
   "$post" product "$out/ledger.csv" > "$work/post.txt" 2>&1 && fail "crush-post took the ledger of a running run"
