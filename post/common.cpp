@@ -29,6 +29,7 @@ ProductOptions MeasureOptions::product_options() const {
   }
   o.bin_mm = bin_mm;
   o.sieves_mm = sieves_mm;
+  if (impact_radius >= 0.0) o.impact_radius = impact_radius;
   return o;
 }
 
@@ -56,6 +57,10 @@ void add_measure_options(CLI::App &command, MeasureOptions &options) {
   command.add_option("--sieves", options.sieves_mm, "sieve apertures in mm, comma-separated")
       ->delimiter(',')
       ->check(positive_number("mm"));
+  command.add_option("--impact-radius", options.impact_radius,
+                     "with events.csv v3 beside a ledger: the first impact is the first wall contact beyond this "
+                     "distance from the z axis, m (default: the ledger header's impact_radius, else 0)")
+      ->check(CLI::NonNegativeNumber);
 }
 
 void write_outputs(const std::vector<OutputFile> &files) {

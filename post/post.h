@@ -22,6 +22,7 @@ struct MeasureOptions {
   std::string size = "d_eq";
   double bin_mm = 1.0;
   std::vector<double> sieves_mm = standard_sieves_mm();
+  double impact_radius = -1.0;  // < 0: each ledger header's
   ProductOptions product_options() const;
 };
 void add_measure_options(CLI::App &command, MeasureOptions &options);
@@ -71,8 +72,10 @@ struct Provenance {
 Provenance provenance(const std::vector<BreakageEvent> &events, double jump_factor);
 std::string provenance_text(const Provenance &p, double jump_factor);
 // The first impact of a run (crush::first_impact) from the events.csv beside its ledger, beyond
-// the radius its header names (impact_radius, m; 0 without one); empty without an event log.
-FirstImpact run_first_impact(const Ledger &ledger, const std::string &ledger_path);
+// `radius` (m), else the one its header names (impact_radius; 0 without one); empty without an
+// event log.
+FirstImpact run_first_impact(const Ledger &ledger, const std::string &ledger_path,
+                             std::optional<double> radius = std::nullopt);
 std::string first_impact_text(const FirstImpact &f);
 
 // batch: runs grouped by parameter set (all header keys but seed, time, feed_mass, feed_size,

@@ -130,7 +130,7 @@ void setup_product(CLI::App &app) {
         product["breakage_events"] = from.breakage;
         product["jump_events"] = from.jumps;
         product["jump_factor"] = o->jump_factor;
-        const FirstImpact first = run_first_impact(ledger, path);
+        const FirstImpact first = run_first_impact(ledger, path, options.impact_radius);
         if (first.cycles_before_breakage || first.speed) table += first_impact_text(first);
         if (first.speed) {
           product["impact_speed_m_s"] = *first.speed;

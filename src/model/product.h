@@ -42,6 +42,9 @@ struct ProductOptions {
   SizeDefinition size = SizeDefinition::d_eq;
   double bin_mm = 1.0;  // width of the distribution and η bins
   std::vector<double> sieves_mm = standard_sieves_mm();
+  // Where the first impact is looked for (docs/model.md §7.7), m from the z axis, instead of each
+  // ledger header's impact_radius.
+  std::optional<double> impact_radius;
 };
 
 struct Piece {

@@ -603,6 +603,11 @@ TEST(PostBatch, FirstImpactBeyondTheRadiusAndCyclesBeforeBreakage) {
   EXPECT_NEAR(g["measures"]["impact_angle_deg"]["mean"].get<double>(), 15.0, 1e-12);
   EXPECT_NEAR(g["measures"]["cycles_before_breakage"]["mean"].get<double>(), 3.0, 1e-12);
   EXPECT_NEAR(g["measures"]["cycles_before_breakage"]["sd"].get<double>(), 0.0, 1e-12);
+  // --impact-radius instead of the header's: from 0.1 m the pipe's second cycle (20 m/s) is the first.
+  const Result inner = crush_post("batch " + (dir / "runs").string() + " --impact-radius 0.1 --json " +
+                                      (dir / "inner.json").string(), dir);
+  ASSERT_EQ(inner.status, 0) << inner.err;
+  EXPECT_NEAR(read_json(dir / "inner.json")["groups"][0]["measures"]["impact_speed_m_s"]["mean"].get<double>(), 20.0, 1e-12);
   const Result one = crush_post("product " + (dir / "runs/s0/ledger.csv").string(), dir);
   ASSERT_EQ(one.status, 0) << one.err;
   EXPECT_NE(one.out.find("first wall impact beyond impact_radius: 30 m/s at 10 deg to the normal (t 0.04 s, generation 0)"),
