@@ -62,7 +62,8 @@ def main():
             d = diffs.get((f"rpm={rpm} shape={shape}", stem))
             if d and d["ci95_low"]:
                 diff = f"{fmt.format(float(d['difference']))} [{fmt.format(float(d['ci95_low']))}, {fmt.format(float(d['ci95_high']))}]"
-                p, seeds = p_text(d["p"]) + (" **resolved**" if d["resolved"] == "yes" else ""), d["seeds_80"]
+                p = p_text(d["p"]) + (" **resolved**" if d["resolved"] == "yes" else "")
+                seeds = d["seeds_80"] or "over 10⁵ (or none)"  # crush-post leaves it empty: over 100000 or no difference
             else:
                 diff, p, seeds = "–", "–", "–"
             print(f"| {rpm} | {shape} | {cell(cases['cover'].get((shape, rpm)), stem, fmt)} | "
