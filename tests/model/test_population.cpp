@@ -142,7 +142,7 @@ TEST(Population, EventsCarryTheNumberAndTheOnsetOfTheirCycle) {
   EXPECT_TRUE(pop.follow_cycles(touch(0.3 * strength), 3, 3e-6, true).started.empty());
   pop.follow_cycles({}, 4, 4e-6, true);  // the cycle ends: a damage event
   ASSERT_EQ(pop.events().size(), 1u);
-  const BreakageEvent &damage = pop.events()[0];
+  const BreakageEvent damage = pop.events()[0];  // a copy: the log grows below
   EXPECT_EQ(damage.cycle, 1);
   EXPECT_DOUBLE_EQ(damage.onset.time, 2e-6);
   EXPECT_NEAR(damage.onset.speed, 3.0, 1e-12);
@@ -157,7 +157,7 @@ TEST(Population, EventsCarryTheNumberAndTheOnsetOfTheirCycle) {
   pop.note_onset(id, head_on, touch(1.5 * strength).at(id), 5e-6);
   Pose pose;
   pop.break_body(id, pose, touch(1.5 * strength).at(id), 5, 5e-6);
-  const BreakageEvent &breakage = pop.events().back();
+  const BreakageEvent breakage = pop.events().back();
   EXPECT_EQ(breakage.kind, EventKind::breakage);
   EXPECT_EQ(breakage.cycle, 2);
   EXPECT_NEAR(breakage.onset.speed, 7.0, 1e-12);
