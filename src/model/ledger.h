@@ -141,7 +141,7 @@ struct BreakageEvent {
   // How the cycle began (docs/model.md §3.1): its number among the body's loading cycles (1 for
   // the first; 0 in logs older than v3) and its onset.
   int cycle = 0;
-  CycleOnset onset;
+  CycleOnset onset{};
 };
 
 // An event whose e_c rose by more than `factor` times the body's fracture energy in one step
