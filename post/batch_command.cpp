@@ -88,17 +88,18 @@ std::vector<std::string> batch_measure_names(const std::vector<double> &sieves_m
   return names;
 }
 
-FirstImpact run_first_impact(const Ledger &ledger, const std::string &ledger_path, std::optional<double> given) {
-  const std::filesystem::path events = std::filesystem::path(ledger_path).parent_path() / "events.csv";
-  if (!std::filesystem::exists(events)) return {};
-  double radius = given.value_or(0.0);
-  if (const auto r = ledger.header.find("impact_radius"); r && !given) {
-    const std::optional<double> value = args::parse_real(*r);
-    if (!value || *value < 0.0)
-      throw std::runtime_error(ledger_path + ": impact_radius = '" + *r + "' must be a length >= 0 m");
-    radius = *value;
-  }
-  return first_impact(read_events(events.string()), radius);
+std::string events_beside(const std::string &ledger_path) {
+  return (std::filesystem::path(ledger_path).parent_path() / "events.csv").string();
+}
+
+double first_impact_radius(const Ledger &ledger, const std::string &ledger_path, std::optional<double> given) {
+  if (given) return *given;
+  const auto r = ledger.header.find("impact_radius");
+  if (!r) return 0.0;
+  const std::optional<double> value = args::parse_real(*r);
+  if (!value || *value < 0.0)
+    throw std::runtime_error(ledger_path + ": impact_radius = '" + *r + "' must be a length >= 0 m");
+  return *value;
 }
 
 std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, const ProductOptions &options,
@@ -124,7 +125,10 @@ std::vector<BatchGroup> collect_batch(const std::vector<std::string> &dirs, cons
     g.seeds.push_back(ledger.header.seed);
     g.products.push_back(compute_product(ledger, options));
     g.pieces.push_back(ledger_pieces(ledger, options.size));
-    g.impacts.push_back(run_first_impact(ledger, path, options.impact_radius));
+    const std::string events = events_beside(path);
+    g.impacts.push_back(std::filesystem::exists(events)
+                            ? first_impact(read_events(events), first_impact_radius(ledger, path, options.impact_radius))
+                            : FirstImpact{});
   }
   std::vector<BatchGroup> out;
   for (auto &[key, g] : groups) {

@@ -71,11 +71,11 @@ struct Provenance {
 };
 Provenance provenance(const std::vector<BreakageEvent> &events, double jump_factor);
 std::string provenance_text(const Provenance &p, double jump_factor);
-// The first impact of a run (crush::first_impact) from the events.csv beside its ledger, beyond
-// `radius` (m), else the one its header names (impact_radius; 0 without one); empty without an
-// event log.
-FirstImpact run_first_impact(const Ledger &ledger, const std::string &ledger_path,
-                             std::optional<double> radius = std::nullopt);
+// The events.csv a run wrote beside its ledger.
+std::string events_beside(const std::string &ledger_path);
+// Where a run's first impact is looked for (crush::first_impact): `given` (m), else the radius
+// its header names (impact_radius; 0 without one).
+double first_impact_radius(const Ledger &ledger, const std::string &ledger_path, std::optional<double> given);
 std::string first_impact_text(const FirstImpact &f);
 
 // batch: runs grouped by parameter set (all header keys but seed, time, feed_mass, feed_size,

@@ -123,14 +123,14 @@ void setup_product(CLI::App &app) {
       const Product p = compute_product(ledger, options);
       table += (table.empty() ? "" : "\n") + product_table(p, path);
       nlohmann::json product = product_json(p, path);
-      const std::filesystem::path events = std::filesystem::path(path).parent_path() / "events.csv";
-      if (std::filesystem::exists(events)) {
-        const Provenance from = provenance(read_events(events.string()), o->jump_factor);
+      if (const std::string path_of_events = events_beside(path); std::filesystem::exists(path_of_events)) {
+        const std::vector<BreakageEvent> events = read_events(path_of_events);
+        const Provenance from = provenance(events, o->jump_factor);
         table += provenance_text(from, o->jump_factor);
         product["breakage_events"] = from.breakage;
         product["jump_events"] = from.jumps;
         product["jump_factor"] = o->jump_factor;
-        const FirstImpact first = run_first_impact(ledger, path, options.impact_radius);
+        const FirstImpact first = first_impact(events, first_impact_radius(ledger, path, options.impact_radius));
         if (first.cycles_before_breakage || first.speed) table += first_impact_text(first);
         if (first.speed) {
           product["impact_speed_m_s"] = *first.speed;

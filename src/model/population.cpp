@@ -17,6 +17,13 @@ Eigen::Matrix3d right_handed(Eigen::Matrix3d axes) {
   return axes;
 }
 
+// Contacts in a fixed order whichever rank reported which sphere: largest force first, equal
+// forces by their point, lexicographically.
+bool stronger(const HeldContact &a, const HeldContact &b) {
+  if (a.force != b.force) return a.force > b.force;
+  return std::lexicographical_compare(a.point.data(), a.point.data() + 3, b.point.data(), b.point.data() + 3);
+}
+
 }  // namespace
 
 Population::Population(Parameters parameters, FragmentOptions options, long long seed)
@@ -122,16 +129,8 @@ void Population::note_onset(long long id, const Eigen::Vector3d &velocity, const
                             double time) {
   const auto found = bodies_.find(id);
   if (found == bodies_.end()) throw std::invalid_argument("body " + std::to_string(id) + " is not tracked");
-  // The contact of the largest force; among equal ones the first point in lexicographic order,
-  // whichever rank reported which.
-  const HeldContact *largest = nullptr;
-  for (const HeldContact &c : contact.held)
-    if (!largest || c.force > largest->force ||
-        (c.force == largest->force &&
-         std::lexicographical_compare(c.point.data(), c.point.data() + 3, largest->point.data(),
-                                      largest->point.data() + 3)))
-      largest = &c;
-  if (largest)  // else (no contact geometry) the onset stays unknown
+  const auto largest = std::min_element(contact.held.begin(), contact.held.end(), stronger);
+  if (largest != contact.held.end())  // else (no contact geometry) the onset stays unknown
     found->second.onset = CycleOnset::at(time, velocity, largest->point, largest->normal, largest->wall);
 }
 
@@ -201,13 +200,8 @@ BreakageReport Population::break_body(long long id, const Pose &pose, const Body
     return Eigen::Vector3d(pose.rotation.transpose() * (x - pose.centre));
   };
   breaking.impact = to_body(contact.point);
-  // In a fixed order (largest force first), whichever rank reported which sphere.
   std::vector<HeldContact> held_contacts = contact.held;
-  std::sort(held_contacts.begin(), held_contacts.end(), [](const HeldContact &a, const HeldContact &b) {
-    if (a.force != b.force) return a.force > b.force;
-    return std::lexicographical_compare(a.point.data(), a.point.data() + 3, b.point.data(),
-                                        b.point.data() + 3);
-  });
+  std::sort(held_contacts.begin(), held_contacts.end(), stronger);
   double largest = 0.0;
   for (const HeldContact &held : held_contacts) {
     HeldContact c = held;
