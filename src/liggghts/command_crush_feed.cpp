@@ -8,7 +8,8 @@
 // The shape is the convex hull of the STL's vertices (metres, after scale), its orientation the
 // rotation of the STL frame into space; mass M rescales the shape to that mass at density RHO.
 //
-// Start checks: the placed polyhedron must lie inside the simulation box (non-periodic directions)
+// Start checks: the placed polyhedron (its faces pushed out as far as its clump reaches beyond them)
+// must lie inside the simulation box (non-periodic directions)
 // and must not overlap a mesh wall (fix mesh/surface), a primitive plane wall (fix wall/gran ...
 // primitive xplane|yplane|zplane), an atom, or a particle fed before and not yet created; the error
 // names the particle (feed N of the fix, its position) and the partner. The log says how far the
@@ -147,15 +148,16 @@ void report_fidelity(LAMMPS_NS::LAMMPS *lmp, const std::string &name, const tava
                      long long id, ClumpMethod method) {
   const std::vector<Sphere> &clump = population.bodies().at(id).clump;
   const ClumpFidelity f = clump_fidelity(population.bodies().at(id).shape, clump);
-  char line[600];
+  char line[700];
   std::snprintf(line, sizeof line,
                 "crush/feed: %s: clump of %zu spheres (%s): volume covered %.3f, largest surface distance "
-                "%.3g mm (%.1f %% of its size %.3g mm; polyhedron to clump %.3g, clump to polyhedron %.3g), "
+                "%.3g mm (%.1f %% of its size %.3g mm; polyhedron to clump %.3g, clump to polyhedron %.3g: it reaches "
+                "out %.3g, dips in %.3g), "
                 "mean %.3g mm; a flat wall over %d directions: the distance where contact begins is off by %.3g mm "
                 "on average (at most %.3g), the first-contact point by %.3g mm (at most %.3g)\n",
                 name.c_str(), clump.size(), method == ClumpMethod::surface ? "surface" : "cover", f.volume_covered,
                 1e3 * f.hausdorff, 100.0 * f.hausdorff / f.size, 1e3 * f.size, 1e3 * f.polyhedron_to_clump,
-                1e3 * f.clump_to_polyhedron, 1e3 * f.mean_distance, f.orientations,
+                1e3 * f.clump_to_polyhedron, 1e3 * f.clump_reach, 1e3 * f.clump_dip, 1e3 * f.mean_distance, f.orientations,
                 1e3 * f.contact_distance_error_mean, 1e3 * f.contact_distance_error_max,
                 1e3 * f.contact_point_error_mean, 1e3 * f.contact_point_error_max);
   if (lmp->screen) std::fputs(line, lmp->screen);
@@ -236,13 +238,17 @@ void feed(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
   const ConvexPolyhedron placed = shape.transformed(particle.pose.rotation, particle.pose.centre);
   const std::string name = "particle " + std::to_string(number) + " fed to fix " + arg[0] + " (" + shape_file +
                            " at " + vector_text(particle.pose.centre) + " m)";
-  std::string partner = first_overlap(lmp, placed);
+  // A surface clump may reach out of the polyhedron: the start must be clear of what holds it.
+  const long long id = fix->add_feed(particle);
+  const tavares::Body &body = fix->population().bodies().at(id);
+  const double reach = reach_beyond_faces(body.shape, body.clump);
+  const ConvexPolyhedron outline = reach > 0.0 ? grown(placed, reach) : placed;
+  std::string partner = first_overlap(lmp, outline);
   for (const Queued &q : record.queued)
-    if (partner.empty() && polyhedra_overlap(placed, q.placed))
+    if (partner.empty() && polyhedra_overlap(outline, q.placed))
       partner = "overlaps particle " + std::to_string(q.number) + " fed to fix " + arg[0] + " before it";
   if (!partner.empty()) throw std::invalid_argument(name + " " + partner + "; allowed is a start clear of walls, meshes, other bodies and inside the box");
-  record.queued.push_back({placed, number});
-  const long long id = fix->add_feed(particle);
+  record.queued.push_back({outline, number});
   if (lmp->comm->me == 0) report_fidelity(lmp, name, fix->population(), id, particle.clump);
 }
 

@@ -252,24 +252,6 @@ void reach_further(std::vector<Sphere> &spheres, const std::vector<Eigen::Vector
   spheres = best;
 }
 
-// The polyhedron's vertices, points at most size/per_size apart along its edges (size its
-// volume-equivalent diameter) and `face_points` spread over its faces.
-std::vector<Eigen::Vector3d> surface_points(const ConvexPolyhedron &cell, double per_size, int face_points) {
-  const std::vector<Eigen::Vector3d> &vertices = cell.vertices();
-  std::vector<Eigen::Vector3d> points(vertices.begin(), vertices.end());
-  const double size = cell.equivalent_diameter();
-  for (const Face &f : cell.faces())
-    for (size_t i = 0; i < f.vertices.size(); ++i) {
-      const int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
-      if (a > b) continue;  // each edge once: its other face walks it from b to a
-      const Eigen::Vector3d &x = vertices[static_cast<size_t>(a)], &y = vertices[static_cast<size_t>(b)];
-      const int pieces = std::max(1, static_cast<int>(std::ceil(per_size * (y - x).norm() / size)));
-      for (int k = 1; k < pieces; ++k) points.push_back(x + (y - x) * (static_cast<double>(k) / pieces));
-    }
-  for (const Eigen::Vector3d &x : surface_sample_points(cell, face_points)) points.push_back(x);
-  return points;
-}
-
 // The surface clump's spheres moved to lower its largest gap (fill_surface): reach_further over the
 // vertices, points at most size/64 apart along the edges and max(256, 32·n) over the faces, in
 // three rounds; after each, points of a denser check (size/256 along the edges, 500·n over the
@@ -402,6 +384,22 @@ std::vector<Eigen::Vector3d> surface_sample_points(const ConvexPolyhedron &cell,
   return points;
 }
 
+std::vector<Eigen::Vector3d> surface_points(const ConvexPolyhedron &cell, double per_size, int face_points) {
+  const std::vector<Eigen::Vector3d> &vertices = cell.vertices();
+  std::vector<Eigen::Vector3d> points(vertices.begin(), vertices.end());
+  const double size = cell.equivalent_diameter();
+  for (const Face &f : cell.faces())
+    for (size_t i = 0; i < f.vertices.size(); ++i) {
+      const int a = f.vertices[i], b = f.vertices[(i + 1) % f.vertices.size()];
+      if (a > b) continue;  // each edge once: its other face walks it from b to a
+      const Eigen::Vector3d &x = vertices[static_cast<size_t>(a)], &y = vertices[static_cast<size_t>(b)];
+      const int pieces = std::max(1, static_cast<int>(std::ceil(per_size * (y - x).norm() / size)));
+      for (int k = 1; k < pieces; ++k) points.push_back(x + (y - x) * (static_cast<double>(k) / pieces));
+    }
+  for (const Eigen::Vector3d &x : surface_sample_points(cell, face_points)) points.push_back(x);
+  return points;
+}
+
 std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {
   std::vector<Sphere> spheres = fill_within(cell, n_spheres, nullptr);
   while (static_cast<int>(spheres.size()) < n_spheres) spheres.push_back(spheres.back());
@@ -480,10 +478,12 @@ std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
 }
 
 std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
-                                 const std::function<double(const Eigen::Vector3d &)> &room) {
+                                 const std::function<double(const Eigen::Vector3d &)> &room, Reach reach_of_spheres) {
   if (n_spheres < 1)
     throw std::runtime_error("fill_surface: n_spheres is " + std::to_string(n_spheres) +
                              "; a clump needs at least 1 sphere");
+  if (reach_of_spheres == Reach::out && room)
+    throw std::invalid_argument("fill_surface: a clump held within a room cannot reach out of its cell");
   const double size = cell.equivalent_diameter();
   const double margin = 1e-9 * std::cbrt(std::abs(cell.volume()));
   const auto radius_at = [&](const Eigen::Vector3d &x) {
@@ -492,7 +492,10 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
   std::vector<Sphere> spheres = fill_within(cell, std::max(1, n_spheres / 8), room);
   if (spheres.empty()) return spheres;
   const int budget = n_spheres - static_cast<int>(spheres.size());
-  if (budget == 0) return spheres;
+  if (budget == 0) {
+    if (reach_of_spheres == Reach::out) reach_out(cell, spheres);
+    return spheres;
+  }
 
   // Targets: vertices, edge points and face points, each with the direction into the cell.
   struct Target {
@@ -637,6 +640,7 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
   for (const size_t c : best_chosen) spheres.push_back(candidates[c]);
 
   polish(cell, n_spheres, candidates, radius_at, spheres);
+  if (reach_of_spheres == Reach::out) reach_out(cell, spheres);
   return spheres;
 }
 
@@ -647,8 +651,9 @@ ClumpMethod parse_clump_method(const std::string &keyword, const std::string &te
 }
 
 std::vector<Sphere> fill_by(ClumpMethod method, const ConvexPolyhedron &cell, int n_spheres,
-                            const std::function<double(const Eigen::Vector3d &)> &room) {
-  return method == ClumpMethod::surface ? fill_surface(cell, n_spheres, room) : fill_within(cell, n_spheres, room);
+                            const std::function<double(const Eigen::Vector3d &)> &room, Reach reach) {
+  return method == ClumpMethod::surface ? fill_surface(cell, n_spheres, room, reach)
+                                        : fill_within(cell, n_spheres, room);
 }
 
 ClumpQuality clump_quality(const ConvexPolyhedron &cell, const std::vector<Sphere> &spheres,

@@ -33,6 +33,12 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres);
 std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
                                 const std::function<double(const Eigen::Vector3d &)> &room);
 
+// Whether the spheres of a surface clump may reach out of the cell (docs/model.md §3.6):
+// `inside`, every sphere strictly inside (a fragment, whose siblings lie across its inner faces and
+// its parent's partners across its outer ones); `out`, spheres reach out as far as that brings the
+// clump's surface closer to the cell's (a fed particle, placed where nothing touches it).
+enum class Reach { inside, out };
+
 // Surface-reaching cover (docs/model.md §3.6): spheres that bring every point of the cell's
 // surface, its vertices and edges included, as close to the clump as n_spheres allow. A core of
 // max(1, n/8) spheres of the greedy maximum cover (fill_within) keeps the clump solid inside; the
@@ -46,10 +52,35 @@ std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
 // Then the spheres are moved, one at a time, to lower a soft maximum of the gaps over a dense set
 // of surface points (NLopt's Nelder–Mead), and the sphere the others miss least relocated to the
 // worst point, kept when the largest gap falls. Radii are those the cell (and room(x)) allow at
-// the centre, shrunk like fill()'s, so every sphere lies strictly inside. Deterministic; returns at
-// most n_spheres spheres (none when no point has room). Throws std::runtime_error for n_spheres < 1.
+// the centre, shrunk like fill()'s, so every sphere lies strictly inside. With Reach::out the
+// result is then handed to reach_out(). Deterministic; returns at most n_spheres spheres (none when
+// no point has room). Throws std::runtime_error for n_spheres < 1, std::invalid_argument for
+// Reach::out with a room (a clump held inside something cannot reach out of its cell).
 std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
-                                 const std::function<double(const Eigen::Vector3d &)> &room = nullptr);
+                                 const std::function<double(const Eigen::Vector3d &)> &room = nullptr,
+                                 Reach reach = Reach::inside);
+
+// Lets the spheres of a clump reach out of the cell (docs/model.md §3.6): every centre and radius
+// at once (NLopt's L-BFGS) lowers a soft maximum of s(x)² over dense points of the cell's surface,
+// s(x) the (sharp) soft minimum over the spheres of |x − c| − r. A surface point outside the clump
+// counts its gap, one inside it its depth, and a sphere reaches out of the cell exactly as far as
+// the deepest surface point under it lies inside it (at a sphere's farthest point from a convex
+// cell, the cell's outward normal points from the sphere's centre), so one measure bounds both
+// the gaps and the reach. Centres are held size/50 inside the cell (a penalty). Four rounds, each
+// scaled by the largest |s| at its start; the points of a denser check within 20 % of its worst
+// join after each. Keeps the clump with the smallest largest |min (|x − c| − r)| over the check.
+void reach_out(const ConvexPolyhedron &cell, std::vector<Sphere> &spheres);
+
+// How far the clump reaches beyond the cell's face planes: the largest n·c + r − d over its faces
+// (n·x = d) and spheres, 0 when no sphere does. The cell with every face pushed out by it holds
+// the clump.
+double reach_beyond_faces(const ConvexPolyhedron &cell, const std::vector<Sphere> &spheres);
+// The cell with every face plane pushed out by `by` (m).
+ConvexPolyhedron grown(const ConvexPolyhedron &cell, double by);
+
+// The cell's vertices, points at most size/per_size apart along its edges (size its
+// volume-equivalent diameter) and `face_points` spread over its faces (surface_sample_points).
+std::vector<Eigen::Vector3d> surface_points(const ConvexPolyhedron &cell, double per_size, int face_points);
 
 // How a clump is built (keywords `clump` of crush/feed, `fragment_clump` of fix breakage/tavares):
 // `cover`, the greedy maximum cover of the volume (fill_within); `surface`, the surface-reaching
@@ -57,9 +88,11 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
 enum class ClumpMethod { cover, surface };
 // "cover" or "surface"; throws std::invalid_argument naming the keyword otherwise.
 ClumpMethod parse_clump_method(const std::string &keyword, const std::string &text);
-// The clump of the cell by that method, every sphere limited by room(x) when given.
+// The clump of the cell by that method, every sphere limited by room(x) when given; `reach` is
+// that of fill_surface (the cover's spheres are always inside).
 std::vector<Sphere> fill_by(ClumpMethod method, const ConvexPolyhedron &cell, int n_spheres,
-                            const std::function<double(const Eigen::Vector3d &)> &room);
+                            const std::function<double(const Eigen::Vector3d &)> &room,
+                            Reach reach = Reach::inside);
 
 struct ClumpQuality {
   double coverage = 0.0;             // fraction of the cell's volume inside the union of spheres

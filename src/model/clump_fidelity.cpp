@@ -48,6 +48,35 @@ std::vector<Eigen::Vector3d> outer_surface(const std::vector<Sphere> &spheres, i
   return points;
 }
 
+// Distance from x, inside the clump, to the clump's surface: the least over the directions of how
+// far a ray from x runs before it first leaves the union of the spheres (the spans it crosses
+// chained from 0). A direction δ off the nearest surface point's overestimates by about δ²/2 of it.
+double depth_in_clump(const Eigen::Vector3d &x, const std::vector<Sphere> &spheres,
+                      const std::vector<Eigen::Vector3d> &directions) {
+  double least = std::numeric_limits<double>::infinity();
+  std::vector<std::pair<double, double>> spans;
+  for (const Eigen::Vector3d &d : directions) {
+    spans.clear();
+    for (const Sphere &s : spheres) {
+      const Eigen::Vector3d w = x - s.centre;
+      const double b = w.dot(d), c = w.squaredNorm() - s.radius * s.radius;
+      const double disc = b * b - c;
+      if (disc <= 0.0) continue;
+      const double root = std::sqrt(disc);
+      if (-b + root > 0.0) spans.emplace_back(-b - root, -b + root);
+    }
+    std::sort(spans.begin(), spans.end());
+    double reach = 0.0;
+    for (const auto &[in, out] : spans) {
+      if (in > reach) break;
+      reach = std::max(reach, out);
+      if (reach >= least) break;  // this direction cannot beat the best one
+    }
+    least = std::min(least, reach);
+  }
+  return least;
+}
+
 // Support of the clump along u: the largest u·x over its spheres, and the point where it is reached.
 double clump_support(const std::vector<Sphere> &spheres, const Eigen::Vector3d &u, Eigen::Vector3d &point) {
   double h = -std::numeric_limits<double>::infinity();
@@ -80,14 +109,12 @@ ClumpFidelity clump_fidelity(const ConvexPolyhedron &polyhedron, const std::vect
   f.volume_covered = quality.coverage;
 
   const std::vector<Eigen::Vector3d> outer = outer_surface(spheres, options.sphere_points);
+  const std::vector<Eigen::Vector3d> rays = fibonacci_directions(options.ray_directions);
   // Distance of a point of the polyhedron's surface to the clump's surface.
   const auto to_clump = [&](const Eigen::Vector3d &x) {
     double d = std::numeric_limits<double>::infinity();
     for (const Sphere &s : spheres) d = std::min(d, (x - s.centre).norm() - s.radius);
-    if (d >= 0.0) return d;
-    d = std::numeric_limits<double>::infinity();
-    for (const Eigen::Vector3d &y : outer) d = std::min(d, (x - y).norm());
-    return d;
+    return d >= 0.0 ? d : depth_in_clump(x, spheres, rays);
   };
   // The largest gap of clump_quality's grid (vertices and face grids, points outside the clump)
   // and of the edges and the quasi-random surface points, which also give the mean.
@@ -110,8 +137,12 @@ ClumpFidelity clump_fidelity(const ConvexPolyhedron &polyhedron, const std::vect
   f.mean_distance = surface.empty() ? 0.0 : sum / static_cast<double>(surface.size());
   for (const Eigen::Vector3d &y : outer) {
     const double inside = polyhedron.inscribed_radius(y);
-    f.clump_to_polyhedron = std::max(f.clump_to_polyhedron, inside >= 0.0 ? inside : distance_outside(polyhedron, y));
+    if (inside >= 0.0)
+      f.clump_dip = std::max(f.clump_dip, inside);
+    else
+      f.clump_reach = std::max(f.clump_reach, distance_outside(polyhedron, y));
   }
+  f.clump_to_polyhedron = std::max(f.clump_dip, f.clump_reach);
   f.hausdorff = std::max(f.polyhedron_to_clump, f.clump_to_polyhedron);
 
   // Wall directions uniform on the sphere: z and the azimuth from 53-bit uniforms.

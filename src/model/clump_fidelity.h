@@ -17,6 +17,7 @@ struct FidelityOptions {
   int volume_points = 20000;   // quasi-random points in the polyhedron for the covered volume
   int surface_points = 20000;  // quasi-random points on its surface, besides vertices and edges
   int sphere_points = 400;     // points per sphere on the clump's surface
+  int ray_directions = 400;    // rays from a polyhedron surface point inside the clump
   int orientations = 1000;     // wall directions, uniform on the sphere
   std::uint64_t seed = 1;      // of the wall directions
 };
@@ -28,6 +29,9 @@ struct ClumpFidelity {
   // clump's surface; from a point of the clump's outer surface to the polyhedron's; their maximum
   // is the Hausdorff distance of the two surfaces (m).
   double polyhedron_to_clump = 0.0, clump_to_polyhedron = 0.0, hausdorff = 0.0;
+  // The two parts of clump_to_polyhedron: how far the clump's outer surface reaches out of the
+  // polyhedron, and how deep inside it the outer surface dips between spheres (m).
+  double clump_reach = 0.0, clump_dip = 0.0;
   double mean_distance = 0.0;  // mean over the polyhedron's surface (by area) of the first, m
   // A flat wall approached along each direction u: contact begins when it reaches the support
   // h(u) = max over the solid of u·x, at the support point. Errors of the clump against the
@@ -42,7 +46,8 @@ struct ClumpFidelity {
 // which a straight ray (one of 48 directions leaving the sphere) escapes the clump: a hollow the
 // clump encloses is not surface. A surface point of the polyhedron outside every sphere is exactly
 // min(|x − c| − r) from the clump; one inside it (a clump reaching out of the polyhedron) is
-// measured to the sampled outer surface. Deterministic. Throws std::runtime_error for an empty clump.
+// as far from the clump's surface as the shortest of `ray_directions` rays from it runs inside
+// the clump. Deterministic. Throws std::runtime_error for an empty clump.
 ClumpFidelity clump_fidelity(const ConvexPolyhedron &polyhedron, const std::vector<Sphere> &spheres,
                              const FidelityOptions &options = {});
 

@@ -53,14 +53,25 @@ nlohmann::json fidelity_json(const crush::ClumpFidelity &f) {
           {"units", "m; volume_covered a fraction of the polyhedron's volume"}};
 }
 
+// A clump of the fidelity table: its method and whether its spheres may reach out of the body.
+struct ClumpKind {
+  crush::ClumpMethod method;
+  crush::Reach reach;
+  const char *name;
+};
+const ClumpKind kCover{crush::ClumpMethod::cover, crush::Reach::inside, "cover"};
+const ClumpKind kSurfaceInside{crush::ClumpMethod::surface, crush::Reach::inside, "surface_inside"};
+const ClumpKind kSurfaceReaching{crush::ClumpMethod::surface, crush::Reach::out, "surface_reaching"};
+
 // One row of the fidelity table: the measures relative to the size (except the volume covered).
-std::string fidelity_row(const std::string &body, crush::ClumpMethod method, int requested,
+std::string fidelity_row(const std::string &body, const ClumpKind &kind, int requested,
                          size_t spheres, const crush::ClumpFidelity &f, double seconds) {
   char row[400];
   const double L = f.size;
-  std::snprintf(row, sizeof row, "%s,%s,%d,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f\n",
-                body.c_str(), method_name(method), requested, spheres, 1e3 * L, f.volume_covered,
-                f.hausdorff / L, f.polyhedron_to_clump / L, f.clump_to_polyhedron / L, f.mean_distance / L,
+  std::snprintf(row, sizeof row, "%s,%s,%d,%zu,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f\n",
+                body.c_str(), kind.name, requested, spheres, 1e3 * L, f.volume_covered,
+                f.hausdorff / L, f.polyhedron_to_clump / L, f.clump_to_polyhedron / L, f.clump_reach / L,
+                f.clump_dip / L, f.mean_distance / L,
                 f.contact_distance_error_mean / L, f.contact_distance_error_max / L,
                 f.contact_point_error_mean / L, f.contact_point_error_max / L, seconds);
   return row;
@@ -68,11 +79,13 @@ std::string fidelity_row(const std::string &body, crush::ClumpMethod method, int
 
 // The fidelity table: the seven particles at 8, 20, 40 and 50 spheres, and the cells of a typical
 // split of particle 5 (12 cells, volumes 1:2:...:12, the small ones at its lowest vertex, seed 1)
-// at 8, 20 and 50, both methods. fidelity.csv has a row per body, fidelity.md the summary.
+// at 8, 20 and 50: the cover and the surface clump, with its spheres inside (fragments) and, for
+// the particles, reaching out (a fed particle). fidelity.csv has a row per body, fidelity.md the
+// summary.
 void fidelity_table(const std::string &out_dir) {
   const std::string header =
       "body,method,requested,spheres,size_mm,volume_covered,hausdorff,polyhedron_to_clump,"
-      "clump_to_polyhedron,mean_distance,contact_distance_error_mean,contact_distance_error_max,"
+      "clump_to_polyhedron,clump_reach,clump_dip,mean_distance,contact_distance_error_mean,contact_distance_error_max,"
       "contact_point_error_mean,contact_point_error_max,seconds\n";
   std::string csv = "# crush-shape --fidelity: distances relative to the body's size (volume-equivalent "
                     "diameter); seconds to build the clump\n" + header;
@@ -80,11 +93,13 @@ void fidelity_table(const std::string &out_dir) {
       "# Clump fidelity (crush-shape --fidelity)\n\nDistances in % of the body's size (volume-equivalent "
       "diameter); wall: a flat wall from 1000 directions (seed 1), contact-distance and contact-point "
       "errors, mean / max. Fragments: mean over the 12 cells of a split of particle 5 (max in brackets).\n\n"
-      "| body | method | spheres | volume covered | Hausdorff | poly→clump | clump→poly | mean | wall distance | "
-      "wall point |\n|---|---|---|---|---|---|---|---|---|---|\n";
-  const auto timed = [](crush::ClumpMethod method, const crush::ConvexPolyhedron &p, int n, double &seconds) {
+      "clump→poly is the larger of reach (how far the clump reaches out of the body) and dip (how deep "
+      "its outer surface dips into it between spheres).\n\n"
+      "| body | method | spheres | volume covered | Hausdorff | poly→clump | clump→poly | reach | dip | mean | "
+      "wall distance | wall point |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  const auto timed = [](const ClumpKind &kind, const crush::ConvexPolyhedron &p, int n, double &seconds) {
     const auto start = std::chrono::steady_clock::now();
-    std::vector<crush::Sphere> s = crush::fill_by(method, p, n, nullptr);
+    std::vector<crush::Sphere> s = crush::fill_by(kind.method, p, n, nullptr, kind.reach);
     seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return s;
   };
@@ -93,7 +108,7 @@ void fidelity_table(const std::string &out_dir) {
     std::snprintf(b, sizeof b, "%.1f", 100.0 * x);
     return std::string(b);
   };
-  const auto md_row = [&](const std::string &body, crush::ClumpMethod method, const std::string &spheres,
+  const auto md_row = [&](const std::string &body, const ClumpKind &kind, const std::string &spheres,
                           const std::vector<crush::ClumpFidelity> &fs) {
     const auto stat = [&](double crush::ClumpFidelity::*field, bool relative) {
       double mean = 0.0, max = 0.0;
@@ -107,26 +122,26 @@ void fidelity_table(const std::string &out_dir) {
     const auto wall = [&](double crush::ClumpFidelity::*mean, double crush::ClumpFidelity::*max) {
       return stat(mean, true) + " / " + stat(max, true);
     };
-    md += "| " + body + " | " + method_name(method) + " | " + spheres + " | " +
+    md += "| " + body + " | " + kind.name + " | " + spheres + " | " +
           stat(&crush::ClumpFidelity::volume_covered, false) + " | " + stat(&crush::ClumpFidelity::hausdorff, true) +
           " | " + stat(&crush::ClumpFidelity::polyhedron_to_clump, true) + " | " +
           stat(&crush::ClumpFidelity::clump_to_polyhedron, true) + " | " +
-          stat(&crush::ClumpFidelity::mean_distance, true) + " | " +
+          stat(&crush::ClumpFidelity::clump_reach, true) + " | " + stat(&crush::ClumpFidelity::clump_dip, true) +
+          " | " + stat(&crush::ClumpFidelity::mean_distance, true) + " | " +
           wall(&crush::ClumpFidelity::contact_distance_error_mean, &crush::ClumpFidelity::contact_distance_error_max) +
           " | " + wall(&crush::ClumpFidelity::contact_point_error_mean, &crush::ClumpFidelity::contact_point_error_max) +
           " |\n";
   };
-  const crush::ClumpMethod methods[] = {crush::ClumpMethod::cover, crush::ClumpMethod::surface};
   for (int k = 1; k <= 7; ++k) {
     const crush::ConvexPolyhedron p = crush::generate_shape(crush::spec_particle(k)).polyhedron;
-    for (const crush::ClumpMethod method : methods)
+    for (const ClumpKind &kind : {kCover, kSurfaceInside, kSurfaceReaching})
       for (const int n : {8, 20, 40, 50}) {
         double seconds = 0.0;
-        const std::vector<crush::Sphere> s = timed(method, p, n, seconds);
+        const std::vector<crush::Sphere> s = timed(kind, p, n, seconds);
         const crush::ClumpFidelity f = crush::clump_fidelity(p, s);
         const std::string body = "particle" + std::to_string(k);
-        csv += fidelity_row(body, method, n, s.size(), f, seconds);
-        md_row(body, method, std::to_string(s.size()), {f});
+        csv += fidelity_row(body, kind, n, s.size(), f, seconds);
+        md_row(body, kind, std::to_string(s.size()), {f});
       }
   }
   const crush::ConvexPolyhedron parent = crush::generate_shape(crush::spec_particle(5)).polyhedron;
@@ -136,20 +151,20 @@ void fidelity_table(const std::string &out_dir) {
   std::vector<double> volumes;
   for (int i = 1; i <= 12; ++i) volumes.push_back(i);
   const std::vector<crush::ConvexPolyhedron> cells = crush::split(parent, volumes, lowest, 1u);
-  for (const crush::ClumpMethod method : methods)
+  for (const ClumpKind &kind : {kCover, kSurfaceInside})
     for (const int n : {8, 20, 50}) {
       std::vector<crush::ClumpFidelity> fs;
       size_t spheres = 0;
       for (size_t c = 0; c < cells.size(); ++c) {
         double seconds = 0.0;
-        const std::vector<crush::Sphere> s = timed(method, cells[c], n, seconds);
+        const std::vector<crush::Sphere> s = timed(kind, cells[c], n, seconds);
         fs.push_back(crush::clump_fidelity(cells[c], s));
         spheres += s.size();
-        csv += fidelity_row("fragment" + std::to_string(c + 1), method, n, s.size(), fs.back(), seconds);
+        csv += fidelity_row("fragment" + std::to_string(c + 1), kind, n, s.size(), fs.back(), seconds);
       }
       char mean_count[32];
       std::snprintf(mean_count, sizeof mean_count, "%.1f", static_cast<double>(spheres) / cells.size());
-      md_row("fragments of particle 5", method, mean_count, fs);
+      md_row("fragments of particle 5", kind, mean_count, fs);
     }
   write_text_atomically(out_dir + "/fidelity.csv", csv);
   write_text_atomically(out_dir + "/fidelity.md", md);
@@ -160,8 +175,9 @@ void build(const crush::ShapeSpec &spec, const std::string &name, int spheres_pe
            crush::ClumpMethod method, const std::string &out_dir, int particle) {
   const crush::GeneratedShape shape = crush::generate_shape(spec);
   const crush::ConvexPolyhedron &p = shape.polyhedron;
+  // A fed particle's clump: the surface clump's spheres reach out of it (docs/model.md §3.6).
   const std::vector<crush::Sphere> spheres = method == crush::ClumpMethod::surface
-                                                 ? crush::fill_surface(p, spheres_per_particle)
+                                                 ? crush::fill_surface(p, spheres_per_particle, nullptr, crush::Reach::out)
                                                  : crush::fill(p, spheres_per_particle);
   const crush::ClumpFidelity fidelity = crush::clump_fidelity(p, spheres);
   const crush::MassProperties m = p.mass_properties(spec.density);
