@@ -125,6 +125,20 @@ TEST(Clump, SurfaceClumpsOfSiblingFragmentsNeverOverlap) {
   expect_apart(clumps);
 }
 
+// A ball of radius 0.6 in the unit cube reaches 0.1 beyond every face; a smaller one reaches
+// nowhere. The cube with its faces pushed out by 0.1 is the cube of side 1.2 about it.
+TEST(Clump, ReachBeyondTheFacesAndTheGrownCell) {
+  const ConvexPolyhedron cube = ConvexPolyhedron::box({0, 0, 0}, {1, 1, 1});
+  EXPECT_NEAR(reach_beyond_faces(cube, {{Eigen::Vector3d::Constant(0.5), 0.6}}), 0.1, 1e-12);
+  EXPECT_EQ(reach_beyond_faces(cube, {{Eigen::Vector3d::Constant(0.5), 0.4}}), 0.0);
+  EXPECT_NEAR(reach_beyond_faces(cube, {{Eigen::Vector3d(0.9, 0.5, 0.5), 0.3}, {Eigen::Vector3d::Constant(0.5), 0.1}}),
+              0.2, 1e-12);
+  const ConvexPolyhedron big = grown(cube, 0.1);
+  EXPECT_NEAR(big.volume(), 1.2 * 1.2 * 1.2, 1e-12);
+  EXPECT_TRUE(big.centroid().isApprox(Eigen::Vector3d::Constant(0.5), 1e-12));
+  EXPECT_NEAR(big.inscribed_radius(Eigen::Vector3d::Constant(0.5)), 0.6, 1e-12);
+}
+
 TEST(Clump, SurfaceClumpKeepsToItsRoomAndNamesABadCount) {
   const ConvexPolyhedron cube = ConvexPolyhedron::box({0, 0, 0}, {1, 1, 1});
   // Room: nothing beyond the plane x = 0.7 (a partner there).

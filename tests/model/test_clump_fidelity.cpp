@@ -113,19 +113,66 @@ TEST(ClumpFidelity, SurfaceClumpOfTheSevenParticles) {
   }
 }
 
-// The goal of 5 % for the three particles that need more than 40 spheres, at the counts that reach
-// it (docs/model.md §3.10).
-TEST(ClumpFidelity, SurfaceClumpMeetsTheGoalForEveryParticleAtItsCount) {
+// The fed particle's clump (Reach::out) meets the goal at 40 spheres for all seven particles
+// (docs/model.md §3.10): every point of the polyhedron's surface within 5 % of the size of the
+// clump's surface and the clump reaching out of the polyhedron by at most 5 %, where 40 inscribed
+// spheres cannot bring particle 7 within 5 % (bench/clump_bound). A flat wall finds it within 5 %
+// as well, nearer than the inscribed clump of the same count; it fills the polyhedron closer.
+TEST(ClumpFidelity, ReachingSurfaceClumpMeetsTheGoalAtFortySpheres) {
   FidelityOptions options;
-  options.volume_points = 500;
+  options.volume_points = 2000;
   options.surface_points = 4000;
-  options.sphere_points = 50;
-  options.orientations = 0;
-  for (const auto &[k, n] : {std::pair{1, 52}, std::pair{2, 44}, std::pair{7, 60}}) {
+  options.sphere_points = 100;
+  options.orientations = 1000;
+  for (int k = 1; k <= 7; ++k) {
     const ConvexPolyhedron p = generate_shape(spec_particle(k)).polyhedron;
-    const ClumpFidelity f = clump_fidelity(p, fill_surface(p, n), options);
-    EXPECT_LE(f.polyhedron_to_clump, 0.05 * f.size) << "particle " << k << " at " << n << " spheres";
+    const std::vector<Sphere> inside = fill_surface(p, 40);
+    const std::vector<Sphere> out = fill_surface(p, 40, nullptr, Reach::out);
+    ASSERT_EQ(out.size(), inside.size());
+    const ClumpFidelity f = clump_fidelity(p, out, options), before = clump_fidelity(p, inside, options);
+    EXPECT_LE(f.polyhedron_to_clump, 0.05 * f.size) << "particle " << k;
+    EXPECT_LE(f.clump_reach, 0.05 * f.size) << "particle " << k;
+    EXPECT_GT(f.clump_reach, 0.0) << "particle " << k;  // it does reach out
+    EXPECT_LE(f.contact_distance_error_max, 0.05 * f.size) << "particle " << k;
+    EXPECT_LT(f.contact_distance_error_max, before.contact_distance_error_max) << "particle " << k;
+    EXPECT_GT(f.volume_covered, 0.95) << "particle " << k;
+    EXPECT_EQ(before.clump_reach, 0.0) << "particle " << k;
+    // The faces pushed out by reach_beyond_faces hold the clump: a bound from below of its reach
+    // (a point beyond a face is at least that far from the polyhedron), near the sampled one (100
+    // points a sphere: within 0.5 % of the size).
+    const double bound = reach_beyond_faces(p, out);
+    EXPECT_LE(bound, 0.05 * f.size) << "particle " << k;
+    EXPECT_NEAR(bound, f.clump_reach, 0.005 * f.size) << "particle " << k;
   }
+  EXPECT_THROW(fill_surface(generate_shape(spec_particle(5)).polyhedron, 40,
+                            [](const Eigen::Vector3d &) { return 1.0; }, Reach::out),
+               std::invalid_argument);
+}
+
+// A surface point inside the clump is as far from its surface as the nearest point where the union
+// of the spheres ends, which can be farther than its depth in any one sphere. Two unit balls at
+// x = ±0.6 meet in a circle of radius 0.8 about the origin; a small cube there (side 0.02) lies
+// 0.4 deep in each ball but 0.8 from the union's surface. A ball of radius 0.8 in the unit cube
+// holds its face centres 0.3 deep, leaves its corners √3/2 − 0.8 out and dips 1/2 − 0.8/√3 under
+// them.
+TEST(ClumpFidelity, APointInsideTheClumpIsMeasuredToTheUnionsSurface) {
+  FidelityOptions options;
+  options.volume_points = 1000;
+  options.surface_points = 2000;
+  options.orientations = 0;
+  const ConvexPolyhedron small = ConvexPolyhedron::box(Eigen::Vector3d::Constant(-0.01), Eigen::Vector3d::Constant(0.01));
+  const ClumpFidelity two =
+      clump_fidelity(small, {{Eigen::Vector3d(-0.6, 0, 0), 1.0}, {Eigen::Vector3d(0.6, 0, 0), 1.0}}, options);
+  EXPECT_NEAR(two.polyhedron_to_clump, 0.8, 0.02);
+  EXPECT_GT(two.polyhedron_to_clump, 0.4 + 0.1);
+  const ConvexPolyhedron cube = ConvexPolyhedron::box({0, 0, 0}, {1, 1, 1});
+  options.sphere_points = 4000;
+  const ClumpFidelity one = clump_fidelity(cube, {{Eigen::Vector3d::Constant(0.5), 0.8}}, options);
+  EXPECT_NEAR(one.polyhedron_to_clump, 0.3, 0.003);
+  EXPECT_GE(one.polyhedron_to_clump, 0.3 - 1e-12);
+  EXPECT_NEAR(one.clump_reach, 0.3, 0.003);  // along the face normals
+  EXPECT_NEAR(one.clump_dip, 0.5 - 0.8 / std::sqrt(3.0), 0.01);  // sampled: first order in the spacing
+  EXPECT_LE(one.clump_dip, 0.5 - 0.8 / std::sqrt(3.0) + 1e-12);
 }
 
 }  // namespace
