@@ -270,16 +270,7 @@ void polish(const ConvexPolyhedron &cell, int n_spheres, const std::vector<Spher
       for (const Sphere &s : clump) gaps[t] = std::min(gaps[t], (check[t] - s.centre).norm() - s.radius);
     return *std::max_element(gaps.begin(), gaps.end());
   };
-  // The check's points within 20 % of its largest gap join the refinement's (at most 256, the farthest).
-  const auto add_worst = [&](const std::vector<double> &gaps, double gap) {
-    std::vector<size_t> far;
-    for (size_t t = 0; t < check.size(); ++t)
-      if (gaps[t] > 0.8 * gap) far.push_back(t);
-    const size_t keep = std::min<size_t>(far.size(), 256);
-    std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(keep), far.end(),
-                     [&](size_t a, size_t b) { return gaps[a] > gaps[b]; });
-    for (size_t k = 0; k < keep; ++k) points.push_back(check[far[k]]);
-  };
+  const auto add_worst = [&](const std::vector<double> &gaps, double gap) { add_worst_points(check, gaps, gap, points); };
   std::vector<double> gaps;
   double best_gap = largest_gap(spheres, gaps);
   std::vector<Sphere> best = spheres;
@@ -398,6 +389,17 @@ std::vector<Eigen::Vector3d> surface_points(const ConvexPolyhedron &cell, double
     }
   for (const Eigen::Vector3d &x : surface_sample_points(cell, face_points)) points.push_back(x);
   return points;
+}
+
+void add_worst_points(const std::vector<Eigen::Vector3d> &check, const std::vector<double> &value, double largest,
+                      std::vector<Eigen::Vector3d> &points) {
+  std::vector<size_t> far;
+  for (size_t t = 0; t < check.size(); ++t)
+    if (value[t] > 0.8 * largest) far.push_back(t);
+  const size_t keep = std::min<size_t>(far.size(), 256);
+  std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(keep), far.end(),
+                   [&](size_t a, size_t b) { return value[a] > value[b]; });
+  for (size_t k = 0; k < keep; ++k) points.push_back(check[far[k]]);
 }
 
 std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres) {

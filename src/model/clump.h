@@ -82,6 +82,12 @@ ConvexPolyhedron grown(const ConvexPolyhedron &cell, double by);
 // volume-equivalent diameter) and `face_points` spread over its faces (surface_sample_points).
 std::vector<Eigen::Vector3d> surface_points(const ConvexPolyhedron &cell, double per_size, int face_points);
 
+// Appends to `points` those of `check` whose value lies within 20 % of `largest`, at most 256, the
+// largest values first: how the surface clump's refinements (fill_surface's polish, reach_out)
+// take in the worst points of their dense check.
+void add_worst_points(const std::vector<Eigen::Vector3d> &check, const std::vector<double> &value, double largest,
+                      std::vector<Eigen::Vector3d> &points);
+
 // How a clump is built (keywords `clump` of crush/feed, `fragment_clump` of fix breakage/tavares):
 // `cover`, the greedy maximum cover of the volume (fill_within); `surface`, the surface-reaching
 // cover (fill_surface).

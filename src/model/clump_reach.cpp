@@ -118,15 +118,8 @@ void reach_out(const ConvexPolyhedron &cell, std::vector<Sphere> &spheres) {
   for (size_t i = 0; i < spheres.size(); ++i) lower[4 * i + 3] = 1e-4 * size;
 
   for (int round = 0; round < 4; ++round) {
-    // The check's points within 20 % of its worst join (at most 256, the farthest).
     const double largest = largest_distance(spheres, check, distance);
-    std::vector<size_t> far;
-    for (size_t t = 0; t < check.size(); ++t)
-      if (distance[t] > 0.8 * largest) far.push_back(t);
-    const size_t keep = std::min<size_t>(far.size(), 256);
-    std::nth_element(far.begin(), far.begin() + static_cast<std::ptrdiff_t>(keep), far.end(),
-                     [&](size_t a, size_t b) { return distance[a] > distance[b]; });
-    for (size_t k = 0; k < keep; ++k) points.push_back(check[far[k]]);
+    add_worst_points(check, distance, largest, points);
 
     ReachObjective objective(cell, points, size);
     objective.set_scale(std::max(largest, 1e-6 * size));

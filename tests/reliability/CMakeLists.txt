@@ -171,6 +171,8 @@ set(CRUSH_BAD_LINES
     "feed_outside_box|${P5} 0 0 0.095|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0.095 m) reaches outside the simulation box: it spans z"
     "feed_in_plane|fix p all wall/gran ${WALL} primitive type 2 zplane 0.0\n${P5} 0 0 0|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0 m) overlaps the primitive wall of fix p"
     "feed_in_mesh|fix plate all mesh/surface file meshes/impact_plate.stl type 2\nfix w all wall/gran ${WALL} mesh n_meshes 1 meshes plate\n${P5} 0 0 0.005|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0.005 m) overlaps the mesh of fix plate"
+    # feed_clump_in_plane: the plane lies 0.07 mm below particle 5, where its cover clump starts (checked
+    # by hand) and its surface clump, reaching about 0.35 mm out of the polyhedron, does not.
     "feed_clump_in_plane|fix p all wall/gran ${WALL} primitive type 2 zplane -0.0106\n${P5} 0 0 0 clump surface spheres 40|crush/feed: particle 1 fed to fix b (input/shapes/particle5.stl at 0 0 0 m) overlaps the primitive wall of fix p"
     "feed_on_feed|${P5} 0 0 0\n${P5} 0.01 0 0|crush/feed: particle 2 fed to fix b (input/shapes/particle5.stl at 0.01 0 0 m) overlaps particle 1 fed to fix b before it"
     "keyword_twice_checkpoint|fix c all crush/checkpoint restart r.restart tend 1 tend 2|fix crush/checkpoint: keyword tend given twice. give it once"
