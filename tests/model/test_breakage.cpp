@@ -181,8 +181,9 @@ TEST(Breakage, InscribedPolyhedronStaysInsideTheSphere) {
 }
 
 // fragment_clump surface: the count follows the fragment's size (the parent's largest surface
-// distance at every size), every sphere stays in its cell and clear of the parent's contact
-// partner and of the walls near it, and mass and inertia are the cells' own.
+// distance at every size), every sphere stays in its cell (so siblings never overlap) and clear of
+// the parent's contact partner and of the walls near it, though the parent's clump (a fed
+// particle's) reaches out of the parent, and mass and inertia are the cells' own.
 TEST(Breakage, SurfaceClumpsKeepTheRoomAndTheCellsMassAndInertia) {
   FragmentOptions options;
   options.clump = ClumpMethod::surface;
@@ -196,7 +197,8 @@ TEST(Breakage, SurfaceClumpsKeepTheRoomAndTheCellsMassAndInertia) {
   Parameters p;
   p.min_size = 2e-3;
   BreakingBody body = box_body(4, 900.0);
-  body.clump = fill_surface(body.shape, 40);
+  body.clump = fill_surface(body.shape, 40, nullptr, Reach::out);
+  ASSERT_GT(reach_beyond_faces(body.shape, body.clump), 0.0);
   const HeldContact held = face_contact(5e-5, 0.005, 1.0);
   body.contacts = {held};
   const Plane wall{{0.0, -1.0, 0.0}, -0.008};  // free side y <= 0.008: the body reaches 1 mm beyond
