@@ -1,0 +1,23 @@
+# gnuplot script written by crush-post; run in this folder: gnuplot cycles_vs_C.gp
+set terminal pngcairo size 900,600 font 'sans,11'
+set output 'cycles_vs_C.png'
+set title "loading cycles before the first breakage against C (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 1 of 2 series (p ≤ 0.018)" noenhanced
+set xlabel "C" noenhanced
+set ylabel "loading cycles before the first breakage" noenhanced
+set grid
+set key below reverse Left font ',10'
+set offsets graph 0.05, graph 0.05, 0, 0
+set yrange [0:*]
+plot 'cycles_vs_C.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transparent solid 0.15 noborder notitle, 'cycles_vs_C.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 title "rpm=1000" noenhanced, 'cycles_vs_C.dat' index 1 using 1:3:4 with filledcurves fc lt 2 fs transparent solid 0.15 noborder notitle, 'cycles_vs_C.dat' index 1 using 1:2 with linespoints lt 2 lw 2 pt 7 title "rpm=1500" noenhanced
+unset output
+set terminal svg size 900,600 font 'sans,11'
+set output 'cycles_vs_C.svg'
+set title "loading cycles before the first breakage against C (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 1 of 2 series (p ≤ 0.018)" noenhanced
+set xlabel "C" noenhanced
+set ylabel "loading cycles before the first breakage" noenhanced
+set grid
+set key below reverse Left font ',10'
+set offsets graph 0.05, graph 0.05, 0, 0
+set yrange [0:*]
+plot 'cycles_vs_C.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transparent solid 0.15 noborder notitle, 'cycles_vs_C.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 title "rpm=1000" noenhanced, 'cycles_vs_C.dat' index 1 using 1:3:4 with filledcurves fc lt 2 fs transparent solid 0.15 noborder notitle, 'cycles_vs_C.dat' index 1 using 1:2 with linespoints lt 2 lw 2 pt 7 title "rpm=1500" noenhanced
+unset output

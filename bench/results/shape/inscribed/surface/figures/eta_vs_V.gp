@@ -1,0 +1,23 @@
+# gnuplot script written by crush-post; run in this folder: gnuplot eta_vs_V.gp
+set terminal pngcairo size 900,600 font 'sans,11'
+set output 'eta_vs_V.png'
+set title "η against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
+set xlabel "V" noenhanced
+set ylabel "η" noenhanced
+set grid
+set key below reverse Left font ',10'
+set offsets graph 0.05, graph 0.05, 0, 0
+set yrange [0:*]
+plot 'eta_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transparent solid 0.15 noborder notitle, 'eta_vs_V.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 title "rpm=1000" noenhanced, 'eta_vs_V.dat' index 1 using 1:3:4 with filledcurves fc lt 2 fs transparent solid 0.15 noborder notitle, 'eta_vs_V.dat' index 1 using 1:2 with linespoints lt 2 lw 2 pt 7 title "rpm=1500" noenhanced
+unset output
+set terminal svg size 900,600 font 'sans,11'
+set output 'eta_vs_V.svg'
+set title "η against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
+set xlabel "V" noenhanced
+set ylabel "η" noenhanced
+set grid
+set key below reverse Left font ',10'
+set offsets graph 0.05, graph 0.05, 0, 0
+set yrange [0:*]
+plot 'eta_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transparent solid 0.15 noborder notitle, 'eta_vs_V.dat' index 0 using 1:2 with linespoints lt 1 lw 2 pt 7 title "rpm=1000" noenhanced, 'eta_vs_V.dat' index 1 using 1:3:4 with filledcurves fc lt 2 fs transparent solid 0.15 noborder notitle, 'eta_vs_V.dat' index 1 using 1:2 with linespoints lt 2 lw 2 pt 7 title "rpm=1500" noenhanced
+unset output
