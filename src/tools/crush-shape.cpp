@@ -44,6 +44,8 @@ nlohmann::json fidelity_json(const crush::ClumpFidelity &f) {
           {"hausdorff", f.hausdorff},
           {"polyhedron_to_clump", f.polyhedron_to_clump},
           {"clump_to_polyhedron", f.clump_to_polyhedron},
+          {"clump_reach", f.clump_reach},
+          {"clump_dip", f.clump_dip},
           {"mean_distance", f.mean_distance},
           {"wall_orientations", f.orientations},
           {"contact_distance_error_mean", f.contact_distance_error_mean},
