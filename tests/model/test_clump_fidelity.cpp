@@ -149,6 +149,37 @@ TEST(ClumpFidelity, ReachingSurfaceClumpMeetsTheGoalAtFortySpheres) {
                std::invalid_argument);
 }
 
+// Hard shapes for the reaching refinement (a plate 20:1, a needle 20:1:1, a tetrahedron, a sliver
+// tetrahedron 0.5 mm thick, at 1, 5 and 12 spheres): finite spheres of positive radius, no more
+// than asked, and never farther from the surface than the clump held inside (it starts there and
+// keeps the best), within the sampling of the measure.
+TEST(ClumpFidelity, ReachingClumpStaysFiniteAndNoFartherOnHardShapes) {
+  FidelityOptions options;
+  options.volume_points = 500;
+  options.surface_points = 1000;
+  options.sphere_points = 50;
+  options.orientations = 0;
+  const std::vector<std::pair<const char *, ConvexPolyhedron>> shapes = {
+      {"plate", ConvexPolyhedron::box({0, 0, 0}, {0.02, 0.02, 0.001})},
+      {"needle", ConvexPolyhedron::box({0, 0, 0}, {0.02, 0.001, 0.001})},
+      {"tetrahedron", ConvexPolyhedron::from_points({{0, 0, 0}, {0.02, 0, 0}, {0, 0.02, 0}, {0, 0, 0.02}})},
+      {"sliver", ConvexPolyhedron::from_points({{0, 0, 0}, {0.02, 0, 0}, {0.01, 0.017, 0}, {0.01, 0.006, 0.0005}})}};
+  for (const auto &[name, p] : shapes)
+    for (const int n : {1, 5, 12}) {
+      const std::vector<Sphere> out = fill_surface(p, n, nullptr, Reach::out);
+      ASSERT_FALSE(out.empty()) << name << " at " << n;
+      EXPECT_LE(out.size(), static_cast<size_t>(n)) << name;
+      for (const Sphere &s : out) {
+        EXPECT_TRUE(s.centre.allFinite()) << name << " at " << n;
+        EXPECT_GT(s.radius, 0.0) << name << " at " << n;
+        EXPECT_TRUE(std::isfinite(s.radius)) << name << " at " << n;
+      }
+      const ClumpFidelity f = clump_fidelity(p, out, options);
+      const ClumpFidelity inside = clump_fidelity(p, fill_surface(p, n), options);
+      EXPECT_LE(f.polyhedron_to_clump, inside.polyhedron_to_clump + 0.01 * f.size) << name << " at " << n;
+    }
+}
+
 // A surface point inside the clump is as far from its surface as the nearest point where the union
 // of the spheres ends, which can be farther than its depth in any one sphere. Two unit balls at
 // x = ±0.6 meet in a circle of radius 0.8 about the origin; a small cube there (side 0.02) lies
