@@ -117,7 +117,7 @@ void reach_out(const ConvexPolyhedron &cell, std::vector<Sphere> &spheres) {
   std::vector<double> lower(x.size(), -HUGE_VAL), upper(x.size(), HUGE_VAL);
   for (size_t i = 0; i < spheres.size(); ++i) lower[4 * i + 3] = 1e-4 * size;
 
-  for (int round = 0; round < 4; ++round) {
+  for (int round = 0; round < 8; ++round) {
     const double largest = largest_distance(spheres, check, distance);
     add_worst_points(check, distance, largest, points);
 
@@ -148,7 +148,7 @@ void reach_out(const ConvexPolyhedron &cell, std::vector<Sphere> &spheres) {
     optimiser.set_upper_bounds(high);
     optimiser.set_ftol_rel(1e-10);
     optimiser.set_xtol_abs(1e-7);
-    optimiser.set_maxeval(400);
+    optimiser.set_maxeval(100);
     double value = 0.0;
     try {
       optimiser.optimize(x, value);
