@@ -66,9 +66,9 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
 // counts its gap, one inside it its depth, and a sphere reaches out of the cell exactly as far as
 // the deepest surface point under it lies inside it (at a sphere's farthest point from a convex
 // cell, the cell's outward normal points from the sphere's centre), so one measure bounds both
-// the gaps and the reach. Centres are held size/50 inside the cell (a penalty). Eight rounds of at most 100 evaluations, each
-// scaled by the largest |s| at its start; the points of a denser check within 20 % of its worst
-// join after each. Keeps the clump with the smallest largest |min (|x − c| − r)| over the check.
+// the gaps and the reach. Centres are held size/50 inside the cell (a penalty). Eight rounds of
+// at most 100 evaluations, each scaled by the largest |s| at its start; the points of a denser
+// check within 20 % of its worst join before each. Keeps the clump with the smallest largest |min (|x − c| − r)| over the check.
 void reach_out(const ConvexPolyhedron &cell, std::vector<Sphere> &spheres);
 
 // How far the clump reaches beyond the cell's face planes: the largest n·c + r − d over its faces

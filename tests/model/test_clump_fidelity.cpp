@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "model/shape_generator.h"
@@ -117,32 +118,41 @@ TEST(ClumpFidelity, SurfaceClumpOfTheSevenParticles) {
 // (docs/model.md §3.10): every point of the polyhedron's surface within 5 % of the size of the
 // clump's surface and the clump reaching out of the polyhedron by at most 5 %, where 40 inscribed
 // spheres cannot bring particle 7 within 5 % (bench/clump_bound). A flat wall finds it within 5 %
-// as well, nearer than the inscribed clump of the same count; it fills the polyhedron closer.
+// as well, nearer than the inscribed clump of the same count; it fills the polyhedron closer. Both
+// in the generator's frame and in the principal frame a fed particle's clump is built in (the
+// refinement's sample points, and so its local optimum, depend on the frame).
 TEST(ClumpFidelity, ReachingSurfaceClumpMeetsTheGoalAtFortySpheres) {
   FidelityOptions options;
   options.volume_points = 2000;
   options.surface_points = 4000;
   options.sphere_points = 100;
   options.orientations = 1000;
-  for (int k = 1; k <= 7; ++k) {
-    const ConvexPolyhedron p = generate_shape(spec_particle(k)).polyhedron;
+  for (int particle = 1; particle <= 14; ++particle) {
+    const int k = (particle + 1) / 2;
+    const ConvexPolyhedron generated = generate_shape(spec_particle(k)).polyhedron;
+    const MassProperties mp = generated.mass_properties(2700.0);
+    Eigen::Matrix3d axes = mp.principal_axes;
+    if (axes.determinant() < 0.0) axes.col(2) = -axes.col(2);
+    const ConvexPolyhedron p =
+        particle % 2 ? generated : generated.transformed(axes.transpose(), -axes.transpose() * mp.centroid);
+    const std::string where = "particle " + std::to_string(k) + (particle % 2 ? "" : ", principal frame");
     const std::vector<Sphere> inside = fill_surface(p, 40);
     const std::vector<Sphere> out = fill_surface(p, 40, nullptr, Reach::out);
     ASSERT_EQ(out.size(), inside.size());
     const ClumpFidelity f = clump_fidelity(p, out, options), before = clump_fidelity(p, inside, options);
-    EXPECT_LE(f.polyhedron_to_clump, 0.05 * f.size) << "particle " << k;
-    EXPECT_LE(f.clump_reach, 0.05 * f.size) << "particle " << k;
-    EXPECT_GT(f.clump_reach, 0.0) << "particle " << k;  // it does reach out
-    EXPECT_LE(f.contact_distance_error_max, 0.05 * f.size) << "particle " << k;
-    EXPECT_LT(f.contact_distance_error_max, before.contact_distance_error_max) << "particle " << k;
-    EXPECT_GT(f.volume_covered, 0.95) << "particle " << k;
-    EXPECT_EQ(before.clump_reach, 0.0) << "particle " << k;
+    EXPECT_LE(f.polyhedron_to_clump, 0.05 * f.size) << where;
+    EXPECT_LE(f.clump_reach, 0.05 * f.size) << where;
+    EXPECT_GT(f.clump_reach, 0.0) << where;  // it does reach out
+    EXPECT_LE(f.contact_distance_error_max, 0.05 * f.size) << where;
+    EXPECT_LT(f.contact_distance_error_max, before.contact_distance_error_max) << where;
+    EXPECT_GT(f.volume_covered, 0.95) << where;
+    EXPECT_EQ(before.clump_reach, 0.0) << where;
     // The faces pushed out by reach_beyond_faces hold the clump: a bound from below of its reach
     // (a point beyond a face is at least that far from the polyhedron), near the sampled one (100
     // points a sphere: within 0.5 % of the size).
     const double bound = reach_beyond_faces(p, out);
-    EXPECT_LE(bound, 0.05 * f.size) << "particle " << k;
-    EXPECT_NEAR(bound, f.clump_reach, 0.005 * f.size) << "particle " << k;
+    EXPECT_LE(bound, 0.05 * f.size) << where;
+    EXPECT_NEAR(bound, f.clump_reach, 0.005 * f.size) << where;
   }
   EXPECT_THROW(fill_surface(generate_shape(spec_particle(5)).polyhedron, 40,
                             [](const Eigen::Vector3d &) { return 1.0; }, Reach::out),
