@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot cycles_vs_V.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'cycles_vs_V.png'
-set title "loading cycles before the first breakage against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 0.0015)" noenhanced
+set title "loading cycles before the first breakage against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 0.022)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "loading cycles before the first breakage" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'cycles_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transpar
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'cycles_vs_V.svg'
-set title "loading cycles before the first breakage against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 0.0015)" noenhanced
+set title "loading cycles before the first breakage against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 0.022)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "loading cycles before the first breakage" noenhanced
 set grid

@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot cycles_vs_rpm.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'cycles_vs_rpm.png'
-set title "loading cycles before the first breakage against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 0.025)" noenhanced
+set title "loading cycles before the first breakage against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 6 of 7 series (p ≤ 0.0479)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "loading cycles before the first breakage" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'cycles_vs_rpm.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transp
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'cycles_vs_rpm.svg'
-set title "loading cycles before the first breakage against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 0.025)" noenhanced
+set title "loading cycles before the first breakage against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 6 of 7 series (p ≤ 0.0479)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "loading cycles before the first breakage" noenhanced
 set grid

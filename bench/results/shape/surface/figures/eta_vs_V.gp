@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot eta_vs_V.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'eta_vs_V.png'
-set title "η against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 2 series (p ≤ 0.031)" noenhanced
+set title "η against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
 set xlabel "V" noenhanced
 set ylabel "η" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'eta_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transparent
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'eta_vs_V.svg'
-set title "η against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 2 series (p ≤ 0.031)" noenhanced
+set title "η against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
 set xlabel "V" noenhanced
 set ylabel "η" noenhanced
 set grid

@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot eta_vs_rpm.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'eta_vs_rpm.png'
-set title "η against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 7.6e-05)" noenhanced
+set title "η against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 0.00021)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "η" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'eta_vs_rpm.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transpare
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'eta_vs_rpm.svg'
-set title "η against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 7.6e-05)" noenhanced
+set title "η against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 0.00021)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "η" noenhanced
 set grid

@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot impact_angle_vs_V.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'impact_angle_vs_V.png'
-set title "first impact angle to the normal (deg) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
+set title "first impact angle to the normal (deg) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 2 series (p ≤ 0.026)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "first impact angle to the normal (deg)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'impact_angle_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs tr
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'impact_angle_vs_V.svg'
-set title "first impact angle to the normal (deg) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
+set title "first impact angle to the normal (deg) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 2 series (p ≤ 0.026)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "first impact angle to the normal (deg)" noenhanced
 set grid

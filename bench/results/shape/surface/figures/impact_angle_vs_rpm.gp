@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot impact_angle_vs_rpm.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'impact_angle_vs_rpm.png'
-set title "first impact angle to the normal (deg) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 7 series" noenhanced
+set title "first impact angle to the normal (deg) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 7 series (p ≤ 0.043)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "first impact angle to the normal (deg)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'impact_angle_vs_rpm.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs 
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'impact_angle_vs_rpm.svg'
-set title "first impact angle to the normal (deg) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 7 series" noenhanced
+set title "first impact angle to the normal (deg) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 7 series (p ≤ 0.043)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "first impact angle to the normal (deg)" noenhanced
 set grid

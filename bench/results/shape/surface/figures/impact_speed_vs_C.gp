@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot impact_speed_vs_C.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'impact_speed_vs_C.png'
-set title "first impact speed (m/s) against C (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 1 of 2 series (p ≤ 8.1e-05)" noenhanced
+set title "first impact speed (m/s) against C (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 1 of 2 series (p ≤ 0.00041)" noenhanced
 set xlabel "C" noenhanced
 set ylabel "first impact speed (m/s)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'impact_speed_vs_C.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs tr
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'impact_speed_vs_C.svg'
-set title "first impact speed (m/s) against C (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 1 of 2 series (p ≤ 8.1e-05)" noenhanced
+set title "first impact speed (m/s) against C (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 1 of 2 series (p ≤ 0.00041)" noenhanced
 set xlabel "C" noenhanced
 set ylabel "first impact speed (m/s)" noenhanced
 set grid

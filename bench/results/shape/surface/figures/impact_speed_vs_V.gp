@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot impact_speed_vs_V.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'impact_speed_vs_V.png'
-set title "first impact speed (m/s) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 1.6e-05)" noenhanced
+set title "first impact speed (m/s) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 3.4e-06)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "first impact speed (m/s)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'impact_speed_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs tr
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'impact_speed_vs_V.svg'
-set title "first impact speed (m/s) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 1.6e-05)" noenhanced
+set title "first impact speed (m/s) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 2 of 2 series (p ≤ 3.4e-06)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "first impact speed (m/s)" noenhanced
 set grid

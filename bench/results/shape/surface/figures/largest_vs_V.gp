@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot largest_vs_V.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'largest_vs_V.png'
-set title "largest fragment (mm) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 2 of 2 series (p ≤ 0.0016)" noenhanced
+set title "largest fragment (mm) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 2 of 2 series (p ≤ 0.01)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "largest fragment (mm)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'largest_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transpa
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'largest_vs_V.svg'
-set title "largest fragment (mm) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 2 of 2 series (p ≤ 0.0016)" noenhanced
+set title "largest fragment (mm) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 2 of 2 series (p ≤ 0.01)" noenhanced
 set xlabel "V" noenhanced
 set ylabel "largest fragment (mm)" noenhanced
 set grid

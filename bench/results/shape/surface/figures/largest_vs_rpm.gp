@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot largest_vs_rpm.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 'largest_vs_rpm.png'
-set title "largest fragment (mm) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 7 of 7 series (p ≤ 0.0011)" noenhanced
+set title "largest fragment (mm) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 7 of 7 series (p ≤ 7.6e-05)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "largest fragment (mm)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 'largest_vs_rpm.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs trans
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 'largest_vs_rpm.svg'
-set title "largest fragment (mm) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 7 of 7 series (p ≤ 0.0011)" noenhanced
+set title "largest fragment (mm) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): decreases in 7 of 7 series (p ≤ 7.6e-05)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "largest fragment (mm)" noenhanced
 set grid

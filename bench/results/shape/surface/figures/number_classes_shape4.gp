@@ -6,7 +6,7 @@ set xlabel 'size (mm), √2 classes'
 set ylabel "fragments per class"
 set logscale x
 set grid
-set xrange [0.0375650478:29.5570635]
+set xrange [0.00469563097:29.5570635]
 set yrange [0:*]
 set key below font ',10'
 plot 'number_classes_shape4.dat' index 0 using 1:4:5:6 with yerrorlines pt 7 ps 0.8 title "rpm=1000" noenhanced, 'number_classes_shape4.dat' index 1 using 1:4:5:6 with yerrorlines pt 7 ps 0.8 title "rpm=1500" noenhanced
@@ -18,7 +18,7 @@ set xlabel 'size (mm), √2 classes'
 set ylabel "fragments per class"
 set logscale x
 set grid
-set xrange [0.0375650478:29.5570635]
+set xrange [0.00469563097:29.5570635]
 set yrange [0:*]
 set key below font ',10'
 plot 'number_classes_shape4.dat' index 0 using 1:4:5:6 with yerrorlines pt 7 ps 0.8 title "rpm=1000" noenhanced, 'number_classes_shape4.dat' index 1 using 1:4:5:6 with yerrorlines pt 7 ps 0.8 title "rpm=1500" noenhanced

@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot t10_vs_V.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 't10_vs_V.png'
-set title "t10 (%) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 2 series (p ≤ 0.023)" noenhanced
+set title "t10 (%) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
 set xlabel "V" noenhanced
 set ylabel "t10 (%)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 't10_vs_V.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transparent
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 't10_vs_V.svg'
-set title "t10 (%) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 1 of 2 series (p ≤ 0.023)" noenhanced
+set title "t10 (%) against V (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): none resolved in 2 series" noenhanced
 set xlabel "V" noenhanced
 set ylabel "t10 (%)" noenhanced
 set grid

@@ -1,7 +1,7 @@
 # gnuplot script written by crush-post; run in this folder: gnuplot t10_vs_rpm.gp
 set terminal pngcairo size 900,600 font 'sans,11'
 set output 't10_vs_rpm.png'
-set title "t10 (%) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 1.1e-05)" noenhanced
+set title "t10 (%) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 0.0015)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "t10 (%)" noenhanced
 set grid
@@ -12,7 +12,7 @@ plot 't10_vs_rpm.dat' index 0 using 1:3:4 with filledcurves fc lt 1 fs transpare
 unset output
 set terminal svg size 900,600 font 'sans,11'
 set output 't10_vs_rpm.svg'
-set title "t10 (%) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 1.1e-05)" noenhanced
+set title "t10 (%) against rpm (mean, 95 % CI band over seeds)\ntrend (Jonckheere-Terpstra, α 0.05): increases in 7 of 7 series (p ≤ 0.0015)" noenhanced
 set xlabel "rpm" noenhanced
 set ylabel "t10 (%)" noenhanced
 set grid
