@@ -1,7 +1,7 @@
-// Clump filling (docs/model.md §3.6): N spheres inside a convex cell, none protruding, chosen to
-// cover the cell's volume, and the quality of that cover. The clump is only the contact shape: a
-// fragment's mass and inertia come from its cell (ConvexPolyhedron::mass_properties), never from
-// the spheres.
+// Clump filling (docs/model.md §3.6, §3.10): N spheres for a convex cell, chosen to cover its
+// volume or to reach its surface (inside the cell, or for a fed particle reaching out of it), and
+// the quality of that cover. The clump is only the contact shape: a body's mass and inertia come
+// from its cell (ConvexPolyhedron::mass_properties), never from the spheres.
 #ifndef CRUSH_MODEL_CLUMP_H
 #define CRUSH_MODEL_CLUMP_H
 
@@ -33,13 +33,13 @@ std::vector<Sphere> fill(const ConvexPolyhedron &cell, int n_spheres);
 std::vector<Sphere> fill_within(const ConvexPolyhedron &cell, int n_spheres,
                                 const std::function<double(const Eigen::Vector3d &)> &room);
 
-// Whether the spheres of a surface clump may reach out of the cell (docs/model.md §3.6):
+// Whether the spheres of a surface clump may reach out of the cell (docs/model.md §3.10):
 // `inside`, every sphere strictly inside (a fragment, whose siblings lie across its inner faces and
 // its parent's partners across its outer ones); `out`, spheres reach out as far as that brings the
 // clump's surface closer to the cell's (a fed particle, placed where nothing touches it).
 enum class Reach { inside, out };
 
-// Surface-reaching cover (docs/model.md §3.6): spheres that bring every point of the cell's
+// Surface-reaching cover (docs/model.md §3.10): spheres that bring every point of the cell's
 // surface, its vertices and edges included, as close to the clump as n_spheres allow. A core of
 // max(1, n/8) spheres of the greedy maximum cover (fill_within) keeps the clump solid inside; the
 // rest is a greedy set cover of surface targets (the vertices, points along the edges at most
@@ -60,7 +60,7 @@ std::vector<Sphere> fill_surface(const ConvexPolyhedron &cell, int n_spheres,
                                  const std::function<double(const Eigen::Vector3d &)> &room = nullptr,
                                  Reach reach = Reach::inside);
 
-// Lets the spheres of a clump reach out of the cell (docs/model.md §3.6): every centre and radius
+// Lets the spheres of a clump reach out of the cell (docs/model.md §3.10): every centre and radius
 // at once (NLopt's L-BFGS) lowers a soft maximum of s(x)² over dense points of the cell's surface,
 // s(x) the (sharp) soft minimum over the spheres of |x − c| − r. A surface point outside the clump
 // counts its gap, one inside it its depth, and a sphere reaches out of the cell exactly as far as

@@ -61,7 +61,7 @@ long long Population::feed(const ConvexPolyhedron &shape, double density, int sp
   const Eigen::Matrix3d axes = right_handed(mp.principal_axes);
   const ConvexPolyhedron principal =
       shape.transformed(axes.transpose(), -axes.transpose() * mp.centroid);
-  // Nothing touches a fed body: a surface clump may reach out of it (docs/model.md §3.6).
+  // Nothing touches a fed body: a surface clump may reach out of it (docs/model.md §3.10).
   const std::vector<Sphere> clump = fill_by(method, principal, spheres, nullptr, Reach::out);
   NewBody body;
   body.id = add_body(0, 0, principal, mp.mass, clump);

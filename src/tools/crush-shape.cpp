@@ -2,7 +2,7 @@
 // the STL surface, the LIGGGHTS multisphere template (`spheres file` of fix
 // particletemplate/multisphere) and a JSON metadata file (mass, volume, inertia, sizes, the clump's
 // fidelity to the polyhedron). All in metres, centred on the centroid, x = length, y = width,
-// z = height. `crush-shape --fidelity DIR` writes instead the fidelity table of docs/model.md §3.6
+// z = height. `crush-shape --fidelity DIR` writes instead the fidelity table of docs/model.md §3.10
 // (the seven particles and typical Voronoi fragments, both clump methods).
 #include "model/clump.h"
 #include "model/clump_fidelity.h"
@@ -177,7 +177,7 @@ void build(const crush::ShapeSpec &spec, const std::string &name, int spheres_pe
            crush::ClumpMethod method, const std::string &out_dir, int particle) {
   const crush::GeneratedShape shape = crush::generate_shape(spec);
   const crush::ConvexPolyhedron &p = shape.polyhedron;
-  // A fed particle's clump: the surface clump's spheres reach out of it (docs/model.md §3.6).
+  // A fed particle's clump: the surface clump's spheres reach out of it (docs/model.md §3.10).
   const std::vector<crush::Sphere> spheres = method == crush::ClumpMethod::surface
                                                  ? crush::fill_surface(p, spheres_per_particle, nullptr, crush::Reach::out)
                                                  : crush::fill(p, spheres_per_particle);
@@ -253,7 +253,7 @@ int main(int argc, char **argv) {
   app.add_option("--out", out_dir, "output folder (created if missing)");
   app.add_option("--name", name, "file name stem of a free shape (without --particle/--all)");
   app.add_option("--spheres", spheres, "spheres per multisphere template")->check(CLI::PositiveNumber);
-  app.add_option("--clump", clump, "how the template's clump is built: cover (default) or surface (docs/model.md §3.6)");
+  app.add_option("--clump", clump, "how the template's clump is built: cover (default) or surface (docs/model.md §3.10)");
   app.add_option("--fidelity", fidelity_dir,
                  "write only the clump fidelity table (fidelity.csv, fidelity.md) to this folder");
   app.add_option("--H", H, "height/length (overrides the row)")->check(CLI::PositiveNumber);

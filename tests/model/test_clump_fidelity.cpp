@@ -1,4 +1,4 @@
-// Fidelity of a sphere clump to its polyhedron (docs/model.md §3.6) against closed forms, and the
+// Fidelity of a sphere clump to its polyhedron (docs/model.md §3.10) against closed forms, and the
 // surface-reaching clump of the seven particles.
 #include "model/clump_fidelity.h"
 
